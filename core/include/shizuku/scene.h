@@ -48,7 +48,7 @@ struct ContainerDesc {
   Shape shape;
   Dec radius;                       ///< cm, inner radius (cylinder)
   Dec radius_bottom, radius_top;    ///< cm, inner radii (frustum)
-  Dec height;                       ///< cm, inner height (cylinder, frustum; profile: last z)
+  Dec height;                       ///< cm, inner height (box: size.y; profile: last z)
   Dec3 size;                        ///< cm, inner width height depth (box)
   int profile_count;                ///< number of "z r" pairs (profile)
   Dec profile_z[kMaxProfilePoints]; ///< cm from the inner bottom, strictly increasing from 0
@@ -144,7 +144,8 @@ struct SceneStatus {
 };
 
 /// Parses a scene file's text (need not be 0-terminated). `file_name` is only used in
-/// messages; the scene's default name is its stem. On error returns false and fills status.
+/// messages; the scene's default name is its stem. On error returns false and fills status
+/// (`out` is then incomplete). `status` may be null.
 bool Scene_Parse(const char* text, size_t length, const char* file_name, SceneDesc* out,
                  SceneStatus* status);
 
