@@ -364,6 +364,7 @@ enum SceneKey {
   kSkGroundY,
   kSkSeed,
   kSkDuration,
+  kSkParticlesPerMl,
   kSkModel,
   kSkFeatures,
   kSkCount
@@ -375,6 +376,7 @@ constexpr KeyInfo kSceneKeys[kSkCount] = {
     {"ground_y", 1, false, -1000 * kE6, 1000 * kE6, nullptr},
     {"seed", 1, true, 0, 4294967295 * kE6, nullptr},
     {"duration", 1, false, 0, 86400 * kE6, nullptr},
+    {"particles_per_ml", 1, true, 1 * kE6, 1000 * kE6, nullptr},
     {"model", 0, false, 0, 0, nullptr},
     {"features", 0, false, 0, 0, nullptr},
 };
@@ -594,6 +596,7 @@ class Reader {
     out_->gravity = Dec3{{0}, {-980665000}, {0}};
     out_->ground_y.e6 = 0;
     out_->seed = 1;
+    out_->particles_per_ml = 10;
     out_->duration.e6 = 10 * kE6;
     out_->model = ModelKind::kKey;
     out_->features = 0;
@@ -911,6 +914,9 @@ class Reader {
         return true;
       case kSkDuration:
         out_->duration.e6 = v[0];
+        return true;
+      case kSkParticlesPerMl:
+        out_->particles_per_ml = static_cast<int>(v[0] / kE6);
         return true;
       case kSkModel: {
         int m = 0;

@@ -1,6 +1,6 @@
 // Fixed: a Q16.16 signed fixed-point scalar with 64-bit intermediates.
 //
-// Range [-32768, 32767.9999847], resolution 2^-16 (about 15.3 µm when the unit is cm).
+// Range [-32768, 32767.9999847], resolution 2^-16 (about 0.15 µm when the unit is cm).
 //
 // Overflow behaviour (documented in docs/math.md):
 //  - The plain operators + - * / wrap modulo 2^32 like two's-complement integers; they never

@@ -96,6 +96,7 @@ struct SceneDesc {
   uint32_t seed;
   Dec duration;     ///< seconds, for headless runs
   ModelKind model;
+  int particles_per_ml;  ///< N of the conventional model: equal particles per mL, 1..1000
   uint32_t features;  ///< Feature bits
   int container_count;
   ContainerDesc containers[kMaxContainers];

@@ -1,0 +1,62 @@
+// Falling liquid: key particles and the segments that chain them (MODEL.md §6).
+#pragma once
+
+#include <cstdint>
+
+#include "shizuku/pool.h"
+#include "shizuku/vec.h"
+
+namespace shizuku {
+
+/// Most polygon corners per envelope ring (the absorbed-corner mask has one bit a corner).
+constexpr int kMaxRingCorners = 16;
+
+enum KeyParticleFlags : uint8_t {
+  kParticleLeftOrigin = 1u << 0,  ///< its whole ring has been outside the container it left
+  kParticleDroplet = 1u << 1,     ///< a splash droplet: never splashes again
+};
+
+/// One key particle: a point that moves ballistically and stands for a volume of liquid.
+template <class R>
+struct KeyParticle {
+  Vec3<R> position;        ///< cm, P(t)
+  Vec3<R> previous;        ///< cm, P(t - dt) (Verlet)
+  int32_t volume_ul;       ///< µL it manages now
+  int32_t entry_volume_ul; ///< µL when its first corner was absorbed (exact a/A rule)
+  uint16_t older;          ///< slot of the neighbour towards the front (created earlier), 0: none
+  uint16_t newer;          ///< slot of the neighbour towards the rear (created later), 0: none
+  uint16_t absorbed;       ///< bit k: corner k has entered a liquid or the ground
+  uint16_t segment;        ///< slot of its segment
+  uint8_t origin;          ///< 1 + index of the container it poured from; 0: a tap
+  uint8_t flags;           ///< KeyParticleFlags
+  uint16_t age;            ///< steps since it left its emitter (saturates at 65535)
+};
+
+/// A particle of the conventional model (MODEL.md §9): one of N equal parts of a mL.
+template <class R>
+struct Grain {
+  Vec3<R> position;   ///< cm, P(t)
+  Vec3<R> previous;   ///< cm, P(t - dt)
+  int32_t volume_ul;  ///< µL (1000 / N, shared out exactly)
+  uint8_t origin;     ///< 1 + index of the container it poured from; 0: a tap
+  uint8_t flags;      ///< KeyParticleFlags (kParticleLeftOrigin)
+  uint16_t pad;
+};
+
+enum SegmentFlags : uint8_t {
+  kSegmentFrontLanded = 1u << 0,  ///< its front has entered a liquid or the ground
+  kSegmentFirstSplashDone = 1u << 1,
+};
+
+/// One connected piece of falling liquid, enveloped as one surface.
+template <class R>
+struct Segment {
+  uint16_t front;   ///< slot of p(i,0), the oldest particle
+  uint16_t rear;    ///< slot of p(i,k), the newest particle
+  uint16_t count;   ///< particles in it
+  uint8_t emitter;  ///< 1 + index of the emitter it is still leaving; 0: detached
+  uint8_t flags;    ///< SegmentFlags
+  R land_y;         ///< cm, height where the front entered (m_f is held there while landing)
+};
+
+}  // namespace shizuku

@@ -1,0 +1,299 @@
+// The world: containers, sources and the ground of one scene, stepped at a fixed rate.
+//
+// Memory: the World object itself is small (sizeof(World<R>)); everything whose size
+// depends on the scene lives in one caller-provided buffer, sized by World_BufferBytes(), so
+// a scene pays only for what it names. memory_bytes() is the total. No heap, ever.
+//
+// Time is kept as an integer step count, so a run of any length has no rounding drift, and
+// track times are integer microseconds.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "shizuku/angle.h"
+#include "shizuku/container.h"
+#include "shizuku/particles.h"
+#include "shizuku/pool.h"
+#include "shizuku/scene.h"
+#include "shizuku/vec.h"
+
+/// World<R>::SetContainerPose exists (for platform code that predates it).
+#define SHIZUKU_HAVE_SET_POSE 1
+
+namespace shizuku {
+
+#define SHIZUKU_WORLD_ERRORS(X)                                                    \
+  X(kOk, "ok")                                                                     \
+  X(kBufferTooSmall, "the world buffer is smaller than the scene needs")          \
+  X(kBadScene, "the scene description is inconsistent (parse it with Scene_Parse)")
+
+enum class WorldError : uint8_t {
+#define SHIZUKU_X(code, text) code,
+  SHIZUKU_WORLD_ERRORS(SHIZUKU_X)
+#undef SHIZUKU_X
+};
+const char* WorldError_Text(WorldError e);
+
+/// One pose of a container: centre C and orientation (CONTRACT.md angles).
+template <class R>
+struct Pose {
+  Vec3<R> position;  ///< cm, world
+  Angle theta, phi, psi;
+};
+
+/// A key of a container's track, kept as the scene's exact integers: poses between keys are
+/// interpolated in integer arithmetic, so every scalar type sees the same motion.
+struct TrackKeyState {
+  int64_t t_us;       ///< microseconds from the start
+  int64_t pos_e6[3];  ///< cm x 10^6
+  int64_t deg_e6[3];  ///< theta, phi, psi in degrees x 10^6 (not wrapped: 0 -> 270 turns 270)
+};
+
+template <class R>
+struct ContainerState {
+  char name[kNameCapacity];
+  Shape shape;
+  ContainerShape<R> geometry;  ///< inner and outer shape (container.h)
+  R sphere_radius;          ///< cm, radius of the enclosing sphere about C (inner + wall)
+  R opening_radius;         ///< cm, inner radius of the rim (box: half the smaller side)
+  R half_height;            ///< cm, rim height above C along the container's axis
+  Pose<R> pose;
+  Mat3<R> rotation;         ///< local to world
+  Mat3<R> previous_rotation;  ///< at the previous step (rim velocity)
+  Vec3<R> velocity;         ///< cm/s, from the track
+  int64_t volume_ul;        ///< liquid inside, µL
+  int64_t displaced_ul;     ///< U: volume displaced by containers dipped into it, µL
+  int64_t max_volume_ul;    ///< V_m at the present tilt, µL
+  R level;                  ///< H: resting level above C for volume + displaced, cm
+  Vec3<R> up_local;         ///< world up in container coordinates
+  Vec3<R> outflow_local;    ///< F relative to C, container coordinates
+  Vec3<R> outflow_world;    ///< F in the world, cm
+  int8_t dipped_into;       ///< index of the container it is dipped into, -1: none
+  bool input_driven;        ///< its pose comes from input (SetContainerPose), not the track
+  bool pose_pending;        ///< a pose from input waits for the next step
+  Pose<R> pending;          ///< that pose
+  const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
+  uint16_t track_count;
+  bool movable;
+};
+
+template <class R>
+struct SourceState {
+  char name[kNameCapacity];
+  Vec3<R> position;  ///< cm, outflow point
+  Vec3<R> velocity;  ///< cm/s
+  int64_t rate_ul_s; ///< µL per second while open
+  const OpenInterval* open;  ///< into the world buffer (seconds as Dec)
+  uint16_t open_count;
+  bool has_open;     ///< false: opened and closed by input only
+  bool input_open;   ///< state set by input (used when !has_open)
+  bool is_open;      ///< state during the last step
+};
+
+/// Volumes by place, µL; `error` = initial + emitted - everything else (must be 0).
+struct VolumeLedger {
+  int64_t initial_ul;
+  int64_t emitted_ul;
+  int64_t containers_ul;
+  int64_t flows_ul;
+  int64_t falling_ul;
+  int64_t droplets_ul;
+  int64_t ground_ul;
+  int64_t error_ul;
+};
+
+/// Counters of graceful degradation (MODEL.md §6): each is an event that kept all liquid.
+struct DegradeCounters {
+  uint32_t particle_pool_full;
+  uint32_t segment_pool_full;
+  uint32_t droplet_pool_full;
+};
+
+/// The model's tuning constants (MODEL.md §6-8); defaults in World_DefaultParams().
+template <class R>
+struct ModelParams {
+  R key_distance;     ///< D, cm: a source's newest particle absorbs outflow while this close
+  R split_ratio;      ///< S: a segment is cut where s = age / capillary time exceeds it
+  R capillary_constant;  ///< s/cm^1.5: breakup time of a stream of radius r is this * r^1.5
+  int corners;        ///< A: polygon corners per envelope ring, 3..16
+  R spill_speed;      ///< cm/s along the rim's downhill direction for container outflow
+  R inflow_coefficient;  ///< fraction of the rim area that scooping inflow passes through
+  R min_radius;       ///< cm, smallest tube radius
+  int32_t splash_small_ul;  ///< M_small: a segment's first landing particle splashes above it
+  int32_t splash_big_ul;    ///< M_big: the particles after it splash above this
+  int32_t droplet_ul;       ///< w: volume of one droplet
+  R splash_j;               ///< s: j per cube root of the particle's mL (cylinder size / speed)
+  R splash_first_factor;    ///< j is this much larger for a segment's first impact
+  R splash_liquid_factor;   ///< j is this much larger on liquid than on the ground
+  R spread;                 ///< cm: random spread R(t) of conventional particles per step
+};
+template <class R>
+ModelParams<R> World_DefaultParams();
+
+/// Scene-derived capacities of the world's pools.
+struct WorldCapacity {
+  uint16_t particles;
+  uint16_t segments;
+  uint16_t droplets;  ///< 0 unless the scene lists `splash`
+  uint16_t grains;    ///< 0 unless the scene uses the conventional model
+};
+WorldCapacity World_DefaultCapacity(const SceneDesc& desc);
+
+template <class R>
+struct EnvelopeRing;
+
+template <class R>
+class World {
+ public:
+  /// Bytes of buffer that Init needs for this scene.
+  static size_t BufferBytes(const SceneDesc& desc);
+
+  /// Builds the world of `desc` inside `buffer` (which must outlive the world).
+  WorldError Init(const SceneDesc& desc, void* buffer, size_t bytes);
+
+  /// Advances one fixed step of 1/step_hz seconds.
+  void Step();
+
+  /// Sets the model constants (before the first Step; Init sets the defaults).
+  void SetParams(const ModelParams<R>& p);
+  const ModelParams<R>& params() const { return params_; }
+
+  /// Replays the scene's script (tracks and open schedules) every `period_us` microseconds;
+  /// 0 (the default) plays it once. The liquid's state carries on across repeats.
+  void SetLoop(int64_t period_us) { loop_us_ = period_us > 0 ? period_us : 0; }
+
+  /// Input control: the movable container `i` takes this pose at the start of the next step
+  /// (its velocity comes from the move over that step) and its track, if any, no longer
+  /// drives it. False, and nothing changes, for a container that is not movable.
+  bool SetContainerPose(int i, Vec3<R> position, Angle theta, Angle phi, Angle psi);
+
+  /// Opens or closes a source that has no `open` schedule (input control).
+  void SetSourceOpen(int source, bool open);
+
+  int64_t steps() const { return steps_; }
+  int step_hz() const { return step_hz_; }
+  /// Microseconds simulated so far (exact).
+  int64_t time_us() const { return steps_ * 1000000 / step_hz_; }
+
+  int container_count() const { return container_count_; }
+  const ContainerState<R>& container(int i) const { return containers_[i]; }
+  int source_count() const { return source_count_; }
+  const SourceState<R>& source(int i) const { return sources_[i]; }
+
+  const Pool<KeyParticle<R>>& particles() const { return particles_; }
+  const Pool<Segment<R>>& segments() const { return segments_; }
+  /// Splash droplets in flight (capacity 0 unless the scene lists `splash`).
+  const Pool<KeyParticle<R>>& droplets() const { return droplets_; }
+  int64_t droplets_created() const { return droplets_created_; }
+  /// The conventional model's particles (capacity 0 for the key-particle model).
+  const Pool<Grain<R>>& grains() const { return grains_; }
+  ModelKind model() const { return model_; }
+  /// Radius of a droplet's ring (a double cone holding its volume), cm.
+  R DropletRadius(uint16_t slot) const;
+  /// The world position of an emitter's outflow point (taps first, then containers).
+  Vec3<R> EmitterPoint(int emitter) const;
+  /// Tube radius of a particle: r = sqrt(V / (pi l)), l half the distance to each
+  /// neighbour plus a third of any end cone (MODEL.md §7; Envelope_TubeRadius), cm.
+  R TubeRadius(uint16_t slot) const;
+  /// Corner distance of its ring: the tube radius scaled so that the A-gon's area is pi r^2.
+  R RingRadius(uint16_t slot) const { return TubeRadius(slot) * ring_scale_; }
+  /// cos and sin of corner k's angle, 2 pi k / A.
+  R ring_cos(int k) const { return ring_cos_[k]; }
+  R ring_sin(int k) const { return ring_sin_[k]; }
+  /// Ring corner distance over tube radius (the A-gon holds pi r^2).
+  R ring_scale() const { return ring_scale_; }
+  /// µL that left the world's sources so far.
+  int64_t emitted_ul() const { return emitted_ul_; }
+  int64_t ground_ul() const { return ground_ul_; }
+
+  VolumeLedger Ledger() const;
+  DegradeCounters degrade() const { return degrade_; }
+  WorldCapacity capacity() const { return capacity_; }
+
+  /// Hash of the whole simulation state (FNV-1a over every state value, in a fixed order).
+  uint64_t StateHash() const;
+  /// Bytes of memory this world occupies: the object plus the part of its buffer it uses.
+  size_t memory_bytes() const { return sizeof(*this) + arena_.used(); }
+
+ private:
+  struct Emitter {
+    Handle segment;     ///< the segment still attached to it, or null
+    int64_t backlog_ul; ///< tap: µL due but not yet emitted (pools were full)
+    int64_t accum;      ///< tap: µL x step_hz not yet emitted (exact rate division)
+    bool flowed;        ///< liquid left it at the previous step
+  };
+
+  int64_t ScriptTime() const;
+  void UpdateTrack(ContainerState<R>* c) const;
+  void UpdateContainers();
+  void Scoop();
+  void MoveParticles();
+  void MovePool(Pool<KeyParticle<R>>* pool);
+  void EmitGrains(int emitter, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity,
+                  uint8_t origin);
+  void MoveGrains();
+  void AbsorbGrains();
+  R RandomSigned();
+  int AbsorbCorners(KeyParticle<R>& p, const EnvelopeRing<R>& ring, bool first_of_segment);
+  R SurfaceHeight(int target) const;
+  void Splash(KeyParticle<R>& p, int target, bool first_of_segment);
+  uint32_t NextRandom();
+  R RandomUnit();
+  void Emit(int emitter, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, uint8_t origin);
+  void Absorb();
+  void SplitStretched();
+  void RemoveParticle(uint16_t slot);
+  bool CutAfter(uint16_t seg_slot, uint16_t older_slot);
+  int TargetAt(Vec3<R> corner, Vec3<R> previous_corner, const KeyParticle<R>& p) const;
+
+  ModelParams<R> params_{};
+  Pool<KeyParticle<R>> particles_;
+  Pool<Segment<R>> segments_;
+  Pool<KeyParticle<R>> droplets_;
+  Pool<Grain<R>> grains_;
+  ModelKind model_ = ModelKind::kKey;
+  int32_t grain_ul_ = 100;  ///< µL of one conventional particle (1000 / N)
+  int64_t droplets_ul_ = 0;
+  int64_t droplets_created_ = 0;
+  Emitter* emitters_ = nullptr;  // source_count_ taps, then container_count_ containers
+  R ring_cos_[kMaxRingCorners] = {};
+  R ring_sin_[kMaxRingCorners] = {};
+  R ring_scale_{};
+  R dt_{};
+  int64_t falling_ul_ = 0;
+
+  Arena arena_;
+  ContainerState<R>* containers_ = nullptr;
+  SourceState<R>* sources_ = nullptr;
+  int container_count_ = 0;
+  int source_count_ = 0;
+  int step_hz_ = 60;
+  int64_t steps_ = 0;
+  int64_t loop_us_ = 0;
+  Vec3<R> gravity_{};
+  Vec3<R> gdt2_{};  ///< g dt^2, cm
+  R ground_y_{};
+  uint32_t rng_state_ = 1;
+  uint32_t features_ = 0;
+  WorldCapacity capacity_{};
+  int64_t initial_ul_ = 0;
+  int64_t emitted_ul_ = 0;
+  int64_t ground_ul_ = 0;
+  DegradeCounters degrade_{};
+};
+
+/// Tube radius (cm) of a particle of `volume_ul` that stands for `length` cm of tube plus
+/// `round_caps` (0..2) end cones of height r and a cone of `cone_length` to the spout, so that
+/// the envelope holds the particle's volume; never below `min_radius`.
+template <class R>
+R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length, R min_radius);
+/// Cube root for the scalar types (x >= 0).
+template <class R>
+R Cbrt(R x);
+
+extern template class World<Fixed>;
+extern template class World<float>;
+extern template class World<double>;
+
+}  // namespace shizuku

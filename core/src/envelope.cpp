@@ -1,0 +1,147 @@
+// The envelope mesh (MODEL.md §7): rings from Envelope_ForEachRing joined into closed tubes.
+#include "shizuku/envelope.h"
+
+namespace shizuku {
+namespace {
+
+inline float ToFloat(Fixed v) { return v.ToFloat(); }
+inline float ToFloat(float v) { return v; }
+inline float ToFloat(double v) { return static_cast<float>(v); }
+
+template <class R>
+void Put(MeshVertex* v, Vec3<R> p, Vec3<R> n) {
+  v->position[0] = ToFloat(p.x);
+  v->position[1] = ToFloat(p.y);
+  v->position[2] = ToFloat(p.z);
+  v->normal[0] = ToFloat(n.x);
+  v->normal[1] = ToFloat(n.y);
+  v->normal[2] = ToFloat(n.z);
+}
+
+}  // namespace
+
+template <class R>
+void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
+  mesh->vertex_count = 0;
+  mesh->index_count = 0;
+  mesh->segments_drawn = 0;
+  mesh->segments_dropped = 0;
+  const uint32_t a = static_cast<uint32_t>(w.params().corners);
+  const Pool<Segment<R>>& segments = w.segments();
+  for (uint16_t ss = 1; ss <= segments.capacity(); ++ss) {
+    if (!segments.AliveAt(ss)) continue;
+    const Segment<R>& s = segments.At(ss);
+    const uint32_t nv = Envelope_SegmentVertices(s.count, a);
+    const uint32_t ni = Envelope_SegmentIndices(s.count, a);
+    const uint32_t base = mesh->vertex_count;
+    if (s.count == 0 || base + nv > mesh->vertex_capacity || base + nv > 65536 ||
+        mesh->index_count + ni > mesh->index_capacity) {
+      ++mesh->segments_dropped;
+      continue;
+    }
+    const EnvelopeEnds<R> ends = Envelope_Ends(w, s, hold_fronts);
+    MeshVertex* v = mesh->vertices + base;
+    uint16_t* idx = mesh->indices + mesh->index_count;
+    uint32_t ring = 0;
+    Vec3<R> first_normal{}, last_normal{};
+    Envelope_ForEachRing(w, s, [&](const EnvelopeRing<R>& r) {
+      if (ring == 0) first_normal = r.normal;
+      last_normal = r.normal;
+      for (uint32_t k = 0; k < a; ++k) {
+        const Vec3<R> dir = r.ref * w.ring_cos(static_cast<int>(k)) +
+                            r.side * w.ring_sin(static_cast<int>(k));
+        Put(v + ring * a + k, r.center + dir * r.radius, dir);
+      }
+      ++ring;
+    });
+    const uint32_t tip_front = base + s.count * a, tip_rear = tip_front + 1;
+    Put(v + s.count * a, ends.front, -first_normal);
+    Put(v + s.count * a + 1, ends.rear, last_normal);
+    auto vi = [base, a](uint32_t ring_index, uint32_t k) {
+      return static_cast<uint16_t>(base + ring_index * a + (k % a));
+    };
+    for (uint32_t k = 0; k < a; ++k) {  // front cap: (m_f, b, a)
+      *idx++ = static_cast<uint16_t>(tip_front);
+      *idx++ = vi(0, k + 1);
+      *idx++ = vi(0, k);
+    }
+    for (uint32_t j = 0; j + 1 < s.count; ++j) {  // sides: (a, b, c), (a, c, d)
+      for (uint32_t k = 0; k < a; ++k) {
+        *idx++ = vi(j, k);
+        *idx++ = vi(j, k + 1);
+        *idx++ = vi(j + 1, k + 1);
+        *idx++ = vi(j, k);
+        *idx++ = vi(j + 1, k + 1);
+        *idx++ = vi(j + 1, k);
+      }
+    }
+    for (uint32_t k = 0; k < a; ++k) {  // rear cap: (m_r, a, b)
+      *idx++ = static_cast<uint16_t>(tip_rear);
+      *idx++ = vi(s.count - 1, k);
+      *idx++ = vi(s.count - 1, k + 1);
+    }
+    mesh->vertex_count = base + nv;
+    mesh->index_count += ni;
+    ++mesh->segments_drawn;
+  }
+  // Droplets: one ring each, closed by two cones of height r (a segment of one particle).
+  const Pool<KeyParticle<R>>& droplets = w.droplets();
+  for (uint16_t ds = 1; ds <= droplets.capacity(); ++ds) {
+    if (!droplets.AliveAt(ds)) continue;
+    const KeyParticle<R>& p = droplets.At(ds);
+    const uint32_t nv = Envelope_SegmentVertices(1, a), ni = Envelope_SegmentIndices(1, a);
+    const uint32_t base = mesh->vertex_count;
+    if (base + nv > mesh->vertex_capacity || base + nv > 65536 ||
+        mesh->index_count + ni > mesh->index_capacity) {
+      ++mesh->segments_dropped;
+      continue;
+    }
+    Vec3<R> n = Normalize(p.previous - p.position);  // as a segment's front ring: -u
+    if (n == Vec3_Zero<R>()) n = Vec3<R>{R(), FromInt<R>(1), R()};
+    const Vec3<R> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
+    const R r = w.DropletRadius(ds) * w.ring_scale();
+    MeshVertex* v = mesh->vertices + base;
+    for (uint32_t k = 0; k < a; ++k) {
+      const Vec3<R> dir = ref * w.ring_cos(static_cast<int>(k)) + side * w.ring_sin(static_cast<int>(k));
+      Put(v + k, p.position + dir * r, dir);
+    }
+    const R tip = w.DropletRadius(ds);
+    Put(v + a, p.position - n * tip, -n);
+    Put(v + a + 1, p.position + n * tip, n);
+    uint16_t* idx = mesh->indices + mesh->index_count;
+    for (uint32_t k = 0; k < a; ++k) {
+      *idx++ = static_cast<uint16_t>(base + a);
+      *idx++ = static_cast<uint16_t>(base + (k + 1) % a);
+      *idx++ = static_cast<uint16_t>(base + k);
+    }
+    for (uint32_t k = 0; k < a; ++k) {
+      *idx++ = static_cast<uint16_t>(base + a + 1);
+      *idx++ = static_cast<uint16_t>(base + k);
+      *idx++ = static_cast<uint16_t>(base + (k + 1) % a);
+    }
+    mesh->vertex_count = base + nv;
+    mesh->index_count += ni;
+    ++mesh->droplets_drawn;
+  }
+}
+
+template void Envelope_BuildMesh<Fixed>(const World<Fixed>&, MeshBuffer*, bool);
+template void Envelope_BuildMesh<float>(const World<float>&, MeshBuffer*, bool);
+template void Envelope_BuildMesh<double>(const World<double>&, MeshBuffer*, bool);
+
+double Mesh_EnclosedVolume(const MeshBuffer& mesh) {
+  double six_v = 0;
+  for (uint32_t i = 0; i + 2 < mesh.index_count; i += 3) {
+    const float* p0 = mesh.vertices[mesh.indices[i]].position;
+    const float* p1 = mesh.vertices[mesh.indices[i + 1]].position;
+    const float* p2 = mesh.vertices[mesh.indices[i + 2]].position;
+    // Signed tetrahedron volume with the origin: p0 . (p1 x p2) / 6.
+    const double cx = static_cast<double>(p1[1]) * p2[2] - static_cast<double>(p1[2]) * p2[1];
+    const double cy = static_cast<double>(p1[2]) * p2[0] - static_cast<double>(p1[0]) * p2[2];
+    const double cz = static_cast<double>(p1[0]) * p2[1] - static_cast<double>(p1[1]) * p2[0];
+    six_v += p0[0] * cx + p0[1] * cy + p0[2] * cz;
+  }
+  return six_v / 6.0;
+}
+
+}  // namespace shizuku
