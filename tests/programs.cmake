@@ -1,0 +1,75 @@
+# Tests of the programs' outside (CONTRACT.md): options, exit statuses, the JSON report.
+# Target programs run through CMAKE_CROSSCOMPILING_EMULATOR in cross builds.
+set(_emu "${CMAKE_CROSSCOMPILING_EMULATOR}")
+function(shizuku_program_test name)
+  cmake_parse_arguments(T "" "PROGRAM;RC;STDOUT;STDERR;STDERR_LINES" "ARGS;JSON_KEYS;JSON_EQUALS" ${ARGN})
+  # Lists travel to the script joined with '|' (a ';' would split the test's command line).
+  string(REPLACE ";" "|" args "${T_ARGS}")
+  string(REPLACE ";" "|" emu "${_emu}")
+  set(defs -DPROGRAM=$<TARGET_FILE:${T_PROGRAM}> "-DARGS=${args}" "-DEMULATOR=${emu}")
+  if(DEFINED T_RC)
+    list(APPEND defs -DEXPECT_RC=${T_RC})
+  endif()
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DSTDOUT_REGEX=${T_STDOUT}")
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DSTDERR_REGEX=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDERR_LINES)
+    list(APPEND defs -DSTDERR_LINES=${T_STDERR_LINES})
+  endif()
+  if(T_JSON_KEYS)
+    string(REPLACE ";" "|" keys "${T_JSON_KEYS}")
+    list(APPEND defs "-DJSON_KEYS=${keys}")
+  endif()
+  if(T_JSON_EQUALS)
+    string(REPLACE ";" "|" equals "${T_JSON_EQUALS}")
+    list(APPEND defs "-DJSON_EQUALS=${equals}")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_program.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS programs TIMEOUT 600)
+endfunction()
+
+set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(_report_keys
+  scene model real steps seconds step_hz
+  volume_ul.emitted volume_ul.initial volume_ul.containers volume_ul.flows volume_ul.falling
+  volume_ul.droplets volume_ul.ground volume_ul.error
+  containers.beaker.volume_ul containers.beaker.level_cm containers.beaker.max_volume_ul
+  containers.beaker.outflow_point containers.glass.volume_ul containers.tank.volume_ul
+  peak.key_particles peak.segments peak.droplets
+  degraded.particle_pool_full degraded.segment_pool_full degraded.droplet_pool_full
+  memory_bytes.world state_hash step_us.median step_us.p99)
+
+shizuku_program_test(sim_list PROGRAM shizuku-sim ARGS --list STDOUT "lab\n.*tap-cup\n")
+foreach(real fixed float double)
+  shizuku_program_test(sim_lab_json_${real} PROGRAM shizuku-sim ARGS lab --json --real ${real}
+    JSON_KEYS ${_report_keys}
+    JSON_EQUALS "volume_ul.error=0" "scene=lab" "real=${real}" "steps=720" "step_hz=60")
+endforeach()
+shizuku_program_test(sim_scene_file PROGRAM shizuku-sim
+  ARGS ${_data}/good.scene --json --seconds 2
+  JSON_EQUALS "scene=good" "steps=240" "step_hz=120" "volume_ul.error=0")
+shizuku_program_test(sim_bad_scene_names_line PROGRAM shizuku-sim ARGS ${_data}/bad-value.scene
+  RC 2 STDERR "bad-value.scene:6: .*radius" STDERR_LINES 1)
+shizuku_program_test(sim_unknown_key_names_line PROGRAM shizuku-sim ARGS ${_data}/bad-key.scene
+  RC 2 STDERR "bad-key.scene:4: .*colour" STDERR_LINES 1)
+shizuku_program_test(sim_no_such_scene PROGRAM shizuku-sim ARGS no-such-scene RC 2
+  STDERR "no-such-scene" STDERR_LINES 1)
+shizuku_program_test(sim_unknown_option PROGRAM shizuku-sim ARGS lab --frobnicate RC 2
+  STDERR "--frobnicate" STDERR_LINES 1)
+shizuku_program_test(sim_bad_real PROGRAM shizuku-sim ARGS lab --real half RC 2
+  STDERR "half" STDERR_LINES 1)
+shizuku_program_test(sim_bad_seconds PROGRAM shizuku-sim ARGS lab --seconds -3 RC 2
+  STDERR "seconds" STDERR_LINES 1)
+shizuku_program_test(sim_missing_value PROGRAM shizuku-sim ARGS lab --real RC 2
+  STDERR "--real" STDERR_LINES 1)
+shizuku_program_test(sim_no_scene PROGRAM shizuku-sim RC 2 STDERR "usage")
+shizuku_program_test(sim_directory_as_scene PROGRAM shizuku-sim ARGS ${_data} RC 2
+  STDERR_LINES 1)
+shizuku_program_test(sim_trace PROGRAM shizuku-sim
+  ARGS tap-cup --seconds 1 --trace ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace.csv
+  STDOUT "error 0 uL")
+shizuku_program_test(sim_loop_hour PROGRAM shizuku-sim ARGS lab --loop --seconds 3600 --json
+  JSON_EQUALS "volume_ul.error=0" "volume_ul.emitted=90000000" "steps=216000")
