@@ -145,3 +145,58 @@ double Mesh_EnclosedVolume(const MeshBuffer& mesh) {
 }
 
 }  // namespace shizuku
+
+namespace shizuku {
+
+template <class R>
+void Conventional_BuildQuads(const World<R>& w, const float right[3], const float up[3],
+                             float half_size, MeshBuffer* mesh) {
+  mesh->vertex_count = 0;
+  mesh->index_count = 0;
+  mesh->segments_drawn = 0;
+  mesh->segments_dropped = 0;
+  mesh->droplets_drawn = 0;
+  // Towards the camera (which looks along -(right x up), as in OpenGL): right x up.
+  const float n[3] = {right[1] * up[2] - right[2] * up[1], right[2] * up[0] - right[0] * up[2],
+                      right[0] * up[1] - right[1] * up[0]};
+  const Pool<Grain<R>>& grains = w.grains();
+  for (uint16_t s = 1; s <= grains.capacity(); ++s) {
+    if (!grains.AliveAt(s)) continue;
+    const uint32_t base = mesh->vertex_count;
+    if (base + 4 > mesh->vertex_capacity || base + 4 > 65536 ||
+        mesh->index_count + 6 > mesh->index_capacity) {
+      ++mesh->segments_dropped;
+      continue;
+    }
+    const Vec3<R> p = grains.At(s).position;
+    const float c[3] = {ToFloat(p.x), ToFloat(p.y), ToFloat(p.z)};
+    static constexpr float kCorner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k < 4; ++k) {
+      MeshVertex& v = mesh->vertices[base + static_cast<uint32_t>(k)];
+      for (int i = 0; i < 3; ++i) {
+        v.position[i] = c[i] + half_size * (kCorner[k][0] * right[i] + kCorner[k][1] * up[i]);
+        v.normal[i] = n[i];
+      }
+    }
+    uint16_t* idx = mesh->indices + mesh->index_count;
+    const uint16_t b = static_cast<uint16_t>(base);
+    idx[0] = b;
+    idx[1] = static_cast<uint16_t>(b + 1);
+    idx[2] = static_cast<uint16_t>(b + 2);
+    idx[3] = b;
+    idx[4] = static_cast<uint16_t>(b + 2);
+    idx[5] = static_cast<uint16_t>(b + 3);
+    mesh->vertex_count = base + 4;
+    mesh->index_count += 6;
+    ++mesh->segments_drawn;
+  }
+}
+
+template void Conventional_BuildQuads<Fixed>(const World<Fixed>&, const float*, const float*,
+                                             float, MeshBuffer*);
+template void Conventional_BuildQuads<float>(const World<float>&, const float*, const float*,
+                                             float, MeshBuffer*);
+template void Conventional_BuildQuads<double>(const World<double>&, const float*, const float*,
+                                              float, MeshBuffer*);
+
+}  // namespace shizuku

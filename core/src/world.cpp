@@ -49,7 +49,7 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
   }
   if (particles < 8) particles = 8;
   c.particles = static_cast<uint16_t>(particles > 4096 ? 4096 : particles);
-  c.segments = c.particles;
+  c.segments = static_cast<uint16_t>(c.particles * 2 / 3 + 2);
   c.droplets = static_cast<uint16_t>((desc.features & kFeatureSplash) != 0 ? 256 : 0);
   if (desc.model == ModelKind::kConventional) {
     // The conventional model: N particles per mL for what is in the air at once, taken as
@@ -230,8 +230,8 @@ void Dimensions(const ContainerDesc& d, R* sphere, R* opening, R* half_height) {
 }  // namespace
 
 template <class R>
-size_t World<R>::BufferBytes(const SceneDesc& desc) {
-  const WorldCapacity cap = World_DefaultCapacity(desc);
+size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacity) {
+  const WorldCapacity cap = capacity != nullptr ? *capacity : World_DefaultCapacity(desc);
   const size_t emitters = static_cast<size_t>(desc.source_count + desc.container_count);
   size_t n = 0;
   n += Arena::BytesFor<ContainerState<R>>(static_cast<size_t>(desc.container_count));
@@ -249,14 +249,17 @@ size_t World<R>::BufferBytes(const SceneDesc& desc) {
 }
 
 template <class R>
-WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes) {
+WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
+                          const WorldCapacity* capacity) {
   *this = World();
   if (desc.container_count < 0 || desc.container_count > kMaxContainers ||
       desc.source_count < 0 || desc.source_count > kMaxSources || desc.step_hz < 30 ||
       desc.step_hz > 240 || desc.track_key_count < 0 || desc.track_key_count > kMaxTrackKeys) {
     return WorldError::kBadScene;
   }
-  if (buffer == nullptr || bytes < BufferBytes(desc)) return WorldError::kBufferTooSmall;
+  if (buffer == nullptr || bytes < BufferBytes(desc, capacity)) {
+    return WorldError::kBufferTooSmall;
+  }
   arena_.Init(buffer, bytes);
   step_hz_ = desc.step_hz;
   dt_ = FromRatio<R>(1, step_hz_);
@@ -270,7 +273,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes) {
   ground_y_ = FromE6<R>(desc.ground_y.e6);
   rng_state_ = desc.seed != 0 ? desc.seed : 0x9e3779b9u;
   features_ = desc.features;
-  capacity_ = World_DefaultCapacity(desc);
+  capacity_ = capacity != nullptr ? *capacity : World_DefaultCapacity(desc);
   SetParams(World_DefaultParams<R>());
 
   container_count_ = desc.container_count;

@@ -115,3 +115,15 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts = 
 double Mesh_EnclosedVolume(const MeshBuffer& mesh);
 
 }  // namespace shizuku
+
+namespace shizuku {
+
+/// The conventional model's particles as camera-facing quads (MODEL.md §9): 4 vertices and
+/// 6 indices each, centred on the particle, spanning +-half_size along the camera's unit
+/// `right` and `up` vectors, normals towards the camera (right x up). Particles that do not fit are left
+/// out and counted in segments_dropped.
+template <class R>
+void Conventional_BuildQuads(const World<R>& w, const float right[3], const float up[3],
+                             float half_size, MeshBuffer* mesh);
+
+}  // namespace shizuku

@@ -146,11 +146,15 @@ struct EnvelopeRing;
 template <class R>
 class World {
  public:
-  /// Bytes of buffer that Init needs for this scene.
-  static size_t BufferBytes(const SceneDesc& desc);
+  /// Bytes of buffer that Init needs for this scene (with the default capacities, or with
+  /// `capacity` when given).
+  static size_t BufferBytes(const SceneDesc& desc, const WorldCapacity* capacity = nullptr);
 
-  /// Builds the world of `desc` inside `buffer` (which must outlive the world).
-  WorldError Init(const SceneDesc& desc, void* buffer, size_t bytes);
+  /// Builds the world of `desc` inside `buffer` (which must outlive the world). Pool
+  /// capacities are World_DefaultCapacity(desc) unless `capacity` is given (a capacity
+  /// profile: smaller pools for a tighter memory budget, at the cost of degrading sooner).
+  WorldError Init(const SceneDesc& desc, void* buffer, size_t bytes,
+                  const WorldCapacity* capacity = nullptr);
 
   /// Advances one fixed step of 1/step_hz seconds.
   void Step();
