@@ -12,8 +12,8 @@ namespace shizuku {
 struct ContainerReport {
   char name[kNameCapacity];
   int64_t volume_ul;
-  double level_cm;        ///< resting level above the centre C (H)
-  int64_t max_volume_ul;  ///< V_m at the present tilt
+  double level_cm;          ///< resting level above the centre C (H)
+  int64_t max_volume_ul;    ///< V_m at the present tilt
   double outflow_point[3];  ///< F, world cm
 };
 

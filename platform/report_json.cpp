@@ -44,8 +44,8 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
   fprintf(out, ", \"steps\": %" PRId64 ", \"seconds\": ", r.steps);
   WriteNumber(out, r.seconds, 6);
   fprintf(out, ", \"step_hz\": %d,\n", r.step_hz);
-  fprintf(out, "  \"volume_ul\": {\"emitted\": %" PRId64 ", \"initial\": %" PRId64
-               ", \"containers\": {",
+  fprintf(out,
+          "  \"volume_ul\": {\"emitted\": %" PRId64 ", \"initial\": %" PRId64 ", \"containers\": {",
           r.emitted_ul, r.initial_ul);
   for (int i = 0; i < r.container_count; ++i) {
     if (i > 0) fputs(", ", out);
@@ -101,8 +101,8 @@ void Report_WriteText(FILE* out, const RunReport& r) {
     const ContainerReport& c = r.containers[i];
     fprintf(out, "  %-12s %10.3f mL  level %+8.4f cm  max %10.3f mL  outflow (%.3f, %.3f, %.3f)\n",
             c.name, static_cast<double>(c.volume_ul) / 1000.0, c.level_cm,
-            static_cast<double>(c.max_volume_ul) / 1000.0, c.outflow_point[0],
-            c.outflow_point[1], c.outflow_point[2]);
+            static_cast<double>(c.max_volume_ul) / 1000.0, c.outflow_point[0], c.outflow_point[1],
+            c.outflow_point[2]);
   }
   fprintf(out,
           "  emitted %.3f mL, initial %.3f mL, falling %.3f mL, droplets %.3f mL, ground %.3f "
@@ -116,12 +116,14 @@ void Report_WriteText(FILE* out, const RunReport& r) {
           " made); degraded: %u/%u/%u\n",
           r.peak_key_particles, r.peak_segments, r.peak_droplets, r.droplets_created,
           r.particle_pool_full, r.segment_pool_full, r.droplet_pool_full);
-  fprintf(out, "  world memory %" PRIu64 " bytes, state hash %016" PRIx64
-               ", step median %.3f us, p99 %.3f us\n",
+  fprintf(out,
+          "  world memory %" PRIu64 " bytes, state hash %016" PRIx64
+          ", step median %.3f us, p99 %.3f us\n",
           r.memory_world_bytes, r.state_hash, r.step_us_median, r.step_us_p99);
   if (r.envelope_steps > 0) {
-    fprintf(out, "  envelope volume / managed volume: mean %.3f, min %.3f, max %.3f over %" PRId64
-                 " steps\n",
+    fprintf(out,
+            "  envelope volume / managed volume: mean %.3f, min %.3f, max %.3f over %" PRId64
+            " steps\n",
             r.envelope_ratio_mean, r.envelope_ratio_min, r.envelope_ratio_max, r.envelope_steps);
   }
 }

@@ -1,9 +1,10 @@
 #include "scene_load.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <sys/stat.h>
 
 namespace shizuku {
 

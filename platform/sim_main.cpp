@@ -165,7 +165,8 @@ void FillReport(const World<R>& w, RunReport* r) {
   r->step_us_median = g_stats.QuantileUs(0.5);
   r->step_us_p99 = g_stats.QuantileUs(0.99);
   r->envelope_steps = g_envelope.steps;
-  r->envelope_ratio_mean = g_envelope.steps > 0 ? g_envelope.sum / static_cast<double>(g_envelope.steps) : 0.0;
+  r->envelope_ratio_mean =
+      g_envelope.steps > 0 ? g_envelope.sum / static_cast<double>(g_envelope.steps) : 0.0;
   r->envelope_ratio_min = g_envelope.steps > 0 ? g_envelope.min : 0.0;
   r->envelope_ratio_max = g_envelope.max;
 }
@@ -254,7 +255,8 @@ int main(int argc, char** argv) {
   } else {
     Report_WriteText(stdout, report);
   }
-  if (rc != 0) fprintf(stderr, "shizuku-sim: volume not conserved: error %lld uL\n",
-                       static_cast<long long>(report.error_ul));
+  if (rc != 0)
+    fprintf(stderr, "shizuku-sim: volume not conserved: error %lld uL\n",
+            static_cast<long long>(report.error_ul));
   return rc;
 }

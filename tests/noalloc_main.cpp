@@ -58,20 +58,48 @@ void* AllocateAligned(size_t n, std::align_val_t a) {
 }
 }  // namespace
 
-void* operator new(size_t n) { return Allocate(n); }
-void* operator new[](size_t n) { return Allocate(n); }
-void* operator new(size_t n, const std::nothrow_t&) noexcept { return Allocate(n); }
-void* operator new[](size_t n, const std::nothrow_t&) noexcept { return Allocate(n); }
-void* operator new(size_t n, std::align_val_t a) { return AllocateAligned(n, a); }
-void* operator new[](size_t n, std::align_val_t a) { return AllocateAligned(n, a); }
-void operator delete(void* p) noexcept { free(p); }
-void operator delete[](void* p) noexcept { free(p); }
-void operator delete(void* p, size_t) noexcept { free(p); }
-void operator delete[](void* p, size_t) noexcept { free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { free(p); }
-void operator delete(void* p, size_t, std::align_val_t) noexcept { free(p); }
-void operator delete[](void* p, size_t, std::align_val_t) noexcept { free(p); }
+void* operator new(size_t n) {
+  return Allocate(n);
+}
+void* operator new[](size_t n) {
+  return Allocate(n);
+}
+void* operator new(size_t n, const std::nothrow_t&) noexcept {
+  return Allocate(n);
+}
+void* operator new[](size_t n, const std::nothrow_t&) noexcept {
+  return Allocate(n);
+}
+void* operator new(size_t n, std::align_val_t a) {
+  return AllocateAligned(n, a);
+}
+void* operator new[](size_t n, std::align_val_t a) {
+  return AllocateAligned(n, a);
+}
+void operator delete(void* p) noexcept {
+  free(p);
+}
+void operator delete[](void* p) noexcept {
+  free(p);
+}
+void operator delete(void* p, size_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, size_t) noexcept {
+  free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  free(p);
+}
+void operator delete(void* p, size_t, std::align_val_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, size_t, std::align_val_t) noexcept {
+  free(p);
+}
 
 namespace shizuku {
 namespace {

@@ -168,9 +168,10 @@ TYPED_TEST(Extremes, EveryPoolFullAtOnceDegradesWithoutLoss) {
   using R = TypeParam;
   // Eight taps at 2000 mL/s into a tank with splashes, for a pool sized for one slow tap:
   // particle, segment and droplet pools all run full.
-  std::string text = "[scene]\nfeatures = splash\nstep_hz = 240\n"
-                     "[container tank]\nshape = box\nsize = 50 12 40\nwall = 0.5\n"
-                     "position = 0 6.5 0\n";
+  std::string text =
+      "[scene]\nfeatures = splash\nstep_hz = 240\n"
+      "[container tank]\nshape = box\nsize = 50 12 40\nwall = 0.5\n"
+      "position = 0 6.5 0\n";
   for (int i = 0; i < 8; ++i) {
     char s[160];
     snprintf(s, sizeof s, "[source t%d]\nposition = %d 60 0\nrate = 2000\nopen = 0-1\n", i,

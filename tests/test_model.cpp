@@ -210,7 +210,8 @@ TYPED_TEST(Model, OutflowPointIsTheLowestRimPointInTheWorld) {
   World<R>& w = Make<R>(Parse(
       "[container b]\nshape = cylinder\nradius = 4\nheight = 10\nposition = 1 6 2\ntilt = 30 0\n"));
   const double t = 30.0 * M_PI / 180.0;
-  const double fx = 1 - 4 * std::cos(t) - 5 * std::sin(t), fy = 6 + 5 * std::cos(t) - 4 * std::sin(t);
+  const double fx = 1 - 4 * std::cos(t) - 5 * std::sin(t),
+               fy = 6 + 5 * std::cos(t) - 4 * std::sin(t);
   EXPECT_NEAR(ToDouble(w.container(0).outflow_world.x), fx, 2e-4);
   EXPECT_NEAR(ToDouble(w.container(0).outflow_world.y), fy, 2e-4);
   EXPECT_NEAR(ToDouble(w.container(0).outflow_world.z), 2.0, 2e-4);

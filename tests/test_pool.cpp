@@ -41,7 +41,7 @@ TEST(Pool, StaleHandleIsDetectedAfterDestroyAndReuse) {
   pool.Get(a)->value = 7;
   ASSERT_TRUE(pool.Destroy(a));
   EXPECT_EQ(pool.Get(a), nullptr);
-  EXPECT_FALSE(pool.Destroy(a));  // twice: refused
+  EXPECT_FALSE(pool.Destroy(a));   // twice: refused
   const Handle b = pool.Create();  // reuses the slot with a new generation
   EXPECT_EQ(b.slot(), a.slot());
   EXPECT_NE(b.generation(), a.generation());
@@ -55,8 +55,8 @@ TEST(Pool, StaleHandleIsDetectedAfterDestroyAndReuse) {
 TEST(Pool, ForgedHandlesAreRejected) {
   InlinePool<Item, 2> pool;
   const Handle a = pool.Create();
-  EXPECT_EQ(pool.Get(Handle{a.bits + (1u << 16)}), nullptr);  // wrong generation
-  EXPECT_EQ(pool.Get(Handle{(a.bits & 0xffff0000u) | 2u}), nullptr);  // free slot
+  EXPECT_EQ(pool.Get(Handle{a.bits + (1u << 16)}), nullptr);            // wrong generation
+  EXPECT_EQ(pool.Get(Handle{(a.bits & 0xffff0000u) | 2u}), nullptr);    // free slot
   EXPECT_EQ(pool.Get(Handle{(a.bits & 0xffff0000u) | 999u}), nullptr);  // beyond capacity
 }
 

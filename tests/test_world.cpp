@@ -194,8 +194,8 @@ TYPED_TEST(WorldTest, InputPoseMovesAMovableContainerAndGivesItsVelocity) {
 
 TYPED_TEST(WorldTest, InputPoseIsRefusedForAFixedContainer) {
   using R = TypeParam;
-  const SceneDesc desc = Parse(
-      "[container glass]\nshape = cylinder\nradius = 3\nheight = 6\nposition = 0 3.2 0\n");
+  const SceneDesc desc =
+      Parse("[container glass]\nshape = cylinder\nradius = 3\nheight = 6\nposition = 0 3.2 0\n");
   static World<R> w;
   ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
   EXPECT_FALSE(w.SetContainerPose(0, Vec3_Zero<R>(), Angle{0}, Angle{0}, Angle{0}));

@@ -4,9 +4,15 @@
 namespace shizuku {
 namespace {
 
-inline float ToFloat(Fixed v) { return v.ToFloat(); }
-inline float ToFloat(float v) { return v; }
-inline float ToFloat(double v) { return static_cast<float>(v); }
+inline float ToFloat(Fixed v) {
+  return v.ToFloat();
+}
+inline float ToFloat(float v) {
+  return v;
+}
+inline float ToFloat(double v) {
+  return static_cast<float>(v);
+}
 
 template <class R>
 void Put(MeshVertex* v, Vec3<R> p, Vec3<R> n) {
@@ -48,8 +54,8 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
       if (ring == 0) first_normal = r.normal;
       last_normal = r.normal;
       for (uint32_t k = 0; k < a; ++k) {
-        const Vec3<R> dir = r.ref * w.ring_cos(static_cast<int>(k)) +
-                            r.side * w.ring_sin(static_cast<int>(k));
+        const Vec3<R> dir =
+            r.ref * w.ring_cos(static_cast<int>(k)) + r.side * w.ring_sin(static_cast<int>(k));
         Put(v + ring * a + k, r.center + dir * r.radius, dir);
       }
       ++ring;
@@ -102,7 +108,8 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
     const R r = w.DropletRadius(ds) * w.ring_scale();
     MeshVertex* v = mesh->vertices + base;
     for (uint32_t k = 0; k < a; ++k) {
-      const Vec3<R> dir = ref * w.ring_cos(static_cast<int>(k)) + side * w.ring_sin(static_cast<int>(k));
+      const Vec3<R> dir =
+          ref * w.ring_cos(static_cast<int>(k)) + side * w.ring_sin(static_cast<int>(k));
       Put(v + k, p.position + dir * r, dir);
     }
     const R tip = w.DropletRadius(ds);
@@ -192,10 +199,10 @@ void Conventional_BuildQuads(const World<R>& w, const float right[3], const floa
   }
 }
 
-template void Conventional_BuildQuads<Fixed>(const World<Fixed>&, const float*, const float*,
-                                             float, MeshBuffer*);
-template void Conventional_BuildQuads<float>(const World<float>&, const float*, const float*,
-                                             float, MeshBuffer*);
+template void Conventional_BuildQuads<Fixed>(const World<Fixed>&, const float*, const float*, float,
+                                             MeshBuffer*);
+template void Conventional_BuildQuads<float>(const World<float>&, const float*, const float*, float,
+                                             MeshBuffer*);
 template void Conventional_BuildQuads<double>(const World<double>&, const float*, const float*,
                                               float, MeshBuffer*);
 

@@ -16,7 +16,7 @@ constexpr double kTurnPerRadian = 4294967296.0 / kTwoPi;  // binary-angle units 
 // sin of a binary angle in Q2.30: quarter-wave table, linear interpolation.
 int32_t SinQ30(uint32_t turn) {
   const uint32_t quadrant = turn >> 30;
-  uint32_t p = turn & 0x3fffffffu;        // position within the quarter, 30 bits
+  uint32_t p = turn & 0x3fffffffu;         // position within the quarter, 30 bits
   if (quadrant & 1u) p = 0x40000000u - p;  // falling quarter: mirror, p in (0, 2^30]
   constexpr int kFracBits = 30 - kSinSegmentsLog2;
   const uint32_t idx = p >> kFracBits;
@@ -101,10 +101,14 @@ double SinTurn(uint32_t turn) {
   const int32_t r = static_cast<int32_t>(turn - (q << 30));
   const double x = r * (kTwoPi / 4294967296.0);
   switch (q) {
-    case 0: return SinPoly(x);
-    case 1: return CosPoly(x);
-    case 2: return -SinPoly(x);
-    default: return -CosPoly(x);
+    case 0:
+      return SinPoly(x);
+    case 1:
+      return CosPoly(x);
+    case 2:
+      return -SinPoly(x);
+    default:
+      return -CosPoly(x);
   }
 }
 // atan(u) for |u| <= tan(pi/8): one argument halving, then an odd Taylor series.
@@ -174,16 +178,34 @@ Angle Angle_FromRadians(double radians) {
   return Angle{static_cast<uint32_t>(static_cast<uint64_t>(i))};
 }
 
-Fixed Sin(Angle a, Fixed*) { return Q30ToFixed(SinQ30(a.turn)); }
-Fixed Cos(Angle a, Fixed*) { return Q30ToFixed(SinQ30(a.turn + (1u << 30))); }
-double Sin(Angle a, double*) { return SinTurn(a.turn); }
-double Cos(Angle a, double*) { return SinTurn(a.turn + (1u << 30)); }
-float Sin(Angle a, float*) { return static_cast<float>(SinTurn(a.turn)); }
-float Cos(Angle a, float*) { return static_cast<float>(SinTurn(a.turn + (1u << 30))); }
+Fixed Sin(Angle a, Fixed*) {
+  return Q30ToFixed(SinQ30(a.turn));
+}
+Fixed Cos(Angle a, Fixed*) {
+  return Q30ToFixed(SinQ30(a.turn + (1u << 30)));
+}
+double Sin(Angle a, double*) {
+  return SinTurn(a.turn);
+}
+double Cos(Angle a, double*) {
+  return SinTurn(a.turn + (1u << 30));
+}
+float Sin(Angle a, float*) {
+  return static_cast<float>(SinTurn(a.turn));
+}
+float Cos(Angle a, float*) {
+  return static_cast<float>(SinTurn(a.turn + (1u << 30)));
+}
 
-Angle Atan2(Fixed y, Fixed x) { return Atan2Raw(y.raw(), x.raw()); }
-Angle Atan2(double y, double x) { return Atan2Double(y, x); }
-Angle Atan2(float y, float x) { return Atan2Double(y, x); }
+Angle Atan2(Fixed y, Fixed x) {
+  return Atan2Raw(y.raw(), x.raw());
+}
+Angle Atan2(double y, double x) {
+  return Atan2Double(y, x);
+}
+Angle Atan2(float y, float x) {
+  return Atan2Double(y, x);
+}
 
 Angle Acos(Fixed x) {
   const int64_t r = x.raw() > 65536 ? 65536 : x.raw() < -65536 ? -65536 : x.raw();
@@ -195,7 +217,9 @@ Angle Acos(double x) {
   const double c = x > 1.0 ? 1.0 : x < -1.0 ? -1.0 : x;
   return Atan2Double(Sqrt((1.0 - c) * (1.0 + c)), c);
 }
-Angle Acos(float x) { return Acos(static_cast<double>(x)); }
+Angle Acos(float x) {
+  return Acos(static_cast<double>(x));
+}
 
 // ---- Fixed vectors -------------------------------------------------------------------------
 

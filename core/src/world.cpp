@@ -9,7 +9,7 @@ namespace shizuku {
 const char* WorldError_Text(WorldError e) {
   switch (e) {
 #define SHIZUKU_X(code, text) \
-  case WorldError::code:     \
+  case WorldError::code:      \
     return text;
     SHIZUKU_WORLD_ERRORS(SHIZUKU_X)
 #undef SHIZUKU_X
@@ -35,7 +35,8 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
     return (fall_ms * desc.step_hz / 1000) * 3 / 2 + 4;
   };
   int64_t particles = 0;
-  for (int i = 0; i < desc.source_count; ++i) particles += fall_steps(desc.sources[i].position.y.e6);
+  for (int i = 0; i < desc.source_count; ++i)
+    particles += fall_steps(desc.sources[i].position.y.e6);
   for (int i = 0; i < desc.container_count; ++i) {
     const ContainerDesc& d = desc.containers[i];
     int64_t top = d.position.y.e6;
@@ -43,8 +44,10 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
       const int64_t y = desc.track_keys[d.track_first + k].position.y.e6;
       if (y > top) top = y;
     }
-    const int64_t reach = d.shape == Shape::kBox ? d.size.y.e6 : d.shape == Shape::kProfile
-        ? d.profile_z[d.profile_count > 0 ? d.profile_count - 1 : 0].e6 : d.height.e6;
+    const int64_t reach = d.shape == Shape::kBox ? d.size.y.e6
+                          : d.shape == Shape::kProfile
+                              ? d.profile_z[d.profile_count > 0 ? d.profile_count - 1 : 0].e6
+                              : d.height.e6;
     particles += fall_steps(top + reach);
   }
   if (particles < 8) particles = 8;
@@ -146,7 +149,9 @@ void CopyName(char* dst, const char* src) {
 }
 
 // Microseconds of a scene time (seconds x 10^6 is already microseconds).
-constexpr int64_t ToMicros(Dec seconds) { return seconds.e6; }
+constexpr int64_t ToMicros(Dec seconds) {
+  return seconds.e6;
+}
 
 // v0 + (v1 - v0) * dt / span, rounded, in integers: exact while the product fits 64 bits
 // (any track of up to minutes between keys), else through a Q24 fraction of the span.
@@ -252,9 +257,9 @@ template <class R>
 WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
                           const WorldCapacity* capacity) {
   *this = World();
-  if (desc.container_count < 0 || desc.container_count > kMaxContainers ||
-      desc.source_count < 0 || desc.source_count > kMaxSources || desc.step_hz < 30 ||
-      desc.step_hz > 240 || desc.track_key_count < 0 || desc.track_key_count > kMaxTrackKeys) {
+  if (desc.container_count < 0 || desc.container_count > kMaxContainers || desc.source_count < 0 ||
+      desc.source_count > kMaxSources || desc.step_hz < 30 || desc.step_hz > 240 ||
+      desc.track_key_count < 0 || desc.track_key_count > kMaxTrackKeys) {
     return WorldError::kBadScene;
   }
   if (buffer == nullptr || bytes < BufferBytes(desc, capacity)) {
@@ -351,8 +356,8 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   }
   for (int i = 0; i < container_count_; ++i) {
     ContainerState<R>& c = containers_[i];
-    c.level = Container_Level(c.geometry, Container_Up(c.rotation),
-                              FromMicrolitres<R>(c.volume_ul));
+    c.level =
+        Container_Level(c.geometry, Container_Up(c.rotation), FromMicrolitres<R>(c.volume_ul));
   }
   for (int i = 0; i < 3; ++i) UpdateContainers();  // settle any dipping at the start
   return WorldError::kOk;
@@ -466,8 +471,8 @@ void World<R>::Scoop() {
     ContainerState<R>& cj = containers_[ci.dipped_into];
     const R outer_surface = cj.pose.position.y + cj.level;
     const R inner_surface = ci.pose.position.y + ci.level;
-    const R threshold = ci.volume_ul > 0 ? Max(ci.outflow_world.y, inner_surface)
-                                         : ci.outflow_world.y;
+    const R threshold =
+        ci.volume_ul > 0 ? Max(ci.outflow_world.y, inner_surface) : ci.outflow_world.y;
     const R head = outer_surface - threshold;
     if (!(head > zero)) continue;
     const int64_t room = ci.max_volume_ul - ci.volume_ul;
@@ -475,8 +480,9 @@ void World<R>::Scoop() {
     // Torricelli through a fraction of the rim's area: q = c pi r^2 sqrt(2 g h).
     const R g = Abs(gravity_.y);
     const R speed = Sqrt(FromInt<R>(2) * g * head);
-    const R area = SatMul(params_.inflow_coefficient * Lit<R>(3.14159265358979323846) *
-                              ci.opening_radius, ci.opening_radius);
+    const R area =
+        SatMul(params_.inflow_coefficient * Lit<R>(3.14159265358979323846) * ci.opening_radius,
+               ci.opening_radius);
     int64_t amount = ToMicrolitres(SatMul(area, speed * dt_));
     if (amount < 1) amount = 1;
     if (amount > room) amount = room;
@@ -530,8 +536,10 @@ void World<R>::Emit(int e, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, u
     const Handle h = segments_.Create();
     if (h.IsNull()) {
       ++degrade_.segment_pool_full;
-      if (origin == 0) emitters_[e].backlog_ul += volume_ul;  // the tap holds it back
-      else containers_[origin - 1].volume_ul += volume_ul;    // it stays in the container
+      if (origin == 0)
+        emitters_[e].backlog_ul += volume_ul;  // the tap holds it back
+      else
+        containers_[origin - 1].volume_ul += volume_ul;  // it stays in the container
       return;
     }
     em.segment = h;
@@ -550,8 +558,10 @@ void World<R>::Emit(int e, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, u
         em.segment = kNullHandle;
         em.flowed = false;
       }
-      if (origin == 0) emitters_[e].backlog_ul += volume_ul;
-      else containers_[origin - 1].volume_ul += volume_ul;
+      if (origin == 0)
+        emitters_[e].backlog_ul += volume_ul;
+      else
+        containers_[origin - 1].volume_ul += volume_ul;
     }
     return;
   }
@@ -564,8 +574,10 @@ void World<R>::Emit(int e, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, u
   p.origin = origin;
   p.segment = em.segment.slot();
   p.older = seg->count > 0 ? seg->rear : 0;
-  if (seg->count > 0) particles_.At(seg->rear).newer = ph.slot();
-  else seg->front = ph.slot();
+  if (seg->count > 0)
+    particles_.At(seg->rear).newer = ph.slot();
+  else
+    seg->front = ph.slot();
   seg->rear = ph.slot();
   ++seg->count;
   falling_ul_ += volume_ul;
@@ -686,8 +698,9 @@ int World<R>::AbsorbCorners(KeyParticle<R>& p, const EnvelopeRing<R>& ring, bool
   for (int k = 0; k < container_count_ && !near; ++k) {
     const ContainerState<R>& c = containers_[k];
     const R r = c.sphere_radius + reach;
-    near = !(Abs(p.position.x - c.pose.position.x) > r || Abs(p.position.y - c.pose.position.y) > r ||
-             Abs(p.position.z - c.pose.position.z) > r);
+    near =
+        !(Abs(p.position.x - c.pose.position.x) > r || Abs(p.position.y - c.pose.position.y) > r ||
+          Abs(p.position.z - c.pose.position.z) > r);
   }
   if (!near) return -2;
   int first_contact = -2;
@@ -844,8 +857,8 @@ void World<R>::Splash(KeyParticle<R>& p, int target, bool first_of_segment) {
     const R radial = Sqrt(RandomUnit());
     const Angle a{NextRandom()};
     const R up = height * (Lit<R>(0.1) + Lit<R>(0.9) * RandomUnit());
-    const Vec3<R> offset = e1 * (long_r * radial * Cos<R>(a)) + e2 * (short_r * radial * Sin<R>(a)) +
-                           Vec3<R>{R(), up, R()};
+    const Vec3<R> offset = e1 * (long_r * radial * Cos<R>(a)) +
+                           e2 * (short_r * radial * Sin<R>(a)) + Vec3<R>{R(), up, R()};
     KeyParticle<R>& d = *droplets_.Get(h);
     d.position = impact + offset;
     const Vec3<R> v = offset * rate;
@@ -1098,8 +1111,7 @@ void World<R>::Step() {
       // speed along the rim's downhill direction.
       const Vec3<R> moved = c.rotation * c.outflow_local - c.previous_rotation * c.outflow_local;
       velocity = velocity + moved / dt_;
-      const Vec3<R> rim_centre =
-          c.pose.position + c.rotation * Vec3<R>{R(), c.half_height, R()};
+      const Vec3<R> rim_centre = c.pose.position + c.rotation * Vec3<R>{R(), c.half_height, R()};
       Vec3<R> out = c.outflow_world - rim_centre;
       out.y = R();
       velocity = velocity + Normalize(out) * params_.spill_speed;
@@ -1224,7 +1236,8 @@ uint64_t World<R>::StateHash() const {
     const Segment<R>& g = segments_.At(s);
     h.AddU32(s);
     h.AddU32(static_cast<uint32_t>(g.front) << 16 | g.rear);
-    h.AddU32(static_cast<uint32_t>(g.count) << 16 | static_cast<uint32_t>(g.emitter) << 8 | g.flags);
+    h.AddU32(static_cast<uint32_t>(g.count) << 16 | static_cast<uint32_t>(g.emitter) << 8 |
+             g.flags);
     h.Add(g.land_y);
   }
   return h.value();

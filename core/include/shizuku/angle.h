@@ -39,7 +39,9 @@ constexpr Angle Angle_FromDegreesE6(int64_t deg_e6) {
   return Angle{static_cast<uint32_t>(static_cast<uint64_t>(t))};
 }
 /// Degrees as a double (for programs and tests, not for the core's fixed path).
-constexpr double Angle_ToDegrees(Angle a) { return a.Signed() * (360.0 / 4294967296.0); }
+constexpr double Angle_ToDegrees(Angle a) {
+  return a.Signed() * (360.0 / 4294967296.0);
+}
 constexpr double Angle_ToRadians(Angle a) {
   return a.Signed() * (6.283185307179586476925 / 4294967296.0);
 }

@@ -36,8 +36,8 @@ EnvelopeEnds<R> Envelope_Ends(const World<R>& w, const Segment<R>& s, bool hold_
 template <class R>
 Vec3<R> Envelope_Perpendicular(Vec3<R> n) {
   const R half = Lit<R>(0.5);
-  const Vec3<R> e = Abs(n.x) < half ? Vec3<R>{FromInt<R>(1), R(), R()}
-                                    : Vec3<R>{R(), R(), FromInt<R>(1)};
+  const Vec3<R> e =
+      Abs(n.x) < half ? Vec3<R>{FromInt<R>(1), R(), R()} : Vec3<R>{R(), R(), FromInt<R>(1)};
   return Normalize(e - n * Dot(e, n));
 }
 
@@ -89,9 +89,9 @@ struct MeshBuffer {
   uint16_t* indices;
   uint32_t vertex_capacity;
   uint32_t index_capacity;
-  uint32_t vertex_count;    ///< filled by the builder
-  uint32_t index_count;     ///< filled by the builder; a multiple of 3
-  uint32_t segments_drawn;  ///< segments that fitted
+  uint32_t vertex_count;      ///< filled by the builder
+  uint32_t index_count;       ///< filled by the builder; a multiple of 3
+  uint32_t segments_drawn;    ///< segments that fitted
   uint32_t segments_dropped;  ///< segments (and droplets) left out because the buffer was full
   uint32_t droplets_drawn;    ///< splash droplets that fitted
 };
@@ -104,9 +104,9 @@ constexpr uint32_t Envelope_SegmentIndices(uint32_t n, uint32_t corners) {
   return 6 * corners * n;
 }
 
-/// Builds the envelope of every segment, then of every droplet: A-gon rings joined into a closed tube, the ends
-/// closed on m_f and m_r, outward winding (counter-clockwise seen from outside). Segments
-/// that do not fit are left out whole and counted. `hold_fronts` draws a landed stream
+/// Builds the envelope of every segment, then of every droplet: A-gon rings joined into a closed
+/// tube, the ends closed on m_f and m_r, outward winding (counter-clockwise seen from outside).
+/// Segments that do not fit are left out whole and counted. `hold_fronts` draws a landed stream
 /// joined to the surface it runs into (for display; false measures the tube alone).
 template <class R>
 void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts = true);
@@ -120,8 +120,8 @@ namespace shizuku {
 
 /// The conventional model's particles as camera-facing quads (MODEL.md §9): 4 vertices and
 /// 6 indices each, centred on the particle, spanning +-half_size along the camera's unit
-/// `right` and `up` vectors, normals towards the camera (right x up). Particles that do not fit are left
-/// out and counted in segments_dropped.
+/// `right` and `up` vectors, normals towards the camera (right x up). Particles that do not fit are
+/// left out and counted in segments_dropped.
 template <class R>
 void Conventional_BuildQuads(const World<R>& w, const float right[3], const float up[3],
                              float half_size, MeshBuffer* mesh);

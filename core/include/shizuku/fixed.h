@@ -84,12 +84,8 @@ class Fixed {
 
   constexpr Fixed operator-() const { return FromRaw64(-int64_t{raw_}); }
   constexpr Fixed operator+() const { return *this; }
-  friend constexpr Fixed operator+(Fixed a, Fixed b) {
-    return FromRaw64(int64_t{a.raw_} + b.raw_);
-  }
-  friend constexpr Fixed operator-(Fixed a, Fixed b) {
-    return FromRaw64(int64_t{a.raw_} - b.raw_);
-  }
+  friend constexpr Fixed operator+(Fixed a, Fixed b) { return FromRaw64(int64_t{a.raw_} + b.raw_); }
+  friend constexpr Fixed operator-(Fixed a, Fixed b) { return FromRaw64(int64_t{a.raw_} - b.raw_); }
   friend constexpr Fixed operator*(Fixed a, Fixed b) {
     return FromRaw64((int64_t{a.raw_} * b.raw_ + 0x8000) >> kFracBits);
   }
@@ -124,8 +120,9 @@ class Fixed {
   }
   /// Saturates a 64-bit raw value into the range.
   static constexpr Fixed Saturate(int64_t raw) {
-    return FromRaw(raw > INT32_MAX ? INT32_MAX
-                                   : raw < INT32_MIN ? INT32_MIN : static_cast<int32_t>(raw));
+    return FromRaw(raw > INT32_MAX   ? INT32_MAX
+                   : raw < INT32_MIN ? INT32_MIN
+                                     : static_cast<int32_t>(raw));
   }
   /// Wraps a 64-bit raw value into the range (modulo 2^32); traps on wrap with
   /// SHIZUKU_FIXED_TRAP.
@@ -147,7 +144,9 @@ constexpr Fixed Fixed_SatAdd(Fixed a, Fixed b) {
 constexpr Fixed Fixed_SatSub(Fixed a, Fixed b) {
   return Fixed::Saturate(int64_t{a.raw()} - b.raw());
 }
-constexpr Fixed Fixed_SatNeg(Fixed a) { return Fixed::Saturate(-int64_t{a.raw()}); }
+constexpr Fixed Fixed_SatNeg(Fixed a) {
+  return Fixed::Saturate(-int64_t{a.raw()});
+}
 constexpr Fixed Fixed_SatMul(Fixed a, Fixed b) {
   return Fixed::Saturate((int64_t{a.raw()} * b.raw() + 0x8000) >> Fixed::kFracBits);
 }
@@ -166,9 +165,15 @@ constexpr bool Fixed_AddOverflows(Fixed a, Fixed b) {
 }
 
 /// |a|, saturating (|min| gives max).
-constexpr Fixed Abs(Fixed a) { return a.raw() < 0 ? Fixed_SatNeg(a) : a; }
-constexpr Fixed Min(Fixed a, Fixed b) { return a < b ? a : b; }
-constexpr Fixed Max(Fixed a, Fixed b) { return a < b ? b : a; }
+constexpr Fixed Abs(Fixed a) {
+  return a.raw() < 0 ? Fixed_SatNeg(a) : a;
+}
+constexpr Fixed Min(Fixed a, Fixed b) {
+  return a < b ? a : b;
+}
+constexpr Fixed Max(Fixed a, Fixed b) {
+  return a < b ? b : a;
+}
 
 /// Integer square root of a 64-bit value, rounded to nearest (exact bitwise method).
 uint32_t Isqrt64(uint64_t v);

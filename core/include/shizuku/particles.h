@@ -19,17 +19,17 @@ enum KeyParticleFlags : uint8_t {
 /// One key particle: a point that moves ballistically and stands for a volume of liquid.
 template <class R>
 struct KeyParticle {
-  Vec3<R> position;        ///< cm, P(t)
-  Vec3<R> previous;        ///< cm, P(t - dt) (Verlet)
-  int32_t volume_ul;       ///< µL it manages now
-  int32_t entry_volume_ul; ///< µL when its first corner was absorbed (exact a/A rule)
-  uint16_t older;          ///< slot of the neighbour towards the front (created earlier), 0: none
-  uint16_t newer;          ///< slot of the neighbour towards the rear (created later), 0: none
-  uint16_t absorbed;       ///< bit k: corner k has entered a liquid or the ground
-  uint16_t segment;        ///< slot of its segment
-  uint8_t origin;          ///< 1 + index of the container it poured from; 0: a tap
-  uint8_t flags;           ///< KeyParticleFlags
-  uint16_t age;            ///< steps since it left its emitter (saturates at 65535)
+  Vec3<R> position;         ///< cm, P(t)
+  Vec3<R> previous;         ///< cm, P(t - dt) (Verlet)
+  int32_t volume_ul;        ///< µL it manages now
+  int32_t entry_volume_ul;  ///< µL when its first corner was absorbed (exact a/A rule)
+  uint16_t older;           ///< slot of the neighbour towards the front (created earlier), 0: none
+  uint16_t newer;           ///< slot of the neighbour towards the rear (created later), 0: none
+  uint16_t absorbed;        ///< bit k: corner k has entered a liquid or the ground
+  uint16_t segment;         ///< slot of its segment
+  uint8_t origin;           ///< 1 + index of the container it poured from; 0: a tap
+  uint8_t flags;            ///< KeyParticleFlags
+  uint16_t age;             ///< steps since it left its emitter (saturates at 65535)
 };
 
 /// A particle of the conventional model (MODEL.md §9): one of N equal parts of a mL.

@@ -116,9 +116,7 @@ class Pool {
     return Handle{static_cast<uint32_t>(gen_[slot]) << 16 | slot};
   }
   /// The item, or nullptr for a null or stale handle.
-  T* Get(Handle h) {
-    return Valid(h) ? &items_[h.slot()] : nullptr;
-  }
+  T* Get(Handle h) { return Valid(h) ? &items_[h.slot()] : nullptr; }
   const T* Get(Handle h) const { return Valid(h) ? &items_[h.slot()] : nullptr; }
   bool Valid(Handle h) const {
     const uint16_t s = h.slot();
@@ -136,7 +134,9 @@ class Pool {
   }
 
   /// Slot-order iteration: for (uint16_t s = 1; s <= capacity(); ++s) if (AliveAt(s)) ...
-  bool AliveAt(uint16_t slot) const { return slot != 0 && slot <= capacity_ && next_[slot] == kAlive; }
+  bool AliveAt(uint16_t slot) const {
+    return slot != 0 && slot <= capacity_ && next_[slot] == kAlive;
+  }
   T& At(uint16_t slot) { return items_[slot]; }
   const T& At(uint16_t slot) const { return items_[slot]; }
   Handle HandleAt(uint16_t slot) const {

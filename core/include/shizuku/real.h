@@ -51,9 +51,15 @@ constexpr Fixed FromRatio<Fixed>(int64_t num, int64_t den) {
   return Fixed::FromRatio(num, den);
 }
 
-constexpr double ToDouble(double v) { return v; }
-constexpr double ToDouble(float v) { return v; }
-constexpr double ToDouble(Fixed v) { return v.ToDouble(); }
+constexpr double ToDouble(double v) {
+  return v;
+}
+constexpr double ToDouble(float v) {
+  return v;
+}
+constexpr double ToDouble(Fixed v) {
+  return v.ToDouble();
+}
 
 /// The name used on command lines and in reports.
 template <class R>
@@ -92,12 +98,24 @@ constexpr Fixed SatMul<Fixed>(Fixed a, Fixed b) {
   return Fixed_SatMul(a, b);
 }
 
-inline float Sqrt(float x) { return x > 0 ? __builtin_sqrtf(x) : 0.0f; }
-inline double Sqrt(double x) { return x > 0 ? __builtin_sqrt(x) : 0.0; }
-inline float Rsqrt(float x) { return x > 0 ? 1.0f / __builtin_sqrtf(x) : 1e30f; }
-inline double Rsqrt(double x) { return x > 0 ? 1.0 / __builtin_sqrt(x) : 1e300; }
-constexpr float Abs(float a) { return a < 0 ? -a : a; }
-constexpr double Abs(double a) { return a < 0 ? -a : a; }
+inline float Sqrt(float x) {
+  return x > 0 ? __builtin_sqrtf(x) : 0.0f;
+}
+inline double Sqrt(double x) {
+  return x > 0 ? __builtin_sqrt(x) : 0.0;
+}
+inline float Rsqrt(float x) {
+  return x > 0 ? 1.0f / __builtin_sqrtf(x) : 1e30f;
+}
+inline double Rsqrt(double x) {
+  return x > 0 ? 1.0 / __builtin_sqrt(x) : 1e300;
+}
+constexpr float Abs(float a) {
+  return a < 0 ? -a : a;
+}
+constexpr double Abs(double a) {
+  return a < 0 ? -a : a;
+}
 template <class R>
 constexpr R Min(R a, R b) {
   return a < b ? a : b;

@@ -22,7 +22,9 @@ struct Vec3 {
   friend constexpr Vec3 operator/(Vec3 a, R s) { return {a.x / s, a.y / s, a.z / s}; }
   constexpr Vec3& operator+=(Vec3 b) { return *this = *this + b; }
   constexpr Vec3& operator-=(Vec3 b) { return *this = *this - b; }
-  friend constexpr bool operator==(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+  friend constexpr bool operator==(Vec3 a, Vec3 b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  }
   friend constexpr bool operator!=(Vec3 a, Vec3 b) { return !(a == b); }
 };
 
@@ -70,7 +72,9 @@ struct Mat3 {
   constexpr Vec3<R> operator*(Vec3<R> v) const { return c0 * v.x + c1 * v.y + c2 * v.z; }
   /// M^T v (the inverse for a rotation)
   Vec3<R> TransposeMul(Vec3<R> v) const { return {Dot(c0, v), Dot(c1, v), Dot(c2, v)}; }
-  constexpr Mat3 operator*(const Mat3& b) const { return {*this * b.c0, *this * b.c1, *this * b.c2}; }
+  constexpr Mat3 operator*(const Mat3& b) const {
+    return {*this * b.c0, *this * b.c1, *this * b.c2};
+  }
 };
 
 template <class R>

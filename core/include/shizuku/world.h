@@ -23,9 +23,9 @@
 
 namespace shizuku {
 
-#define SHIZUKU_WORLD_ERRORS(X)                                                    \
-  X(kOk, "ok")                                                                     \
-  X(kBufferTooSmall, "the world buffer is smaller than the scene needs")          \
+#define SHIZUKU_WORLD_ERRORS(X)                                          \
+  X(kOk, "ok")                                                           \
+  X(kBufferTooSmall, "the world buffer is smaller than the scene needs") \
   X(kBadScene, "the scene description is inconsistent (parse it with Scene_Parse)")
 
 enum class WorldError : uint8_t {
@@ -55,24 +55,24 @@ struct ContainerState {
   char name[kNameCapacity];
   Shape shape;
   ContainerShape<R> geometry;  ///< inner and outer shape (container.h)
-  R sphere_radius;          ///< cm, radius of the enclosing sphere about C (inner + wall)
-  R opening_radius;         ///< cm, inner radius of the rim (box: half the smaller side)
-  R half_height;            ///< cm, rim height above C along the container's axis
+  R sphere_radius;             ///< cm, radius of the enclosing sphere about C (inner + wall)
+  R opening_radius;            ///< cm, inner radius of the rim (box: half the smaller side)
+  R half_height;               ///< cm, rim height above C along the container's axis
   Pose<R> pose;
-  Mat3<R> rotation;         ///< local to world
-  Mat3<R> previous_rotation;  ///< at the previous step (rim velocity)
-  Vec3<R> velocity;         ///< cm/s, from the track
-  int64_t volume_ul;        ///< liquid inside, µL
-  int64_t displaced_ul;     ///< U: volume displaced by containers dipped into it, µL
-  int64_t max_volume_ul;    ///< V_m at the present tilt, µL
-  R level;                  ///< H: resting level above C for volume + displaced, cm
-  Vec3<R> up_local;         ///< world up in container coordinates
-  Vec3<R> outflow_local;    ///< F relative to C, container coordinates
-  Vec3<R> outflow_world;    ///< F in the world, cm
-  int8_t dipped_into;       ///< index of the container it is dipped into, -1: none
-  bool input_driven;        ///< its pose comes from input (SetContainerPose), not the track
-  bool pose_pending;        ///< a pose from input waits for the next step
-  Pose<R> pending;          ///< that pose
+  Mat3<R> rotation;            ///< local to world
+  Mat3<R> previous_rotation;   ///< at the previous step (rim velocity)
+  Vec3<R> velocity;            ///< cm/s, from the track
+  int64_t volume_ul;           ///< liquid inside, µL
+  int64_t displaced_ul;        ///< U: volume displaced by containers dipped into it, µL
+  int64_t max_volume_ul;       ///< V_m at the present tilt, µL
+  R level;                     ///< H: resting level above C for volume + displaced, cm
+  Vec3<R> up_local;            ///< world up in container coordinates
+  Vec3<R> outflow_local;       ///< F relative to C, container coordinates
+  Vec3<R> outflow_world;       ///< F in the world, cm
+  int8_t dipped_into;          ///< index of the container it is dipped into, -1: none
+  bool input_driven;           ///< its pose comes from input (SetContainerPose), not the track
+  bool pose_pending;           ///< a pose from input waits for the next step
+  Pose<R> pending;             ///< that pose
   const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
   uint16_t track_count;
   bool movable;
@@ -81,14 +81,14 @@ struct ContainerState {
 template <class R>
 struct SourceState {
   char name[kNameCapacity];
-  Vec3<R> position;  ///< cm, outflow point
-  Vec3<R> velocity;  ///< cm/s
-  int64_t rate_ul_s; ///< µL per second while open
+  Vec3<R> position;          ///< cm, outflow point
+  Vec3<R> velocity;          ///< cm/s
+  int64_t rate_ul_s;         ///< µL per second while open
   const OpenInterval* open;  ///< into the world buffer (seconds as Dec)
   uint16_t open_count;
-  bool has_open;     ///< false: opened and closed by input only
-  bool input_open;   ///< state set by input (used when !has_open)
-  bool is_open;      ///< state during the last step
+  bool has_open;    ///< false: opened and closed by input only
+  bool input_open;  ///< state set by input (used when !has_open)
+  bool is_open;     ///< state during the last step
 };
 
 /// Volumes by place, µL; `error` = initial + emitted - everything else (must be 0).
@@ -113,13 +113,13 @@ struct DegradeCounters {
 /// The model's tuning constants (MODEL.md §6-8); defaults in World_DefaultParams().
 template <class R>
 struct ModelParams {
-  R key_distance;     ///< D, cm: a source's newest particle absorbs outflow while this close
-  R split_ratio;      ///< S: a segment is cut where s = age / capillary time exceeds it
-  R capillary_constant;  ///< s/cm^1.5: breakup time of a stream of radius r is this * r^1.5
-  int corners;        ///< A: polygon corners per envelope ring, 3..16
-  R spill_speed;      ///< cm/s along the rim's downhill direction for container outflow
-  R inflow_coefficient;  ///< fraction of the rim area that scooping inflow passes through
-  R min_radius;       ///< cm, smallest tube radius
+  R key_distance;           ///< D, cm: a source's newest particle absorbs outflow while this close
+  R split_ratio;            ///< S: a segment is cut where s = age / capillary time exceeds it
+  R capillary_constant;     ///< s/cm^1.5: breakup time of a stream of radius r is this * r^1.5
+  int corners;              ///< A: polygon corners per envelope ring, 3..16
+  R spill_speed;            ///< cm/s along the rim's downhill direction for container outflow
+  R inflow_coefficient;     ///< fraction of the rim area that scooping inflow passes through
+  R min_radius;             ///< cm, smallest tube radius
   int32_t splash_small_ul;  ///< M_small: a segment's first landing particle splashes above it
   int32_t splash_big_ul;    ///< M_big: the particles after it splash above this
   int32_t droplet_ul;       ///< w: volume of one droplet
@@ -222,10 +222,10 @@ class World {
 
  private:
   struct Emitter {
-    Handle segment;     ///< the segment still attached to it, or null
-    int64_t backlog_ul; ///< tap: µL due but not yet emitted (pools were full)
-    int64_t accum;      ///< tap: µL x step_hz not yet emitted (exact rate division)
-    bool flowed;        ///< liquid left it at the previous step
+    Handle segment;      ///< the segment still attached to it, or null
+    int64_t backlog_ul;  ///< tap: µL due but not yet emitted (pools were full)
+    int64_t accum;       ///< tap: µL x step_hz not yet emitted (exact rate division)
+    bool flowed;         ///< liquid left it at the previous step
   };
 
   int64_t ScriptTime() const;
@@ -234,8 +234,7 @@ class World {
   void Scoop();
   void MoveParticles();
   void MovePool(Pool<KeyParticle<R>>* pool);
-  void EmitGrains(int emitter, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity,
-                  uint8_t origin);
+  void EmitGrains(int emitter, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, uint8_t origin);
   void MoveGrains();
   void AbsorbGrains();
   R RandomSigned();
