@@ -17,6 +17,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: shizuku-sim SCENE [--seconds S] [--model key|conventional] "
     "[--real fixed|float|double] [--json] [--trace CSV] [--loop]\n"
+    "       [--particles-per-ml N]\n"
     "       shizuku-sim --list\n"
     "SCENE is a scene file or the name of a built-in scene.\n"
     "--loop replays the scene's script (tracks, tap schedules) every `duration` seconds,\n"
@@ -30,6 +31,7 @@ struct Options {
   bool json = false;
   const char* trace = nullptr;
   bool loop = false;
+  int per_ml = 0;  // 0: the scene's particles_per_ml
 };
 
 [[noreturn]] void Fail(const char* fmt, const char* a, const char* b = "") {
@@ -78,6 +80,14 @@ Options ParseArgs(int argc, char** argv) {
       }
     } else if (strcmp(a, "--json") == 0) {
       o.json = true;
+    } else if (strcmp(a, "--particles-per-ml") == 0) {
+      const char* v = value(a);
+      char* end = nullptr;
+      const long n = strtol(v, &end, 10);
+      if (end == v || *end != 0 || n < 1 || n > 1000) {
+        Fail("--particles-per-ml: '%s' is not a whole number in 1..1000", v);
+      }
+      o.per_ml = static_cast<int>(n);
     } else if (strcmp(a, "--loop") == 0) {
       o.loop = true;
     } else if (strcmp(a, "--trace") == 0) {
@@ -99,8 +109,9 @@ Options ParseArgs(int argc, char** argv) {
   return o;
 }
 
-// One world buffer for any scene this build accepts (the largest built-in needs a few KiB).
-alignas(16) unsigned char g_world_buffer[1 << 20];
+// One world buffer for any scene this build accepts: a key-particle world needs a few tens of
+// KiB; the conventional model at 40 particles per mL can take a few MiB.
+alignas(16) unsigned char g_world_buffer[8 << 20];
 StepStats g_stats;
 
 // The envelope mesh, built after each step (outside the timed part) to measure how much
@@ -238,6 +249,7 @@ int main(int argc, char** argv) {
   if (o.model != nullptr) {
     desc.model = strcmp(o.model, "conventional") == 0 ? ModelKind::kConventional : ModelKind::kKey;
   }
+  if (o.per_ml > 0) desc.particles_per_ml = o.per_ml;
   static RunReport report;
   snprintf(report.scene, sizeof report.scene, "%s", desc.name);
   report.model = desc.model == ModelKind::kConventional ? "conventional" : "key";

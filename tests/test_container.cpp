@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "real_names.h"
 #include "shizuku/container.h"
 
 namespace shizuku {
@@ -589,12 +590,6 @@ struct Tolerance<double> {
 template <class R>
 class ContainerTest : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-struct RealNames {
-  template <class T>
-  static std::string GetName(int) {
-    return RealName<T>();
-  }
-};
 TYPED_TEST_SUITE(ContainerTest, Reals, RealNames);
 
 TYPED_TEST(ContainerTest, MatchesTheReferenceAtEveryTiltAndFill) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "real_names.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
@@ -13,12 +14,12 @@
 namespace shizuku {
 namespace {
 
-alignas(16) unsigned char g_buffer[1 << 20];
+alignas(16) unsigned char g_buffer[8 << 20];
 
 template <class R>
 class Conventional : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-TYPED_TEST_SUITE(Conventional, Reals);
+TYPED_TEST_SUITE(Conventional, Reals, RealNames);
 
 const SceneDesc& Parse(const char* text) {
   static SceneDesc desc;
@@ -102,7 +103,7 @@ TYPED_TEST(Conventional, QuadsFaceTheCamera) {
 TEST(ConventionalAgreement, EveryBuiltinSceneWithinOnePercent) {
   static SceneDesc desc;
   static World<Fixed> key, conv;
-  static unsigned char conv_buffer[1 << 20];
+  static unsigned char conv_buffer[8 << 20];
   for (int i = 0; i < Scene_BuiltinCount(); ++i) {
     SceneStatus status{};
     ASSERT_TRUE(Scene_LoadBuiltin(Scene_BuiltinName(i), &desc, &status));

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 
+#include "real_names.h"
 #include "shizuku/scene.h"
 #include "shizuku/step_clock.h"
 #include "shizuku/world.h"
@@ -29,7 +30,7 @@ const SceneDesc& Parse(const char* text) {
 template <class R>
 class Extremes : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-TYPED_TEST_SUITE(Extremes, Reals);
+TYPED_TEST_SUITE(Extremes, Reals, RealNames);
 
 // Runs `seconds`, checking the ledger every step; then runs on until nothing is in the air
 // (at most `settle` more seconds) and checks that everything came down.

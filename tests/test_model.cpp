@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "real_names.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
@@ -48,7 +49,7 @@ void StepChecked(World<R>& w) {
 template <class R>
 class Model : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-TYPED_TEST_SUITE(Model, Reals);
+TYPED_TEST_SUITE(Model, Reals, RealNames);
 
 // ---- sources and ballistics --------------------------------------------------------------
 

@@ -127,7 +127,12 @@ class SceneTest : public ::testing::Test {
 // ---- Built-in scenes ----------------------------------------------------------------------
 
 TEST_F(SceneTest, EveryBuiltinSceneParses) {
-  ASSERT_EQ(shizuku::Scene_BuiltinCount(), 6);
+  // The scenes the issues name are there (more may follow).
+  ASSERT_GE(shizuku::Scene_BuiltinCount(), 6);
+  for (const char* required :
+       {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle"}) {
+    EXPECT_TRUE(shizuku::Scene_LoadBuiltin(required, desc.get(), &status)) << required;
+  }
   std::set<std::string> names;
   for (int i = 0; i < shizuku::Scene_BuiltinCount(); ++i) {
     const char* name = shizuku::Scene_BuiltinName(i);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "real_names.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 
@@ -38,7 +39,7 @@ void StepChecked(World<R>& w) {
 template <class R>
 class Splash : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-TYPED_TEST_SUITE(Splash, Reals);
+TYPED_TEST_SUITE(Splash, Reals, RealNames);
 
 // A tap over the table: `rate` mL/s for `open` seconds, `vx` cm/s sideways.
 std::string TapScene(const char* rate, const char* open, const char* features = "splash",

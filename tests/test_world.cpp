@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "real_names.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 
@@ -21,7 +22,7 @@ SceneDesc Parse(const char* text) {
 template <class R>
 class WorldTest : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-TYPED_TEST_SUITE(WorldTest, Reals);
+TYPED_TEST_SUITE(WorldTest, Reals, RealNames);
 
 constexpr const char* kTrackScene = R"(
 [scene]
@@ -155,16 +156,29 @@ TYPED_TEST(WorldTest, BufferTooSmallIsAnErrorNotACrash) {
 }
 
 TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
-  // The same scene must give the same state on x86-64, arm64 and armhf (CI runs this test
-  // under qemu). The constant is the x86-64 result; a change in the model changes it on
-  // purpose, and then it is updated here on every architecture at once.
+  // Every built-in scene, run for its duration in Q16.16, must end in the same state on
+  // x86-64, arm64 and armhf (CI runs this test under qemu for both ARM targets). The
+  // constants are the x86-64 results; a change to the model changes them on purpose, and
+  // then they are updated here (`shizuku-sim NAME --json` prints state_hash).
+  struct Pin {
+    const char* scene;
+    uint64_t hash;
+  };
+  static constexpr Pin kPins[] = {
+      {"lab", UINT64_C(0x021c7e94f50d91e5)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
+      {"spill-tilt", UINT64_C(0xad3e783b864ae1f9)}, {"dunk-scoop", UINT64_C(0x9ab8a4685d878433)},
+      {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
+  };
   static SceneDesc desc;
-  SceneStatus status{};
-  ASSERT_TRUE(Scene_LoadBuiltin("lab", &desc, &status));
   static World<Fixed> w;
-  ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
-  for (int s = 0; s < 720; ++s) w.Step();
-  EXPECT_EQ(w.StateHash(), UINT64_C(0)) << std::hex << w.StateHash();
+  for (const Pin& pin : kPins) {
+    SceneStatus status{};
+    ASSERT_TRUE(Scene_LoadBuiltin(pin.scene, &desc, &status));
+    ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
+    const int64_t steps = desc.duration.e6 * desc.step_hz / 1000000;
+    for (int64_t s = 0; s < steps; ++s) w.Step();
+    EXPECT_EQ(w.StateHash(), pin.hash) << pin.scene << ": " << std::hex << w.StateHash();
+  }
 }
 
 }  // namespace

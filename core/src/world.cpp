@@ -55,12 +55,26 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
   c.segments = static_cast<uint16_t>(c.particles * 2 / 3 + 2);
   c.droplets = static_cast<uint16_t>((desc.features & kFeatureSplash) != 0 ? 256 : 0);
   if (desc.model == ModelKind::kConventional) {
-    // The conventional model: N particles per mL for what is in the air at once, taken as
-    // 40 mL per emitter (a tap's stream or a pour), at most the pool's handle range.
-    const int64_t emitters = desc.source_count + desc.container_count;
-    const int64_t grains = int64_t{desc.particles_per_ml > 0 ? desc.particles_per_ml : 10} * 40 *
-                           (emitters > 0 ? emitters : 1);
-    c.grains = static_cast<uint16_t>(grains > 65000 ? 65000 : grains);
+    // The conventional model: N particles per mL of what is in the air at once: a tap's
+    // rate times 1.5 its fall time, and for a container that may pour, 300 mL/s (a brisk
+    // pour) over 1.5 its fall time; plus 5 mL each. At most the pool's handle range.
+    int64_t ml = 0;  // mL x 1000 in the air
+    for (int i = 0; i < desc.source_count; ++i) {
+      const int64_t steps = fall_steps(desc.sources[i].position.y.e6);
+      ml += desc.sources[i].rate.e6 / 1000 * steps / (desc.step_hz > 0 ? desc.step_hz : 60) + 5000;
+    }
+    for (int i = 0; i < desc.container_count; ++i) {
+      const ContainerDesc& d = desc.containers[i];
+      int64_t top = d.position.y.e6;
+      for (int k = 0; k < d.track_count; ++k) {
+        const int64_t y = desc.track_keys[d.track_first + k].position.y.e6;
+        if (y > top) top = y;
+      }
+      ml += 300000 * fall_steps(top) / (desc.step_hz > 0 ? desc.step_hz : 60) + 5000;
+    }
+    const int64_t n = desc.particles_per_ml > 0 ? desc.particles_per_ml : 10;
+    const int64_t grains = n * ml / 1000;
+    c.grains = static_cast<uint16_t>(grains > 65000 ? 65000 : grains < 64 ? 64 : grains);
     c.particles = 0;
     c.segments = 0;
     c.droplets = 0;
@@ -426,7 +440,8 @@ void World<R>::UpdateContainers() {
     c.up_local = {c.rotation.c0.y, c.rotation.c1.y, c.rotation.c2.y};  // R^T (0, 1, 0)
     c.outflow_local = Container_Outflow(c.geometry, c.up_local);
     c.outflow_world = c.pose.position + c.rotation * c.outflow_local;
-    c.max_volume_ul = ToMicrolitres(Container_MaxVolume(c.geometry, c.up_local));
+    c.max_volume = Container_MaxVolume(c.geometry, c.up_local);
+    c.max_volume_ul = ToMicrolitres(c.max_volume);
     c.dipped_into = -1;
   }
   // Dipping (eq. 2.8-2.11): a movable container i inside the opening of a larger container
@@ -456,8 +471,10 @@ void World<R>::UpdateContainers() {
         displaced += outer > own ? outer - own : 0;
       }
       cj.displaced_ul = displaced;
-      cj.level = Container_Level(cj.geometry, cj.up_local,
-                                 FromMicrolitres<R>(cj.volume_ul + cj.displaced_ul));
+      // Newton from the last level: usually one or two volume evaluations.
+      cj.level = Container_LevelFrom(cj.geometry, cj.up_local,
+                                     FromMicrolitres<R>(cj.volume_ul + cj.displaced_ul),
+                                     cj.max_volume, cj.level);
     }
   }
 }
@@ -489,7 +506,8 @@ void World<R>::Scoop() {
     if (amount > cj.volume_ul) amount = cj.volume_ul;
     cj.volume_ul -= amount;
     ci.volume_ul += amount;
-    ci.level = Container_Level(ci.geometry, ci.up_local, FromMicrolitres<R>(ci.volume_ul));
+    ci.level = Container_LevelFrom(ci.geometry, ci.up_local, FromMicrolitres<R>(ci.volume_ul),
+                                   ci.max_volume, ci.level);
   }
 }
 
