@@ -167,8 +167,8 @@ TEST_F(SceneTest, EveryBuiltinSceneParses) {
     }
   }
   EXPECT_EQ(shizuku::Scene_BuiltinName(-1), nullptr);
-  EXPECT_EQ(shizuku::Scene_BuiltinName(6), nullptr);
-  EXPECT_EQ(shizuku::Scene_BuiltinText(6), nullptr);
+  EXPECT_EQ(shizuku::Scene_BuiltinName(shizuku::Scene_BuiltinCount()), nullptr);
+  EXPECT_EQ(shizuku::Scene_BuiltinText(shizuku::Scene_BuiltinCount()), nullptr);
 }
 
 TEST_F(SceneTest, BuiltinLab) {
