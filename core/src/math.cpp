@@ -138,15 +138,18 @@ Angle Atan2Double(double y, double x) {
 }  // namespace
 
 uint32_t Isqrt64(uint64_t v) {
-  uint64_t rem = v, root = 0, bit = uint64_t{1} << 62;
-  while (bit > rem) bit >>= 2;
+  if (v == 0) return 0;
+  // Digit-by-digit square root, branch-free: each step decides one bit of the root with a
+  // mask instead of a jump (a mispredicted jump per bit cost more than the arithmetic).
+  // Starts at the highest even bit position at or below v's top bit.
+  const int top = 63 - __builtin_clzll(v);
+  uint64_t bit = uint64_t{1} << (top & ~1);
+  uint64_t rem = v, root = 0;
   while (bit != 0) {
-    if (rem >= root + bit) {
-      rem -= root + bit;
-      root = (root >> 1) + bit;
-    } else {
-      root >>= 1;
-    }
+    const uint64_t trial = root + bit;
+    const uint64_t take = uint64_t{0} - static_cast<uint64_t>(rem >= trial);  // all ones or 0
+    rem -= trial & take;
+    root = (root >> 1) + (bit & take);
     bit >>= 2;
   }
   // root = floor(sqrt(v)), rem = v - root^2; round up when v > (root + 1/2)^2.
