@@ -126,7 +126,8 @@ struct EnvelopeStats {
 
 template <class R>
 void MeasureEnvelope(const World<R>& w) {
-  const int64_t falling = w.Ledger().falling_ul;
+  const VolumeLedger l = w.Ledger();
+  const int64_t falling = l.falling_ul + l.droplets_ul;  // the mesh holds droplets too
   if (falling <= 0) return;
   MeshBuffer mesh{g_vertices, g_indices, kMeshVertices, kMeshIndices, 0, 0, 0, 0, 0};
   Envelope_BuildMesh(w, &mesh, false);

@@ -209,6 +209,59 @@ rate     = 200              # mL/s: a thick stream
 open     = 0-4
 )";
 
+// A heavy pour (the benchmarks' load case): a 2 L jug held over a basin is tipped so that
+// its maximum volume falls by about 300 mL/s for 3 s, a thick stream with splashes.
+constexpr char kHeavyPour[] = R"(# heavy-pour: a 2 L jug pours 900 mL into a basin at 300 mL/s.
+#
+# The jug (r 6, h 20: 2262 mL) holds 2000 mL; upright it does not pour. Tipped to 21.1
+# degrees its maximum volume V_m is 2000 mL, and from there the track's keys are the tilts
+# at which V_m is 75 mL less every 0.25 s, so the excess leaves at F at about 300 mL/s
+# (V_m = pi r^2 (h - r tan theta) while the surface cuts only the side wall, up to 59 deg).
+# At 4.5 s it is set upright again, holding about 1100 mL. F is 9-12 cm towards -x of C and
+# 30-37 cm above the table: the stream falls about 30 cm into the basin.
+
+[scene]
+name     = heavy-pour
+step_hz  = 60
+seed     = 11
+duration = 6
+features = splash waves
+
+[container jug]
+shape    = cylinder
+radius   = 6
+height   = 20
+wall     = 0.3
+position = 0 30 0           # held above the basin's +x end
+volume   = 2000
+movable  = yes
+
+# The basin: 26 x 12 x 22 cm on the table (6.9 L), rim at y = 12.5, from x = -26 to 0.
+[container basin]
+shape    = box
+size     = 26 12 22
+wall     = 0.5
+position = -13 6.5 0        # C.y = 12/2 + 0.5
+
+[track jug]
+0      0 30 0   0      0 0
+1.5    0 30 0  21.108  0 0  # V_m = 2000 mL: the pour starts
+1.75   0 30 0  26.406  0 0
+2.0    0 30 0  31.261  0 0
+2.25   0 30 0  35.663  0 0
+2.5    0 30 0  39.629  0 0
+2.75   0 30 0  43.187  0 0
+3.0    0 30 0  46.374  0 0
+3.25   0 30 0  49.229  0 0
+3.5    0 30 0  51.788  0 0
+3.75   0 30 0  54.086  0 0
+4.0    0 30 0  56.155  0 0
+4.25   0 30 0  58.023  0 0
+4.5    0 30 0  59.719  0 0  # V_m = 1100 mL
+5.0    0 30 0   0      0 0  # upright again
+6.0    0 30 0   0      0 0
+)";
+
 struct Builtin {
   const char* name;
   const char* text;
@@ -222,6 +275,7 @@ constexpr Builtin kBuiltins[] = {
     {"dunk-scoop", kDunkScoop, sizeof kDunkScoop - 1},
     {"pause-tap", kPauseTap, sizeof kPauseTap - 1},
     {"trickle", kTrickle, sizeof kTrickle - 1},
+    {"heavy-pour", kHeavyPour, sizeof kHeavyPour - 1},
 };
 constexpr int kBuiltinCount = static_cast<int>(sizeof kBuiltins / sizeof kBuiltins[0]);
 

@@ -102,6 +102,7 @@ ModelParams<R> World_DefaultParams() {
   p.splash_first_factor = Lit<R>(1.5);
   p.splash_liquid_factor = Lit<R>(1.25);
   p.spread = Lit<R>(0.01);
+  p.container_nodes = kContainerDefaultNodes;
   return p;
 }
 template ModelParams<Fixed> World_DefaultParams<Fixed>();
@@ -305,6 +306,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
     CopyName(c.name, d.name);
     c.shape = d.shape;
     c.geometry = ContainerShape_FromDesc<R>(d);
+    c.geometry.nodes = params_.container_nodes;
     Dimensions(d, &c.sphere_radius, &c.opening_radius, &c.half_height);
     const int64_t pos[3] = {d.position.x.e6, d.position.y.e6, d.position.z.e6};
     const int64_t deg[3] = {d.theta.e6, d.phi.e6, d.heading.e6};
@@ -389,6 +391,10 @@ void World<R>::SetParams(const ModelParams<R>& p) {
     ring_cos_[k] = Cos<R>(t);
     ring_sin_[k] = Sin<R>(t);
   }
+  if (params_.container_nodes < kContainerMinNodes) params_.container_nodes = kContainerMinNodes;
+  if (params_.container_nodes > kContainerMaxNodes) params_.container_nodes = kContainerMaxNodes;
+  for (int i = 0; i < container_count_; ++i)
+    containers_[i].geometry.nodes = params_.container_nodes;
   // An A-gon of circumradius rho has area (A/2) rho^2 sin(2 pi / A); make it pi r^2.
   const R area_factor = FromInt<R>(a) / FromInt<R>(2) * ring_sin_[1];
   ring_scale_ = Sqrt(Lit<R>(3.14159265358979323846) / area_factor);

@@ -46,18 +46,18 @@ enum Feature : uint32_t {
 struct ContainerDesc {
   char name[kNameCapacity];
   Shape shape;
-  Dec radius;                       ///< cm, inner radius (cylinder)
-  Dec radius_bottom, radius_top;    ///< cm, inner radii (frustum)
-  Dec height;                       ///< cm, inner height (box: size.y; profile: last z)
-  Dec3 size;                        ///< cm, inner width height depth (box)
-  int profile_count;                ///< number of "z r" pairs (profile)
-  Dec profile_z[kMaxProfilePoints]; ///< cm from the inner bottom, strictly increasing from 0
-  Dec profile_r[kMaxProfilePoints]; ///< cm, inner radius at that z
-  Dec wall;                         ///< cm, wall (and bottom) thickness
-  Dec3 position;                    ///< cm, world position of the centre C
-  Dec theta, phi;                   ///< degrees, tilt (CONTRACT.md)
-  Dec heading;                      ///< degrees, spin psi about the container's own axis
-  int64_t volume_ul;                ///< µL at start
+  Dec radius;                        ///< cm, inner radius (cylinder)
+  Dec radius_bottom, radius_top;     ///< cm, inner radii (frustum)
+  Dec height;                        ///< cm, inner height (box: size.y; profile: last z)
+  Dec3 size;                         ///< cm, inner width height depth (box)
+  int profile_count;                 ///< number of "z r" pairs (profile)
+  Dec profile_z[kMaxProfilePoints];  ///< cm from the inner bottom, strictly increasing from 0
+  Dec profile_r[kMaxProfilePoints];  ///< cm, inner radius at that z
+  Dec wall;                          ///< cm, wall (and bottom) thickness
+  Dec3 position;                     ///< cm, world position of the centre C
+  Dec theta, phi;                    ///< degrees, tilt (CONTRACT.md)
+  Dec heading;                       ///< degrees, spin psi about the container's own axis
+  int64_t volume_ul;                 ///< µL at start
   Rgba color;
   bool movable;
   int track_first;  ///< index of its first key in SceneDesc::track_keys
@@ -83,21 +83,21 @@ struct SourceDesc {
 
 /// One key of a scripted track: "t x y z theta phi psi".
 struct TrackKey {
-  Dec t;         ///< seconds, strictly increasing within a track
-  Dec3 position; ///< cm
+  Dec t;                ///< seconds, strictly increasing within a track
+  Dec3 position;        ///< cm
   Dec theta, phi, psi;  ///< degrees
 };
 
 struct SceneDesc {
   char name[kNameCapacity];
-  int step_hz;      ///< steps per second, 30..240
-  Dec3 gravity;     ///< cm/s^2
-  Dec ground_y;     ///< cm
+  int step_hz;   ///< steps per second, 30..240
+  Dec3 gravity;  ///< cm/s^2
+  Dec ground_y;  ///< cm
   uint32_t seed;
-  Dec duration;     ///< seconds, for headless runs
+  Dec duration;  ///< seconds, for headless runs
   ModelKind model;
   int particles_per_ml;  ///< N of the conventional model: equal particles per mL, 1..1000
-  uint32_t features;  ///< Feature bits
+  uint32_t features;     ///< Feature bits
   int container_count;
   ContainerDesc containers[kMaxContainers];
   int source_count;
@@ -107,24 +107,24 @@ struct SceneDesc {
 };
 
 // Every error the scene reader can report: code, then the message's fixed text.
-#define SHIZUKU_SCENE_ERRORS(X)                                              \
-  X(kOk, "ok")                                                               \
-  X(kSyntax, "syntax error")                                                 \
-  X(kLineTooLong, "line too long")                                           \
-  X(kUnknownSection, "unknown section")                                      \
-  X(kUnknownKey, "unknown key")                                              \
-  X(kMissingKey, "missing required key")                                     \
-  X(kDuplicateKey, "key given twice in one section")                         \
-  X(kDuplicateName, "duplicate name")                                        \
-  X(kBadName, "bad name")                                                    \
-  X(kBadNumber, "not a number, or the wrong count of numbers")              \
-  X(kOutOfRange, "value out of range")                                       \
-  X(kBadWord, "unknown word")                                                \
-  X(kTooMany, "more than this build's capacity")                             \
-  X(kTrackUnknownContainer, "track names no container")                      \
-  X(kTrackNotMovable, "track on a container without movable = yes")         \
-  X(kTrackOrder, "track times must increase")                                \
-  X(kOverfull, "volume above the container's capacity")                      \
+#define SHIZUKU_SCENE_ERRORS(X)                                     \
+  X(kOk, "ok")                                                      \
+  X(kSyntax, "syntax error")                                        \
+  X(kLineTooLong, "line too long")                                  \
+  X(kUnknownSection, "unknown section")                             \
+  X(kUnknownKey, "unknown key")                                     \
+  X(kMissingKey, "missing required key")                            \
+  X(kDuplicateKey, "key given twice in one section")                \
+  X(kDuplicateName, "duplicate name")                               \
+  X(kBadName, "bad name")                                           \
+  X(kBadNumber, "not a number, or the wrong count of numbers")      \
+  X(kOutOfRange, "value out of range")                              \
+  X(kBadWord, "unknown word")                                       \
+  X(kTooMany, "more than this build's capacity")                    \
+  X(kTrackUnknownContainer, "track names no container")             \
+  X(kTrackNotMovable, "track on a container without movable = yes") \
+  X(kTrackOrder, "track times must increase")                       \
+  X(kOverfull, "volume above the container's capacity")             \
   X(kUnknownScene, "no such built-in scene")
 
 enum class SceneError : uint8_t {
@@ -139,8 +139,8 @@ const char* SceneError_Text(SceneError e);
 /// What went wrong, where. `message` is one line: "FILE:LINE: [section] key: text (detail)".
 struct SceneStatus {
   SceneError code;
-  int line;                   ///< 1-based; 0 when not tied to a line
-  char key[kNameCapacity];    ///< the key or section word at fault, "" if none
+  int line;                 ///< 1-based; 0 when not tied to a line
+  char key[kNameCapacity];  ///< the key or section word at fault, "" if none
   char message[256];
 };
 

@@ -128,6 +128,7 @@ struct ModelParams {
   R splash_first_factor;    ///< j is this much larger for a segment's first impact
   R splash_liquid_factor;   ///< j is this much larger on liquid than on the ground
   R spread;                 ///< cm: random spread R(t) of conventional particles per step
+  int container_nodes;      ///< Gauss nodes per cut frustum of the container functions, 2..8
 };
 template <class R>
 ModelParams<R> World_DefaultParams();

@@ -1,0 +1,271 @@
+// Shared pieces of the model benchmarks (bench_common.h).
+#include "bench_common.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdarg>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+
+namespace shizuku {
+namespace bench {
+
+int64_t NowNs() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  if (i + 1 >= v.size()) return v.back();
+  const double f = pos - static_cast<double>(i);
+  return v[i] + (v[i + 1] - v[i]) * f;
+}
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+std::vector<double> StepwiseMedian(const std::vector<std::vector<double>>& rounds) {
+  std::vector<double> out;
+  if (rounds.empty()) return out;
+  size_t steps = rounds[0].size();
+  for (const auto& r : rounds) steps = std::min(steps, r.size());
+  std::vector<double> column(rounds.size());
+  for (size_t s = 0; s < steps; ++s) {
+    for (size_t r = 0; r < rounds.size(); ++r) column[r] = rounds[r][s];
+    out.push_back(Median(column));
+  }
+  return out;
+}
+
+const char* RealText(Real r) {
+  switch (r) {
+    case Real::kFixed:
+      return "fixed";
+    case Real::kFloat:
+      return "float";
+    case Real::kDouble:
+      return "double";
+  }
+  return "?";
+}
+
+bool ParseReal(const char* text, Real* out) {
+  if (std::strcmp(text, "fixed") == 0) {
+    *out = Real::kFixed;
+  } else if (std::strcmp(text, "float") == 0) {
+    *out = Real::kFloat;
+  } else if (std::strcmp(text, "double") == 0) {
+    *out = Real::kDouble;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<SceneDesc> LoadBuiltin(const char* name) {
+  std::unique_ptr<SceneDesc> d(new SceneDesc());
+  SceneStatus status{};
+  if (!Scene_LoadBuiltin(name, d.get(), &status)) {
+    std::fprintf(stderr, "shizuku-bench: %s\n", status.message);
+    std::exit(2);
+  }
+  return d;
+}
+
+std::unique_ptr<SceneDesc> ParseScene(const std::string& text, const char* name) {
+  std::unique_ptr<SceneDesc> d(new SceneDesc());
+  SceneStatus status{};
+  if (!Scene_Parse(text.data(), text.size(), name, d.get(), &status)) {
+    std::fprintf(stderr, "shizuku-bench: benchmark scene %s: %s\n", name, status.message);
+    std::exit(2);
+  }
+  return d;
+}
+
+template <class R>
+void WorldBox<R>::Init(const SceneDesc& desc, const WorldCapacity* capacity) {
+  const size_t bytes = World<R>::BufferBytes(desc, capacity);
+  const size_t units = (bytes + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
+  if (buffer.size() < units) buffer.assign(units, std::max_align_t{});
+  const WorldError e =
+      world.Init(desc, buffer.data(), buffer.size() * sizeof(std::max_align_t), capacity);
+  if (e != WorldError::kOk) {
+    std::fprintf(stderr, "shizuku-bench: scene %s: %s\n", desc.name, WorldError_Text(e));
+    std::exit(1);
+  }
+}
+template struct WorldBox<Fixed>;
+template struct WorldBox<float>;
+template struct WorldBox<double>;
+
+MeshBuffer& SharedMesh() {
+  static std::vector<MeshVertex> vertices(kMeshVertices);
+  static std::vector<uint16_t> indices(kMeshIndices);
+  static MeshBuffer mesh{
+      vertices.data(), indices.data(), kMeshVertices, kMeshIndices, 0, 0, 0, 0, 0};
+  return mesh;
+}
+
+const float kCameraRight[3] = {1, 0, 0};
+const float kCameraUp[3] = {0, 1, 0};
+
+int64_t SceneSteps(const SceneDesc& desc) {
+  return (desc.duration.e6 * desc.step_hz + 500000) / 1000000;
+}
+
+bool ParseOptions(int argc, char** argv, const char* allowed, const char* command,
+                  const char* usage, Options* o) {
+  auto is_allowed = [allowed](const char* flag) {
+    const size_t n = std::strlen(flag);
+    for (const char* p = std::strstr(allowed, flag); p != nullptr; p = std::strstr(p + 1, flag)) {
+      if ((p == allowed || p[-1] == ' ') && (p[n] == 0 || p[n] == ' ')) return true;
+    }
+    return false;
+  };
+  auto bad = [&](const char* what, const char* arg) {
+    std::fprintf(stderr, "shizuku-bench %s: %s '%s'\nusage: shizuku-bench %s\n", command, what, arg,
+                 usage);
+    return false;
+  };
+  for (int i = 0; i < argc; ++i) {
+    const char* a = argv[i];
+    if (!is_allowed(a)) return bad("bad option", a);
+    const bool takes_value = std::strcmp(a, "--quick") != 0;
+    if (takes_value && i + 1 >= argc) return bad("missing value for", a);
+    const char* v = takes_value ? argv[++i] : nullptr;
+    if (std::strcmp(a, "--csv") == 0) {
+      o->csv = v;
+    } else if (std::strcmp(a, "--svg") == 0) {
+      o->svg = v;
+    } else if (std::strcmp(a, "--out") == 0) {
+      o->out = v;
+    } else if (std::strcmp(a, "--real") == 0) {
+      if (!ParseReal(v, &o->real)) return bad("--real is fixed, float or double, not", v);
+    } else if (std::strcmp(a, "--rounds") == 0) {
+      char* end = nullptr;
+      const long n = std::strtol(v, &end, 10);
+      if (end == v || *end != 0 || n < 1 || n > 99) return bad("--rounds is 1..99, not", v);
+      o->rounds = static_cast<int>(n);
+    } else if (std::strcmp(a, "--quick") == 0) {
+      o->quick = true;
+    }
+  }
+  return true;
+}
+
+std::string Fmt(const char* fmt, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  if (n < 0) return std::string();
+  if (static_cast<size_t>(n) < sizeof buf) return std::string(buf, static_cast<size_t>(n));
+  std::string s(static_cast<size_t>(n) + 1, '\0');
+  va_start(ap, fmt);
+  std::vsnprintf(&s[0], s.size(), fmt, ap);
+  va_end(ap);
+  s.resize(static_cast<size_t>(n));
+  return s;
+}
+
+bool MakeDirs(const std::string& dir) {
+  if (dir.empty()) return true;
+  for (size_t i = 1; i <= dir.size(); ++i) {
+    if (i == dir.size() || dir[i] == '/') {
+      const std::string part = dir.substr(0, i);
+      if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) return false;
+    }
+  }
+  return true;
+}
+
+bool WriteFile(const char* path, const std::string& text) {
+  const std::string p(path);
+  const size_t slash = p.rfind('/');
+  if (slash != std::string::npos && slash > 0 && !MakeDirs(p.substr(0, slash))) {
+    std::fprintf(stderr, "shizuku-bench: cannot create the directory of '%s': %s\n", path,
+                 std::strerror(errno));
+    return false;
+  }
+  FILE* f = std::fopen(path, "w");
+  if (f == nullptr) {
+    std::fprintf(stderr, "shizuku-bench: cannot write '%s': %s\n", path, std::strerror(errno));
+    return false;
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) {
+    std::fprintf(stderr, "shizuku-bench: cannot write '%s'\n", path);
+    return false;
+  }
+  return true;
+}
+
+std::string Table::Markdown() const {
+  std::vector<size_t> width(header_.size(), 3);
+  auto widen = [&](const std::vector<std::string>& row) {
+    for (size_t i = 0; i < row.size() && i < width.size(); ++i)
+      width[i] = std::max(width[i], row[i].size());
+  };
+  widen(header_);
+  for (const auto& r : rows_) widen(r);
+  auto line = [&](const std::vector<std::string>& row) {
+    std::string s = "|";
+    for (size_t i = 0; i < width.size(); ++i) {
+      const std::string cell = i < row.size() ? row[i] : std::string();
+      s += " " + cell + std::string(width[i] - cell.size(), ' ') + " |";
+    }
+    return s + "\n";
+  };
+  std::string out = line(header_);
+  std::string rule = "|";
+  for (size_t w : width) rule += std::string(w + 2, '-') + "|";
+  out += rule + "\n";
+  for (const auto& r : rows_) out += line(r);
+  return out;
+}
+
+std::string MachineLine() {
+  std::string model = "unknown CPU";
+  if (FILE* f = std::fopen("/proc/cpuinfo", "r")) {
+    char line[512];
+    while (std::fgets(line, sizeof line, f) != nullptr) {
+      if (std::strncmp(line, "model name", 10) == 0) {
+        const char* colon = std::strchr(line, ':');
+        if (colon != nullptr) {
+          model = colon + 1;
+          while (!model.empty() && (model.front() == ' ' || model.front() == '\t'))
+            model.erase(0, 1);
+          while (!model.empty() && (model.back() == '\n' || model.back() == ' ')) model.pop_back();
+        }
+        break;
+      }
+    }
+    std::fclose(f);
+  }
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+#if defined(__clang__)
+  const std::string compiler = std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  const std::string compiler = std::string("g++ ") + __VERSION__;
+#else
+  const std::string compiler = "unknown compiler";
+#endif
+  return model + Fmt(", %ld cores, ", cores) + compiler;
+}
+
+}  // namespace bench
+}  // namespace shizuku

@@ -1,0 +1,62 @@
+// shizuku-bench: side-by-side measurements of the engine, one subcommand each.
+//
+//   shizuku-bench math [--csv FILE] [--md FILE] [--full]
+//
+// A subcommand is one row of kCommands below: a name, a function that takes the remaining
+// arguments, and a line of usage text.
+#include <cstdio>
+#include <cstring>
+
+#include "bench_math.h"
+#include "bench_models.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int argc, char** argv);  ///< argv holds the arguments after the name
+  const char* usage;
+};
+
+constexpr Command kCommands[] = {
+    {"math", shizuku::bench::RunMath,
+     "math [--csv FILE] [--md FILE] [--full]   accuracy and cost of the scalar math"},
+    {"models", shizuku::bench::RunModels,
+     "models [--csv FILE] [--real fixed|float|double] [--rounds N] [--quick]\n"
+     "      key particles (with/without splashes) vs conventional N=10/40 on lab, heavy-pour"},
+    {"scalars", shizuku::bench::RunScalars,
+     "scalars [--csv FILE] [--rounds N] [--quick]\n"
+     "      fixed vs float vs double: step time and errors against a fine double reference"},
+    {"knobs", shizuku::bench::RunKnobs,
+     "knobs [--csv FILE] [--svg FILE] [--real fixed|float|double] [--rounds N] [--quick]\n"
+     "      cost against error of each quality knob, Pareto plot"},
+    {"memory", shizuku::bench::RunMemory,
+     "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
+    {"all", shizuku::bench::RunAll,
+     "all [--out DIR] [--quick] [--rounds N]\n"
+     "      everything above; CSV + knobs.svg into DIR (docs/data), the issue's targets"},
+};
+
+void Usage(FILE* out) {
+  std::fprintf(out, "usage: shizuku-bench COMMAND [OPTIONS]\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %s\n", c.usage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    Usage(stderr);
+    return 2;
+  }
+  if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    Usage(stdout);
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc - 2, argv + 2);
+  }
+  std::fprintf(stderr, "shizuku-bench: unknown command '%s'\n", argv[1]);
+  Usage(stderr);
+  return 2;
+}
