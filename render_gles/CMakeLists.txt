@@ -1,7 +1,6 @@
 # render_gles: the OpenGL ES 2.0 renderer (EGL). It draws what the core produced and
-# computes no physics. Its sources arrive with the renderer work (issue 5); until then this
-# folder only checks that the EGL and GLES 2.0 headers and libraries are there, so that a
-# build with SHIZUKU_WITH_GLES=ON fails early and clearly on a machine without them.
+# computes no physics. GLES 2.0 only (WebGL 1 compatible): buffer objects everywhere, no
+# client-side arrays, no extensions. docs/rendering.md says what is drawn and in what order.
 find_path(SHIZUKU_EGL_INCLUDE EGL/egl.h)
 find_path(SHIZUKU_GLES2_INCLUDE GLES2/gl2.h)
 find_library(SHIZUKU_EGL_LIB EGL)
@@ -10,3 +9,13 @@ if(NOT SHIZUKU_EGL_INCLUDE OR NOT SHIZUKU_GLES2_INCLUDE OR NOT SHIZUKU_EGL_LIB O
   message(FATAL_ERROR "EGL/GLES 2.0 not found (apt-get install libegl-dev libgles-dev), "
                       "or configure with -DSHIZUKU_WITH_GLES=OFF for a core-only build")
 endif()
+
+add_library(shizuku_render STATIC
+  renderer.cpp         # GL: shaders, buffers, the draw order
+  render_geometry.cpp  # CPU meshes: glass, liquid bodies (clip), taps, discs
+  render_scene.cpp     # colours and the default camera of a scene
+  render_font.cpp)     # the 5x7 bitmap font of the heads-up text
+# Headers are included as "render_gles/....h" (the project root is on the path).
+target_include_directories(shizuku_render PUBLIC ${PROJECT_SOURCE_DIR}
+  ${SHIZUKU_EGL_INCLUDE} ${SHIZUKU_GLES2_INCLUDE})
+target_link_libraries(shizuku_render PUBLIC shizuku_core ${SHIZUKU_GLES2_LIB} ${SHIZUKU_EGL_LIB})

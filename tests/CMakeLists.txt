@@ -37,3 +37,49 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake)
 
 # Checks that are not GoogleTest cases (object-code symbol check of the core, etc.).
 include(${CMAKE_CURRENT_SOURCE_DIR}/checks.cmake OPTIONAL)
+
+# ---- Issue 5: renderer, platform and input tests -------------------------------------------
+# test_input.cpp (touch, tracker, input logs, PNG) needs no GL and runs in every build;
+# test_render.cpp renders headless with EGL and is compiled in only with SHIZUKU_WITH_GLES.
+target_link_libraries(shizuku_tests PRIVATE shizuku_platform)
+target_include_directories(shizuku_tests PRIVATE ${PROJECT_SOURCE_DIR}/platform)
+if(SHIZUKU_WITH_GLES)
+  target_link_libraries(shizuku_tests PRIVATE shizuku_platform_gles shizuku_render)
+  target_compile_definitions(shizuku_tests PRIVATE SHIZUKU_TEST_RENDER=1
+    SHIZUKU_DEMO_PATH="$<TARGET_FILE:shizuku-demo>")
+  add_dependencies(shizuku_tests shizuku-demo)
+  # The window test drives shizuku-demo with XTest events under Xvfb.
+  find_path(SHIZUKU_XTEST_INCLUDE X11/extensions/XTest.h)
+  find_library(SHIZUKU_XTEST_LIB Xtst)
+  if(SHIZUKU_XTEST_INCLUDE AND SHIZUKU_XTEST_LIB AND SHIZUKU_X11_LIB)
+    target_compile_definitions(shizuku_tests PRIVATE SHIZUKU_TEST_XTEST=1)
+    target_link_libraries(shizuku_tests PRIVATE ${SHIZUKU_XTEST_LIB} ${SHIZUKU_X11_LIB})
+  endif()
+  find_program(SHIZUKU_XVFB_RUN xvfb-run)
+  if(SHIZUKU_XVFB_RUN AND SHIZUKU_XTEST_LIB)
+    add_test(NAME RenderWindow.UnderXvfb
+      COMMAND ${SHIZUKU_XVFB_RUN} -a -s "-screen 0 800x600x24"
+              $<TARGET_FILE:shizuku_tests> --gtest_filter=RenderWindow.*)
+    set_tests_properties(RenderWindow.UnderXvfb PROPERTIES TIMEOUT 300 LABELS render
+      ENVIRONMENT "SHIZUKU_WINDOW_TEST=1")
+  endif()
+  # shizuku-demo's outside: headless frames, bad options, the DRM backend without /dev/dri.
+  set(_demo_out ${CMAKE_BINARY_DIR}/test-frames)
+  shizuku_program_test(demo_headless_frames PROGRAM shizuku-demo
+    ARGS tap-cup --headless --frames 4 --size 160x120 --out ${_demo_out}
+    STDOUT "frames 4 .*state_hash [0-9a-f]+.*frame_0003.png.*contact.png")
+  shizuku_program_test(demo_bench PROGRAM shizuku-demo ARGS tap-cup --bench --seconds 1
+    --size 160x120 STDOUT "frames 61 .*fps [0-9.]+")
+  shizuku_program_test(demo_conventional_model PROGRAM shizuku-demo
+    ARGS tap-cup --bench --seconds 2 --size 64x48 --model conventional
+    STDOUT "conventional model.*volume error 0 uL")
+  shizuku_program_test(demo_unknown_option PROGRAM shizuku-demo ARGS --frobnicate RC 2
+    STDERR "frobnicate" STDERR_LINES 1)
+  shizuku_program_test(demo_bad_size PROGRAM shizuku-demo ARGS --size 12 RC 2
+    STDERR "--size" STDERR_LINES 1)
+  shizuku_program_test(demo_no_such_scene PROGRAM shizuku-demo ARGS no-such-scene RC 2
+    STDERR "no-such-scene" STDERR_LINES 1)
+  shizuku_program_test(demo_drm_without_device PROGRAM shizuku-demo ARGS --platform drm RC 1
+    STDERR "drm: " STDERR_LINES 1)
+endif()
+# ---- end of issue 5 ---------------------------------------------------------------------------

@@ -1,0 +1,290 @@
+#include "input_log.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+namespace shizuku {
+namespace {
+
+const char* SkipSpace(const char* s) {
+  while (*s == ' ' || *s == '\t') ++s;
+  return s;
+}
+
+// The next word of `s` into `word` (at most n - 1 characters); returns the rest.
+const char* Word(const char* s, char* word, size_t n) {
+  s = SkipSpace(s);
+  size_t k = 0;
+  while (*s != 0 && *s != ' ' && *s != '\t' && *s != '\r') {
+    if (k + 1 < n) word[k++] = *s;
+    ++s;
+  }
+  word[k] = 0;
+  return s;
+}
+
+bool ParseInt(const char* w, int64_t lo, int64_t hi, int64_t* out) {
+  if (*w == 0) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = strtoll(w, &end, 10);
+  if (*end != 0 || errno != 0 || v < lo || v > hi) return false;
+  *out = v;
+  return true;
+}
+
+}  // namespace
+
+bool InputLog_ParseE6(const char* text, int64_t* e6) {
+  const char* s = text;
+  bool negative = false;
+  if (*s == '-' || *s == '+') negative = *s++ == '-';
+  int64_t whole = 0, frac = 0;
+  int digits = 0, frac_digits = 0;
+  while (*s >= '0' && *s <= '9') {
+    if (whole > INT64_C(100000000000)) return false;  // far beyond any scene length
+    whole = whole * 10 + (*s++ - '0');
+    ++digits;
+  }
+  if (*s == '.') {
+    ++s;
+    while (*s >= '0' && *s <= '9') {
+      if (++frac_digits > 6) return false;  // more precision than a log carries
+      frac = frac * 10 + (*s++ - '0');
+      ++digits;
+    }
+  }
+  if (digits == 0 || *s != 0) return false;
+  for (int k = frac_digits; k < 6; ++k) frac *= 10;
+  const int64_t v = whole * 1000000 + frac;
+  *e6 = negative ? -v : v;
+  return true;
+}
+
+void InputLog_FormatE6(int64_t e6, char* out, size_t n) {
+  const bool negative = e6 < 0;
+  const uint64_t m = negative ? 0 - static_cast<uint64_t>(e6) : static_cast<uint64_t>(e6);
+  snprintf(out, n, "%s%llu.%06llu", negative ? "-" : "",
+           static_cast<unsigned long long>(m / 1000000),
+           static_cast<unsigned long long>(m % 1000000));
+}
+
+bool InputLog_Format(const InputRecord& r, char* line, size_t n) {
+  int len = 0;
+  const long long step = static_cast<long long>(r.step);
+  switch (r.kind) {
+    case InputKind::kPose: {
+      char v[6][32];
+      for (int k = 0; k < 3; ++k) InputLog_FormatE6(r.pos_e6[k], v[k], sizeof v[k]);
+      for (int k = 0; k < 3; ++k) InputLog_FormatE6(r.deg_e6[k], v[3 + k], sizeof v[3 + k]);
+      len = snprintf(line, n, "%lld pose %d %s %s %s %s %s %s", step, r.index, v[0], v[1], v[2],
+                     v[3], v[4], v[5]);
+      break;
+    }
+    case InputKind::kTap:
+      len = snprintf(line, n, "%lld tap %d %s", step, r.index, r.on ? "open" : "closed");
+      break;
+    case InputKind::kReset:
+      len = snprintf(line, n, "%lld reset", step);
+      break;
+    case InputKind::kSplash:
+      len = snprintf(line, n, "%lld splash %s", step, r.on ? "on" : "off");
+      break;
+    case InputKind::kModel:
+      len = snprintf(line, n, "%lld model %s", step, r.on ? "conventional" : "key");
+      break;
+    case InputKind::kEnd:
+      len = snprintf(line, n, "%lld end", step);
+      break;
+  }
+  return len > 0 && static_cast<size_t>(len) < n;
+}
+
+int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
+  const char* s = SkipSpace(line);
+  if (*s == 0 || *s == '#' || *s == '\r' || *s == '\n') return 0;
+  char w[64];
+  InputRecord r{};
+  s = Word(s, w, sizeof w);
+  if (!ParseInt(w, 0, INT64_MAX / 2, &r.step)) {
+    snprintf(error, n, "'%s' is not a step number", w);
+    return -1;
+  }
+  s = Word(s, w, sizeof w);
+  int64_t v = 0;
+  if (strcmp(w, "pose") == 0) {
+    r.kind = InputKind::kPose;
+    s = Word(s, w, sizeof w);
+    if (!ParseInt(w, 0, 255, &v)) {
+      snprintf(error, n, "pose: '%s' is not a container index", w);
+      return -1;
+    }
+    r.index = static_cast<int>(v);
+    for (int k = 0; k < 6; ++k) {
+      s = Word(s, w, sizeof w);
+      int64_t* dst = k < 3 ? &r.pos_e6[k] : &r.deg_e6[k - 3];
+      if (!InputLog_ParseE6(w, dst)) {
+        snprintf(error, n, "pose: '%s' is not a number with at most 6 decimals", w);
+        return -1;
+      }
+    }
+  } else if (strcmp(w, "tap") == 0) {
+    r.kind = InputKind::kTap;
+    s = Word(s, w, sizeof w);
+    if (!ParseInt(w, 0, 255, &v)) {
+      snprintf(error, n, "tap: '%s' is not a source index", w);
+      return -1;
+    }
+    r.index = static_cast<int>(v);
+    s = Word(s, w, sizeof w);
+    if (strcmp(w, "open") != 0 && strcmp(w, "closed") != 0) {
+      snprintf(error, n, "tap: '%s' is not open or closed", w);
+      return -1;
+    }
+    r.on = strcmp(w, "open") == 0;
+  } else if (strcmp(w, "reset") == 0) {
+    r.kind = InputKind::kReset;
+  } else if (strcmp(w, "splash") == 0) {
+    r.kind = InputKind::kSplash;
+    s = Word(s, w, sizeof w);
+    if (strcmp(w, "on") != 0 && strcmp(w, "off") != 0) {
+      snprintf(error, n, "splash: '%s' is not on or off", w);
+      return -1;
+    }
+    r.on = strcmp(w, "on") == 0;
+  } else if (strcmp(w, "model") == 0) {
+    r.kind = InputKind::kModel;
+    s = Word(s, w, sizeof w);
+    if (strcmp(w, "key") != 0 && strcmp(w, "conventional") != 0) {
+      snprintf(error, n, "model: '%s' is not key or conventional", w);
+      return -1;
+    }
+    r.on = strcmp(w, "conventional") == 0;
+  } else if (strcmp(w, "end") == 0) {
+    r.kind = InputKind::kEnd;
+  } else {
+    snprintf(error, n, "unknown command '%s'", w);
+    return -1;
+  }
+  s = SkipSpace(s);
+  if (*s != 0 && *s != '\r' && *s != '\n' && *s != '#') {
+    snprintf(error, n, "unexpected '%s' at the end of the line", s);
+    return -1;
+  }
+  *out = r;
+  return 1;
+}
+
+bool InputLogWriter_Open(InputLogWriter* w, const char* path, const char* info, char* error,
+                         size_t n) {
+  w->records = 0;
+  w->file = fopen(path, "w");
+  if (w->file == nullptr) {
+    snprintf(error, n, "%s: cannot write: %s", path, strerror(errno));
+    return false;
+  }
+  fprintf(w->file, "# shizuku input log 1\n# %s\n", info != nullptr ? info : "");
+  return true;
+}
+
+void InputLogWriter_Write(InputLogWriter* w, const InputRecord& r) {
+  if (w->file == nullptr) return;
+  char line[256];
+  if (InputLog_Format(r, line, sizeof line)) {
+    fputs(line, w->file);
+    fputc('\n', w->file);
+    ++w->records;
+  }
+}
+
+bool InputLogWriter_Close(InputLogWriter* w) {
+  if (w->file == nullptr) return true;
+  const bool ok = ferror(w->file) == 0;
+  const bool closed = fclose(w->file) == 0;
+  w->file = nullptr;
+  return ok && closed;
+}
+
+namespace {
+
+// Reads lines until a record (true) or the end of the file (false; `failed` on an error).
+bool ReadRecord(InputLogReader* r, InputRecord* out) {
+  char line[512];
+  while (fgets(line, sizeof line, r->file) != nullptr) {
+    ++r->line;
+    const size_t len = strlen(line);
+    if (len > 0 && line[len - 1] != '\n' && !feof(r->file)) {
+      snprintf(r->error, sizeof r->error, "%s:%d: line too long", r->path, r->line);
+      r->failed = true;
+      return false;
+    }
+    line[strcspn(line, "\r\n")] = 0;
+    char why[200];
+    const int k = InputLog_Parse(line, out, why, sizeof why);
+    if (k < 0) {
+      snprintf(r->error, sizeof r->error, "%s:%d: %s", r->path, r->line, why);
+      r->failed = true;
+      return false;
+    }
+    if (k > 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_t n) {
+  *r = InputLogReader{};
+  r->end_step = -1;
+  snprintf(r->path, sizeof r->path, "%s", path);
+  r->file = fopen(path, "r");
+  if (r->file == nullptr) {
+    snprintf(error, n, "%s: cannot open: %s", path, strerror(errno));
+    return false;
+  }
+  // First pass: check every line, find `end` and the order of steps.
+  InputRecord rec{};
+  int64_t last = 0;
+  while (ReadRecord(r, &rec)) {
+    if (rec.step < last) {
+      snprintf(r->error, sizeof r->error, "%s:%d: step %lld comes after step %lld", path, r->line,
+               static_cast<long long>(rec.step), static_cast<long long>(last));
+      r->failed = true;
+      break;
+    }
+    last = rec.step;
+    if (rec.kind == InputKind::kEnd) r->end_step = rec.step;
+  }
+  if (r->failed) {
+    snprintf(error, n, "%s", r->error);
+    InputLogReader_Close(r);
+    return false;
+  }
+  rewind(r->file);
+  r->line = 0;
+  r->has_pending = ReadRecord(r, &r->pending);
+  return true;
+}
+
+bool InputLogReader_Next(InputLogReader* r, int64_t step, InputRecord* out) {
+  if (!r->has_pending || r->pending.step > step) return false;
+  if (r->pending.step < step) {
+    snprintf(r->error, sizeof r->error, "%s:%d: record for step %lld reached at step %lld", r->path,
+             r->line, static_cast<long long>(r->pending.step), static_cast<long long>(step));
+    r->failed = true;
+    r->has_pending = false;
+    return false;
+  }
+  *out = r->pending;
+  r->has_pending = ReadRecord(r, &r->pending);
+  return true;
+}
+
+void InputLogReader_Close(InputLogReader* r) {
+  if (r->file != nullptr) fclose(r->file);
+  r->file = nullptr;
+  r->has_pending = false;
+}
+
+}  // namespace shizuku

@@ -1,0 +1,81 @@
+// Input logs: every command that input gave the world, with the step before which it was
+// applied, as one text line each. `--record FILE` writes them while a person plays;
+// `--input FILE` replays them into a fresh world, which then goes through exactly the same
+// states (the same StateHash at the end): every command carries exact decimal numbers
+// (cm and degrees to 10^-6, like the scene files), and the live run applies the same
+// quantised values that it records.
+//
+//   # shizuku input log 1                      first line
+//   # scene lab real fixed step_hz 60          informative
+//   120 pose 0 10.500000 22.000000 0.000000 15.000000 0.000000 0.000000
+//   130 tap 0 open
+//   200 reset
+//   210 splash off
+//   220 model conventional
+//   900 end
+//
+// `pose I X Y Z THETA PHI PSI`: container I (0-based, scene order) takes that pose (cm,
+// degrees; CONTRACT.md's angles) through World::SetContainerPose. `tap I open|closed`:
+// World::SetSourceOpen. `reset`: the world is rebuilt from the scene. `splash on|off`: the
+// scene's splash feature for the next reset. `model key|conventional`: the world is rebuilt
+// with that model. `end`: the run's last step count. Steps count
+// from the program's start and keep counting across resets. Lines are in step order.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+
+namespace shizuku {
+
+enum class InputKind : uint8_t { kPose, kTap, kReset, kSplash, kModel, kEnd };
+
+struct InputRecord {
+  int64_t step;  ///< applied before this step (counted from the program's start)
+  InputKind kind;
+  int index;          ///< container (kPose) or source (kTap)
+  int64_t pos_e6[3];  ///< kPose: cm x 10^6
+  int64_t deg_e6[3];  ///< kPose: theta, phi, psi in degrees x 10^6
+  bool on;            ///< kTap: open; kSplash: on; kModel: conventional (else key)
+};
+
+/// One line, without the newline. False if it does not fit.
+bool InputLog_Format(const InputRecord& r, char* line, size_t n);
+/// Parses one line (no newline). 1: a record; 0: a blank or comment line; -1: an error
+/// (reason in `error`).
+int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n);
+
+/// A decimal number with at most 6 fraction digits, exactly: "-12.5" -> -12500000.
+bool InputLog_ParseE6(const char* text, int64_t* e6);
+/// Formats an e6 number as "-12.500000".
+void InputLog_FormatE6(int64_t e6, char* out, size_t n);
+
+struct InputLogWriter {
+  FILE* file;
+  uint64_t records;
+};
+/// Creates the log, writes the header lines; `info` is the second, informative line.
+bool InputLogWriter_Open(InputLogWriter* w, const char* path, const char* info, char* error,
+                         size_t n);
+void InputLogWriter_Write(InputLogWriter* w, const InputRecord& r);
+/// Flushes and closes; false if anything could not be written.
+bool InputLogWriter_Close(InputLogWriter* w);
+
+struct InputLogReader {
+  FILE* file;
+  int line;             ///< line number of the last line read
+  InputRecord pending;  ///< the next record, read ahead
+  bool has_pending;
+  bool failed;       ///< a bad line was found (message in `error`)
+  int64_t end_step;  ///< the `end` record's step; -1 if the log has none
+  char path[256];
+  char error[512];
+};
+/// Opens a log and finds its `end` step. False, with a one-line message, on any bad line.
+bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_t n);
+/// The next record to apply before `step`: true and fills `out` while there is one whose
+/// step is `step`. Records of earlier steps than `step` are an error (out of order).
+bool InputLogReader_Next(InputLogReader* r, int64_t step, InputRecord* out);
+void InputLogReader_Close(InputLogReader* r);
+
+}  // namespace shizuku

@@ -1,0 +1,212 @@
+#include "input_touch.h"
+
+#include <fcntl.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace shizuku {
+
+void TouchDecoder_Init(TouchDecoder* d) {
+  *d = TouchDecoder{};
+  for (int i = 0; i < kTouchSlots; ++i) d->pending[i].id = -1;
+  d->frame = TouchFrame{};
+  for (int i = 0; i < kTouchSlots; ++i) d->frame.slots[i].id = -1;
+}
+
+bool TouchDecoder_Event(TouchDecoder* d, uint16_t type, uint16_t code, int32_t value) {
+  ++d->events;
+  if (type == EV_SYN) {
+    if (code == SYN_DROPPED) {
+      d->dropping = true;
+      ++d->dropped;
+      return false;
+    }
+    if (code != SYN_REPORT) return false;
+    if (d->dropping) {
+      // The events since SYN_DROPPED are lost; drop the partial changes too.
+      d->dropping = false;
+      for (int i = 0; i < kTouchSlots; ++i) d->pending[i] = d->frame.slots[i];
+      return false;
+    }
+    d->frame.active = 0;
+    for (int i = 0; i < kTouchSlots; ++i) {
+      d->frame.slots[i] = d->pending[i];
+      if (d->pending[i].active) ++d->frame.active;
+    }
+    ++d->frames;
+    return true;
+  }
+  if (d->dropping || type != EV_ABS) return false;
+  if (code == ABS_MT_SLOT) {
+    if (value >= 0 && value < kTouchSlots) {
+      d->slot = value;
+    } else {
+      d->slot = -1;  // a slot this decoder does not keep: ignore its events
+      ++d->bad_slots;
+    }
+    return false;
+  }
+  if (d->slot < 0) return false;
+  TouchContact& c = d->pending[d->slot];
+  switch (code) {
+    case ABS_MT_TRACKING_ID:
+      c.id = value;
+      c.active = value >= 0;
+      break;
+    case ABS_MT_POSITION_X:
+      c.x = value;
+      break;
+    case ABS_MT_POSITION_Y:
+      c.y = value;
+      break;
+    default:
+      break;
+  }
+  return false;
+}
+
+void TouchDecoder_Feed(TouchDecoder* d, const void* bytes, size_t n,
+                       void (*on_frame)(void* user, const TouchFrame& f), void* user) {
+  const unsigned char* p = static_cast<const unsigned char*>(bytes);
+  constexpr size_t kSize = sizeof(struct input_event);
+  while (n > 0) {
+    const size_t k = kSize - d->partial_bytes < n ? kSize - d->partial_bytes : n;
+    memcpy(d->partial + d->partial_bytes, p, k);
+    d->partial_bytes += k;
+    p += k, n -= k;
+    if (d->partial_bytes < kSize) break;
+    d->partial_bytes = 0;
+    struct input_event ev;
+    memcpy(&ev, d->partial, kSize);
+    if (TouchDecoder_Event(d, ev.type, ev.code, ev.value) && on_frame != nullptr) {
+      on_frame(user, d->frame);
+    }
+  }
+}
+
+void TouchGesture_Init(TouchGesture* g, TouchAxes axes) {
+  *g = TouchGesture{};
+  g->axes = axes;
+  g->drag_slot = -1;
+}
+
+namespace {
+
+double Unit(int v, int lo, int hi) {
+  return hi > lo ? static_cast<double>(v - lo) / static_cast<double>(hi - lo) : 0.0;
+}
+
+}  // namespace
+
+int TouchGesture_Update(TouchGesture* g, const TouchFrame& f, TouchAction* out) {
+  int n = 0;
+  int active[kTouchSlots];
+  int count = 0;
+  for (int i = 0; i < kTouchSlots; ++i) {
+    if (f.slots[i].active) active[count++] = i;
+  }
+  auto at = [&](TouchActionType type, int slot) {
+    TouchAction a{};
+    a.type = type;
+    a.x = Unit(f.slots[slot].x, g->axes.x_min, g->axes.x_max);
+    a.y = Unit(f.slots[slot].y, g->axes.y_min, g->axes.y_max);
+    out[n++] = a;
+  };
+  if (count == 0) {
+    if (g->drag_slot >= 0) {
+      TouchAction a{};
+      a.type = TouchActionType::kRelease;
+      out[n++] = a;
+    }
+    g->drag_slot = -1;
+    g->twisting = false;
+  } else if (count == 1) {
+    const int s = active[0];
+    if (g->fingers == 0) {
+      g->drag_slot = s;
+      at(TouchActionType::kPress, s);
+    } else if (g->drag_slot == s) {
+      at(TouchActionType::kMove, s);
+    }
+    // One finger left of a twist: nothing until every finger is up.
+    g->twisting = false;
+  } else {
+    if (g->drag_slot >= 0) {
+      TouchAction a{};
+      a.type = TouchActionType::kRelease;
+      out[n++] = a;
+      g->drag_slot = -1;
+    }
+    const TouchContact& a = f.slots[active[0]];
+    const TouchContact& b = f.slots[active[1]];
+    // Screen y grows downwards: negate it so that a counter-clockwise turn is positive.
+    const double angle =
+        std::atan2(-static_cast<double>(b.y - a.y), static_cast<double>(b.x - a.x)) *
+        (180.0 / 3.14159265358979323846);
+    if (g->twisting) {
+      double delta = angle - g->last_angle;
+      while (delta > 180) delta -= 360;
+      while (delta < -180) delta += 360;
+      if (delta != 0) {
+        TouchAction t{};
+        t.type = TouchActionType::kTwist;
+        t.twist_deg = delta;
+        out[n++] = t;
+      }
+    }
+    g->twisting = true;
+    g->last_angle = angle;
+  }
+  g->fingers = count;
+  return n;
+}
+
+bool TouchDevice_Open(TouchDevice* t, const char* path, char* error, size_t n) {
+  *t = TouchDevice{};
+  TouchDecoder_Init(&t->decoder);
+  t->fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (t->fd < 0) {
+    snprintf(error, n, "touch: cannot open %s: %s", path, strerror(errno));
+    return false;
+  }
+  struct input_absinfo ax {
+  }, ay{};
+  if (ioctl(t->fd, EVIOCGABS(ABS_MT_POSITION_X), &ax) < 0 ||
+      ioctl(t->fd, EVIOCGABS(ABS_MT_POSITION_Y), &ay) < 0) {
+    snprintf(error, n, "touch: %s is not a multitouch device (no ABS_MT_POSITION_X/Y)", path);
+    close(t->fd);
+    t->fd = -1;
+    return false;
+  }
+  t->axes = TouchAxes{ax.minimum, ax.maximum, ay.minimum, ay.maximum};
+  return true;
+}
+
+bool TouchDevice_Poll(TouchDevice* t, void (*on_frame)(void* user, const TouchFrame& f),
+                      void* user) {
+  if (t->fd < 0) return false;
+  unsigned char buf[64 * sizeof(struct input_event)];
+  for (;;) {
+    const ssize_t got = read(t->fd, buf, sizeof buf);
+    if (got > 0) {
+      TouchDecoder_Feed(&t->decoder, buf, static_cast<size_t>(got), on_frame, user);
+      continue;
+    }
+    if (got < 0 && (errno == EAGAIN || errno == EINTR)) return true;
+    // 0 (end of a pipe) or ENODEV (the device was unplugged).
+    TouchDevice_Close(t);
+    return false;
+  }
+}
+
+void TouchDevice_Close(TouchDevice* t) {
+  if (t->fd >= 0) close(t->fd);
+  t->fd = -1;
+}
+
+}  // namespace shizuku

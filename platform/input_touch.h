@@ -1,0 +1,89 @@
+// Touch input from a Linux evdev device (multitouch protocol B), and the gestures the demo
+// uses: one finger drags the selected container, two fingers twisted tilt it.
+//
+// Protocol B: ABS_MT_SLOT selects a slot; ABS_MT_TRACKING_ID >= 0 starts a contact in it,
+// -1 ends it; ABS_MT_POSITION_X/Y move it; SYN_REPORT ends a frame. Slots keep their state
+// between frames and only changes are sent. SYN_DROPPED (the kernel's buffer overran) makes
+// the decoder ignore everything up to the next SYN_REPORT; the contacts then are what the
+// events after it say (a device read through a pipe cannot be asked for its full state).
+//
+// Records are `struct input_event` as the running system defines it: 24 bytes on x86-64 and
+// arm64, 16 on armhf. The decoder reassembles records split across reads.
+#pragma once
+
+#include <linux/input.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace shizuku {
+
+constexpr int kTouchSlots = 10;
+
+struct TouchContact {
+  bool active;
+  int id;    ///< tracking id
+  int x, y;  ///< device units
+};
+
+struct TouchFrame {
+  TouchContact slots[kTouchSlots];
+  int active;  ///< contacts down
+};
+
+struct TouchDecoder {
+  TouchContact pending[kTouchSlots];  ///< state being changed by the current frame
+  TouchFrame frame;                   ///< the last complete frame
+  int slot;                           ///< the slot ABS_MT_SLOT selected
+  bool dropping;                      ///< after SYN_DROPPED, until SYN_REPORT
+  unsigned char partial[sizeof(struct input_event)];
+  size_t partial_bytes;
+  uint64_t events, frames, dropped, bad_slots;
+};
+
+void TouchDecoder_Init(TouchDecoder* d);
+/// One event; true when it completed a frame (d->frame is then the new state).
+bool TouchDecoder_Event(TouchDecoder* d, uint16_t type, uint16_t code, int32_t value);
+/// Raw bytes from the device (any split); calls on_frame(user, frame) for every frame.
+void TouchDecoder_Feed(TouchDecoder* d, const void* bytes, size_t n,
+                       void (*on_frame)(void* user, const TouchFrame& f), void* user);
+
+/// The device's axis ranges (EVIOCGABS), to map contacts into 0..1.
+struct TouchAxes {
+  int x_min, x_max, y_min, y_max;
+};
+
+enum class TouchActionType : uint8_t { kPress, kMove, kRelease, kTwist };
+struct TouchAction {
+  TouchActionType type;
+  double x, y;       ///< kPress, kMove: the finger, 0..1 across the device's axes
+  double twist_deg;  ///< kTwist: counter-clockwise (as seen) turn of the two fingers
+};
+
+/// One finger: press, move, release. A second finger ends the drag (release) and from then
+/// on the turn of the line between the two fingers, frame to frame, is a twist.
+struct TouchGesture {
+  TouchAxes axes;
+  int fingers;        ///< contacts down at the last frame
+  int drag_slot;      ///< the dragging finger's slot, -1: none
+  double last_angle;  ///< degrees, the two fingers' line at the last frame
+  bool twisting;
+};
+
+void TouchGesture_Init(TouchGesture* g, TouchAxes axes);
+/// The actions a new frame makes (at most 3) into out; returns how many.
+int TouchGesture_Update(TouchGesture* g, const TouchFrame& f, TouchAction* out);
+
+/// An evdev touch device (/dev/input/eventN), read without blocking.
+struct TouchDevice {
+  int fd;
+  TouchDecoder decoder;
+  TouchAxes axes;
+};
+bool TouchDevice_Open(TouchDevice* t, const char* path, char* error, size_t n);
+/// Reads what is there; false when the device is gone (unplugged; it is then closed).
+bool TouchDevice_Poll(TouchDevice* t, void (*on_frame)(void* user, const TouchFrame& f),
+                      void* user);
+void TouchDevice_Close(TouchDevice* t);
+
+}  // namespace shizuku

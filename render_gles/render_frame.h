@@ -1,0 +1,111 @@
+// From a World<R> to a RenderFrame: reads the core's state after a step (poses, levels,
+// volumes, the envelope mesh) and converts it to float for drawing. Header-only because the
+// world is a template over its scalar type; computes no physics.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "render_gles/renderer.h"
+#include "shizuku/envelope.h"
+#include "shizuku/world.h"
+
+namespace shizuku {
+
+/// Where the spilled puddle is drawn. The core only counts the spilled volume
+/// (World::ground_ul); the puddle is centred on where falling liquid was seen reaching the
+/// table: each increase of the spilled volume is credited to the lowest falling particle.
+struct PuddleState {
+  float ground_y;              ///< cm, the table top
+  double x_sum, z_sum;         ///< cm x µL
+  double weight;               ///< µL credited so far
+  int64_t last_ground_ul;      ///< World::ground_ul at the last frame
+  float default_x, default_z;  ///< cm, before any liquid was seen landing
+};
+
+inline void PuddleState_Init(PuddleState* p, const SceneDesc& scene) {
+  *p = PuddleState{};
+  p->ground_y = static_cast<float>(static_cast<double>(scene.ground_y.e6) / 1e6);
+  if (scene.source_count > 0) {
+    p->default_x = static_cast<float>(static_cast<double>(scene.sources[0].position.x.e6) / 1e6);
+    p->default_z = static_cast<float>(static_cast<double>(scene.sources[0].position.z.e6) / 1e6);
+  }
+}
+
+template <class R>
+inline V3 Render_ToV3(Vec3<R> v) {
+  return {static_cast<float>(ToDouble(v.x)), static_cast<float>(ToDouble(v.y)),
+          static_cast<float>(ToDouble(v.z))};
+}
+
+/// Fills `f` from the world; builds the falling liquid's mesh into `envelope` (may be null:
+/// none drawn): the envelope tubes of the key-particle model, or, for the conventional
+/// model, a quad per particle facing `camera` (needed then). `hud` and `selected` are left
+/// as they were.
+template <class R>
+void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState* puddle,
+                           RenderFrame* f, const Camera* camera = nullptr) {
+  f->container_count = w.container_count();
+  for (int i = 0; i < w.container_count(); ++i) {
+    const ContainerState<R>& c = w.container(i);
+    RenderContainer& rc = f->containers[i];
+    rc.position = Render_ToV3(c.pose.position);
+    rc.axis_x = Render_ToV3(c.rotation.c0);
+    rc.axis_y = Render_ToV3(c.rotation.c1);
+    rc.axis_z = Render_ToV3(c.rotation.c2);
+    rc.up_local = Render_ToV3(c.up_local);
+    rc.level = static_cast<float>(ToDouble(c.level));
+    rc.volume_ml = static_cast<float>(static_cast<double>(c.volume_ul) / 1000.0);
+  }
+  f->source_count = w.source_count();
+  for (int i = 0; i < w.source_count(); ++i) f->source_open[i] = w.source(i).is_open;
+  const int64_t ground = w.ground_ul();
+  if (puddle != nullptr) {
+    if (ground > puddle->last_ground_ul) {
+      const Pool<KeyParticle<R>>& pool = w.particles();
+      float best = 1e30f, bx = 0, bz = 0;
+      for (uint16_t s = 1; s <= pool.capacity(); ++s) {
+        if (!pool.AliveAt(s)) continue;
+        const V3 p = Render_ToV3(pool.At(s).position);
+        if (p.y < best) best = p.y, bx = p.x, bz = p.z;
+      }
+      if (best < puddle->ground_y + 3.0f) {
+        const double dv = static_cast<double>(ground - puddle->last_ground_ul);
+        puddle->x_sum += bx * dv;
+        puddle->z_sum += bz * dv;
+        puddle->weight += dv;
+      }
+    }
+    puddle->last_ground_ul = ground;
+    f->puddle_x =
+        puddle->weight > 0 ? static_cast<float>(puddle->x_sum / puddle->weight) : puddle->default_x;
+    f->puddle_z =
+        puddle->weight > 0 ? static_cast<float>(puddle->z_sum / puddle->weight) : puddle->default_z;
+  }
+  f->ground_ml = static_cast<float>(static_cast<double>(ground) / 1000.0);
+  f->conventional = w.model() == ModelKind::kConventional;
+  if (envelope != nullptr && !f->conventional) Envelope_BuildMesh(w, envelope, true);
+  if (envelope != nullptr && f->conventional) {
+    envelope->vertex_count = envelope->index_count = 0;
+    if (camera != nullptr) {
+      // Each particle as a quad of its own sphere's size (volume 1000 / N µL), a little larger
+      // so that neighbours overlap into a stream.
+      const Pool<Grain<R>>& grains = w.grains();
+      float half = 0.1f;
+      for (uint16_t s = 1; s <= grains.capacity(); ++s) {
+        if (!grains.AliveAt(s)) continue;
+        const double cm3 = static_cast<double>(grains.At(s).volume_ul) / 1000.0;
+        half = static_cast<float>(1.3 * std::cbrt(3.0 * cm3 / (4.0 * 3.14159265358979)));
+        break;
+      }
+      const V3 fwd = V3_Normalize(camera->target - camera->eye);
+      const V3 right = V3_Normalize(V3_Cross(fwd, camera->up));
+      const V3 up = V3_Cross(right, fwd);
+      const float r3[3] = {right.x, right.y, right.z}, u3[3] = {up.x, up.y, up.z};
+      Conventional_BuildQuads(w, r3, u3, half, envelope);
+    }
+  }
+  f->envelope = envelope;
+}
+
+}  // namespace shizuku

@@ -1,0 +1,104 @@
+// shizuku_render: draws one scene with OpenGL ES 2.0 (WebGL 1 compatible: buffer objects
+// only, no extensions). It draws what the core produced and computes no physics.
+//
+// What is drawn, in order (docs/rendering.md):
+//   opaque:       the table, the taps (a pipe per source, its knob green when open)
+//   translucent:  the spilled puddle; the falling liquid (the core's envelope meshes, or the
+//                 conventional model's camera-facing particle quads); then
+//                 the containers from the farthest to the nearest, each as glass back faces,
+//                 the liquid body (its inner solid below the level plane, with the flat
+//                 top), glass front faces and the rim highlight
+//   overlay:      the heads-up text (built-in 5x7 font)
+//
+// GPU memory is fixed at Renderer_Create: one static vertex/index buffer pair for all the
+// scene's fixed geometry, one dynamic pair for the envelope meshes, one dynamic vertex
+// buffer for the liquid bodies and one for the text. Nothing is allocated per frame.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "render_gles/render_math.h"
+#include "shizuku/envelope.h"
+#include "shizuku/scene.h"
+
+namespace shizuku {
+
+constexpr uint32_t kRenderEnvelopeVertices = 16384;  ///< envelope mesh capacity (vertices)
+constexpr uint32_t kRenderEnvelopeIndices = 6 * 16384;
+constexpr uint32_t kRenderLiquidVertices = 65536;  ///< all liquid bodies of one frame
+constexpr int kRenderHudChars = 2048;              ///< characters of heads-up text
+
+/// One container as the core left it after a step.
+struct RenderContainer {
+  V3 position;                ///< C, cm, world
+  V3 axis_x, axis_y, axis_z;  ///< rotation columns: the container's axes in the world
+  V3 up_local;                ///< world up in container coordinates
+  float level;                ///< cm: the liquid's level above C (world height)
+  float volume_ml;            ///< liquid inside; 0 draws no liquid
+};
+
+/// Everything that changes from frame to frame.
+struct RenderFrame {
+  int container_count;
+  RenderContainer containers[kMaxContainers];
+  int source_count;
+  bool source_open[kMaxSources];
+  float ground_ml;             ///< spilled on the table (the puddle's volume)
+  float puddle_x, puddle_z;    ///< cm, where the puddle is centred
+  const MeshBuffer* envelope;  ///< the falling liquid (Envelope_BuildMesh), or null
+  bool conventional;           ///< `envelope` holds the conventional model's particle quads
+  int selected;                ///< container drawn with a highlighted rim; -1: none
+  const char* hud;             ///< heads-up text, lines split by '\n'; null: none
+};
+
+/// What to draw (tests turn parts off to find the pixels each part covers).
+struct RenderLayers {
+  bool table = true;
+  bool taps = true;
+  bool puddle = true;
+  bool envelope = true;
+  bool glass = true;
+  bool liquid = true;
+  bool hud = true;
+};
+
+/// Counters of the last Renderer_Draw.
+struct RenderStats {
+  int draw_calls;
+  uint32_t envelope_vertices;
+  uint32_t envelope_segments_dropped;  ///< left out by Envelope_BuildMesh (buffer full)
+  uint32_t liquid_vertices;
+  int liquid_overflow;  ///< containers whose liquid did not fit (not drawn)
+};
+
+/// Colours derived from the scene (RGBA 0..1): each container's glass and liquid, the
+/// falling liquid, the puddle.
+struct RenderPalette {
+  float glass[kMaxContainers][4];
+  float liquid[kMaxContainers][4];
+  float stream[4];
+};
+RenderPalette Render_Palette(const SceneDesc& scene);
+
+/// The default view of a scene: from the front (+z), somewhat above, everything that the
+/// scene places (containers, their tracks, taps) in the picture.
+Camera Render_DefaultCamera(const SceneDesc& scene, int width, int height);
+
+struct Renderer;
+
+/// Needs a current GLES 2.0 context. Builds the scene's fixed geometry and every buffer.
+/// Null on failure, with a one-line reason in `error`.
+Renderer* Renderer_Create(const SceneDesc& scene, char* error, size_t error_size);
+void Renderer_Destroy(Renderer* r);
+
+/// Draws one frame into the current framebuffer (width x height pixels).
+void Renderer_Draw(Renderer* r, const RenderFrame& frame, int width, int height);
+
+Camera* Renderer_Camera(Renderer* r);
+RenderLayers* Renderer_Layers(Renderer* r);
+RenderStats Renderer_Stats(const Renderer* r);
+/// The first GL error since the last call (0: none), as glGetError gives it.
+unsigned Renderer_GlError();
+
+}  // namespace shizuku

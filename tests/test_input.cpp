@@ -1,0 +1,717 @@
+// Input without a window: evdev touch decoded from a pipe of input_event records, the
+// Polhemus tracker over a pseudo-terminal, input logs and their replay, the input -> pose
+// mapping, the PNG writer.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "input_control.h"
+#include "input_log.h"
+#include "input_touch.h"
+#include "input_tracker.h"
+#include "png_write.h"
+#include "shizuku/scene.h"
+#include "shizuku/world.h"
+
+namespace shizuku {
+namespace {
+
+std::string TempPath(const char* name) {
+  const char* dir = getenv("TMPDIR");
+  std::string p = dir != nullptr && dir[0] != 0 ? dir : "/tmp";
+  p += "/shizuku_test_";
+  p += std::to_string(getpid());
+  p += "_";
+  p += name;
+  return p;
+}
+
+// ---- Touch: protocol B through a pipe ----------------------------------------------------------
+
+struct Pipe {
+  int fd[2] = {-1, -1};
+  Pipe() { EXPECT_EQ(pipe(fd), 0); }
+  ~Pipe() {
+    if (fd[0] >= 0) close(fd[0]);
+    if (fd[1] >= 0) close(fd[1]);
+  }
+  void Event(uint16_t type, uint16_t code, int32_t value) {
+    struct input_event ev;
+    memset(&ev, 0, sizeof ev);
+    ev.type = type;
+    ev.code = code;
+    ev.value = value;
+    ASSERT_EQ(write(fd[1], &ev, sizeof ev), static_cast<ssize_t>(sizeof ev));
+  }
+  void Syn() { Event(EV_SYN, SYN_REPORT, 0); }
+};
+
+struct Frames {
+  std::vector<TouchFrame> all;
+  static void On(void* user, const TouchFrame& f) { static_cast<Frames*>(user)->all.push_back(f); }
+};
+
+// Reads everything in the pipe, `chunk` bytes at a time (records split across reads).
+void Drain(Pipe* p, TouchDecoder* d, Frames* frames, size_t chunk) {
+  close(p->fd[1]);
+  p->fd[1] = -1;
+  unsigned char buf[256];
+  for (;;) {
+    const ssize_t n = read(p->fd[0], buf, chunk < sizeof buf ? chunk : sizeof buf);
+    if (n <= 0) break;
+    TouchDecoder_Feed(d, buf, static_cast<size_t>(n), Frames::On, frames);
+  }
+}
+
+TEST(Touch, DecodesOneFingerFromAPipeWhateverTheReadSize) {
+  for (size_t chunk : {sizeof(struct input_event), size_t{1}, size_t{7}, size_t{200}}) {
+    Pipe p;
+    p.Event(EV_ABS, ABS_MT_SLOT, 0);
+    p.Event(EV_ABS, ABS_MT_TRACKING_ID, 42);
+    p.Event(EV_ABS, ABS_MT_POSITION_X, 100);
+    p.Event(EV_ABS, ABS_MT_POSITION_Y, 200);
+    p.Event(EV_KEY, BTN_TOUCH, 1);
+    p.Syn();
+    p.Event(EV_ABS, ABS_MT_POSITION_X, 150);  // only changes are sent
+    p.Syn();
+    p.Event(EV_ABS, ABS_MT_TRACKING_ID, -1);
+    p.Syn();
+    TouchDecoder d;
+    TouchDecoder_Init(&d);
+    Frames f;
+    Drain(&p, &d, &f, chunk);
+    ASSERT_EQ(f.all.size(), 3u) << "chunk " << chunk;
+    EXPECT_EQ(f.all[0].active, 1);
+    EXPECT_EQ(f.all[0].slots[0].id, 42);
+    EXPECT_EQ(f.all[0].slots[0].x, 100);
+    EXPECT_EQ(f.all[0].slots[0].y, 200);
+    EXPECT_EQ(f.all[1].slots[0].x, 150);
+    EXPECT_EQ(f.all[1].slots[0].y, 200);  // kept from the earlier frame
+    EXPECT_EQ(f.all[2].active, 0);
+    EXPECT_EQ(d.partial_bytes, 0u);
+  }
+}
+
+TEST(Touch, TwoFingersTwistAndOneFingerDrags) {
+  Pipe p;
+  // Finger A down at (100, 500), moves right.
+  p.Event(EV_ABS, ABS_MT_SLOT, 0);
+  p.Event(EV_ABS, ABS_MT_TRACKING_ID, 1);
+  p.Event(EV_ABS, ABS_MT_POSITION_X, 100);
+  p.Event(EV_ABS, ABS_MT_POSITION_Y, 500);
+  p.Syn();
+  p.Event(EV_ABS, ABS_MT_POSITION_X, 300);
+  p.Syn();
+  // Finger B at (500, 500): the drag ends, a twist starts.
+  p.Event(EV_ABS, ABS_MT_SLOT, 1);
+  p.Event(EV_ABS, ABS_MT_TRACKING_ID, 2);
+  p.Event(EV_ABS, ABS_MT_POSITION_X, 500);
+  p.Event(EV_ABS, ABS_MT_POSITION_Y, 500);
+  p.Syn();
+  // B turns 30 degrees counter-clockwise (as seen, y down) about A.
+  const double a = 30 * 3.14159265358979 / 180;
+  p.Event(EV_ABS, ABS_MT_POSITION_X, static_cast<int32_t>(std::lround(300 + 200 * std::cos(a))));
+  p.Event(EV_ABS, ABS_MT_POSITION_Y, static_cast<int32_t>(std::lround(500 - 200 * std::sin(a))));
+  p.Syn();
+  // Both up.
+  p.Event(EV_ABS, ABS_MT_TRACKING_ID, -1);
+  p.Event(EV_ABS, ABS_MT_SLOT, 0);
+  p.Event(EV_ABS, ABS_MT_TRACKING_ID, -1);
+  p.Syn();
+  TouchDecoder d;
+  TouchDecoder_Init(&d);
+  Frames f;
+  Drain(&p, &d, &f, 64);
+  ASSERT_EQ(f.all.size(), 5u);
+  TouchGesture g;
+  TouchGesture_Init(&g, TouchAxes{0, 1000, 0, 1000});
+  std::vector<TouchAction> acts;
+  for (const TouchFrame& fr : f.all) {
+    TouchAction out[4];
+    const int n = TouchGesture_Update(&g, fr, out);
+    for (int i = 0; i < n; ++i) acts.push_back(out[i]);
+  }
+  ASSERT_EQ(acts.size(), 4u);
+  EXPECT_EQ(acts[0].type, TouchActionType::kPress);
+  EXPECT_DOUBLE_EQ(acts[0].x, 0.1);
+  EXPECT_DOUBLE_EQ(acts[0].y, 0.5);
+  EXPECT_EQ(acts[1].type, TouchActionType::kMove);
+  EXPECT_DOUBLE_EQ(acts[1].x, 0.3);
+  EXPECT_EQ(acts[2].type, TouchActionType::kRelease);
+  EXPECT_EQ(acts[3].type, TouchActionType::kTwist);
+  EXPECT_NEAR(acts[3].twist_deg, 30.0, 0.5);
+}
+
+TEST(Touch, SynDroppedDiscardsUntilTheNextReport) {
+  TouchDecoder d;
+  TouchDecoder_Init(&d);
+  EXPECT_FALSE(TouchDecoder_Event(&d, EV_ABS, ABS_MT_TRACKING_ID, 5));
+  EXPECT_FALSE(TouchDecoder_Event(&d, EV_ABS, ABS_MT_POSITION_X, 10));
+  EXPECT_TRUE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  EXPECT_EQ(d.frame.slots[0].x, 10);
+  // Overrun: the move to 99 is lost with the rest of that frame.
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_POSITION_X, 50);
+  TouchDecoder_Event(&d, EV_SYN, SYN_DROPPED, 0);
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_POSITION_X, 99);
+  EXPECT_FALSE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  EXPECT_EQ(d.frame.slots[0].x, 10);
+  EXPECT_EQ(d.dropped, 1u);
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_POSITION_X, 70);
+  EXPECT_TRUE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  EXPECT_EQ(d.frame.slots[0].x, 70);
+  // A slot beyond what the decoder keeps is ignored, not written out of bounds.
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_SLOT, 1000);
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_TRACKING_ID, 7);
+  EXPECT_TRUE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  EXPECT_EQ(d.frame.active, 1);
+  EXPECT_EQ(d.bad_slots, 1u);
+}
+
+// ---- Tracker records --------------------------------------------------------------------------
+
+TEST(Tracker, ParsesAWellFormedRecordInInchesAndCentimetres) {
+  const char* line = "01   12.34  -5.67  89.01  45.00 -10.50 179.99";
+  ASSERT_EQ(strlen(line), 45u);
+  TrackerSample s{};
+  ASSERT_EQ(Tracker_ParseRecord(line, 45, false, &s), 1);
+  EXPECT_EQ(s.station, 1);
+  EXPECT_EQ(s.status, ' ');
+  EXPECT_NEAR(s.pos_cm[0], 12.34 * 2.54, 1e-9);
+  EXPECT_NEAR(s.pos_cm[1], -5.67 * 2.54, 1e-9);
+  EXPECT_NEAR(s.pos_cm[2], 89.01 * 2.54, 1e-9);
+  EXPECT_DOUBLE_EQ(s.az, 45.0);
+  EXPECT_DOUBLE_EQ(s.el, -10.5);
+  EXPECT_DOUBLE_EQ(s.roll, 179.99);
+  ASSERT_EQ(Tracker_ParseRecord(line, 45, true, &s), 1);
+  EXPECT_DOUBLE_EQ(s.pos_cm[0], 12.34);
+  // Position only (3 fields).
+  ASSERT_EQ(Tracker_ParseRecord("02E   1.00   2.00   3.00", 24, true, &s), 1);
+  EXPECT_EQ(s.station, 2);
+  EXPECT_EQ(s.status, 'E');
+  EXPECT_FALSE(s.has_angles);
+}
+
+TEST(Tracker, FieldsThatTouchAreCutByWidth) {
+  // "-123.45-100.00" and "13.98-0.9712"-like runs: no space between fields.
+  const char* line = "01 -123.45-100.00  13.98-0.9712-179.99+180.00";
+  ASSERT_EQ(strlen(line), 45u);
+  TrackerSample s{};
+  ASSERT_EQ(Tracker_ParseRecord(line, 45, true, &s), 1);
+  EXPECT_DOUBLE_EQ(s.pos_cm[0], -123.45);
+  EXPECT_DOUBLE_EQ(s.pos_cm[1], -100.0);
+  EXPECT_DOUBLE_EQ(s.pos_cm[2], 13.98);
+  EXPECT_NEAR(s.az, -0.9712, 1e-12);
+  EXPECT_DOUBLE_EQ(s.el, -179.99);
+  EXPECT_DOUBLE_EQ(s.roll, 180.0);
+}
+
+TEST(Tracker, GarbagePartialAndOtherStationsAreCountedNotFatal) {
+  TrackerParser p;
+  TrackerParser_Init(&p, 1, true);
+  std::string in;
+  in += "01   12.34  -5.67  89.01  45.00 -10.50 179.99\r\n";  // good
+  in += "  89.01  45.00 -10.50 179.99\r\n";                   // tail of a record: partial
+  in += "hello, world\r\n";                                   // garbage
+  in += "02    1.00   2.00   3.00   4.00   5.00   6.00\r\n";  // another station
+  in += "01   1x.34  -5.67  89.01  45.00 -10.50 179.99\r\n";  // bad field: garbage
+  in += std::string(300, '7') + "\r\n";                       // far too long: garbage
+  in += "\r\n";                                               // empty: nothing
+  in += "01    1.00   2.00   3.00   4.00   5.00   6.00\r\n";  // good
+  in += "01    9.00   9.";                                    // cut off
+  // Every split of the stream gives the same counts.
+  for (size_t split : {size_t{1}, size_t{3}, size_t{47}, in.size()}) {
+    TrackerParser_Init(&p, 1, true);
+    for (size_t i = 0; i < in.size(); i += split) {
+      const size_t n = in.size() - i < split ? in.size() - i : split;
+      TrackerParser_Feed(&p, reinterpret_cast<const uint8_t*>(in.data() + i), n);
+    }
+    TrackerParser_Drop(&p);  // the line is lost: the device went away
+    EXPECT_EQ(p.records, 2u) << split;
+    EXPECT_EQ(p.garbage, 3u) << split;
+    EXPECT_EQ(p.partial, 2u) << split;
+    EXPECT_EQ(p.other_station, 1u) << split;
+    EXPECT_DOUBLE_EQ(p.last.pos_cm[2], 3.0);
+    EXPECT_DOUBLE_EQ(p.last.roll, 6.0);
+  }
+}
+
+TEST(Tracker, CalibrationMapsAxesScaleAndOrigin) {
+  TrackerCalibration c;
+  int axes[3];
+  EXPECT_FALSE(Tracker_ParseAxes("x,x,z", axes));
+  EXPECT_FALSE(Tracker_ParseAxes("x,y", axes));
+  ASSERT_TRUE(Tracker_ParseAxes("y,-z,-x", c.axes));
+  c.scale = 2;
+  TrackerSample s{};
+  s.pos_cm[0] = 1, s.pos_cm[1] = 2, s.pos_cm[2] = 3;
+  s.az = 10, s.el = 20, s.roll = 30;
+  double pos[3], ang[3];
+  Tracker_ToWorld(c, s, pos, ang);
+  EXPECT_DOUBLE_EQ(pos[0], 4);
+  EXPECT_DOUBLE_EQ(pos[1], -6);
+  EXPECT_DOUBLE_EQ(pos[2], -2);
+  EXPECT_DOUBLE_EQ(ang[0], 30);  // theta = roll
+  EXPECT_DOUBLE_EQ(ang[1], 20);  // phi = elevation
+  EXPECT_DOUBLE_EQ(ang[2], 10);  // psi = azimuth
+  const double here[3] = {25, 22, 0};
+  Tracker_CalibrateOrigin(&c, s, here);
+  Tracker_ToWorld(c, s, pos, ang);
+  EXPECT_DOUBLE_EQ(pos[0], 25);
+  EXPECT_DOUBLE_EQ(pos[1], 22);
+  EXPECT_DOUBLE_EQ(pos[2], 0);
+}
+
+// ---- Tracker device over a pseudo-terminal -----------------------------------------------------
+
+void MakeRaw(int fd) {
+  struct termios t;
+  ASSERT_EQ(tcgetattr(fd, &t), 0);
+  cfmakeraw(&t);
+  ASSERT_EQ(tcsetattr(fd, TCSANOW, &t), 0);
+}
+
+// A pseudo-terminal pair in raw mode both ends (a cooked one turns CR into NL, delivers lines
+// and echoes): the test holds `device` and plays the tracker on it.
+struct Pty {
+  int device = -1, line = -1;
+  char name[128] = {0};
+  bool Open() {
+    if (openpty(&device, &line, name, nullptr, nullptr) != 0) return false;
+    MakeRaw(device);
+    MakeRaw(line);
+    return true;
+  }
+  void Send(const std::string& s) {
+    ASSERT_EQ(write(device, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+  }
+  std::string Receive() {
+    std::string got;
+    char buf[256];
+    for (int tries = 0; tries < 50; ++tries) {
+      const int flags = fcntl(device, F_GETFL);
+      fcntl(device, F_SETFL, flags | O_NONBLOCK);
+      const ssize_t n = read(device, buf, sizeof buf);
+      fcntl(device, F_SETFL, flags);
+      if (n > 0) {
+        got.append(buf, static_cast<size_t>(n));
+      } else if (!got.empty()) {
+        break;
+      } else {
+        usleep(2000);
+      }
+    }
+    return got;
+  }
+  void Close() {
+    if (device >= 0) close(device);
+    if (line >= 0) close(line);
+    device = line = -1;
+  }
+};
+
+// Polls until `pred` holds or a second has passed.
+template <class F>
+bool PollUntil(TrackerDevice* t, int64_t* now_ms, F pred) {
+  for (int i = 0; i < 200; ++i) {
+    TrackerDevice_Poll(t, *now_ms);
+    if (pred()) return true;
+    usleep(5000);
+    *now_ms += 5;
+  }
+  return false;
+}
+
+TEST(TrackerDevice, ReadsRecordsSurvivesGarbageAndReconnectsAfterAnUnplug) {
+  Pty pty;
+  ASSERT_TRUE(pty.Open());
+  // The program opens a stable name, as udev's /dev/serial/by-id links are.
+  const std::string link = TempPath("tracker");
+  unlink(link.c_str());
+  ASSERT_EQ(symlink(pty.name, link.c_str()), 0);
+  close(pty.line);  // only the program keeps the line open
+  pty.line = -1;
+
+  TrackerConfig cfg;
+  cfg.station = 1;
+  cfg.baud = 115200;
+  cfg.centimetres = true;
+  TrackerDevice t;
+  char error[256];
+  int64_t now = 1000;
+  ASSERT_TRUE(TrackerDevice_Open(&t, link.c_str(), cfg, now, error, sizeof error)) << error;
+  // The set-up commands: ASCII, output list, centimetres, continuous.
+  EXPECT_EQ(pty.Receive(), std::string(Tracker_SetupCommands(true)));
+  EXPECT_EQ(std::string(Tracker_SetupCommands(true)), "cFO2,4,1\ruC");
+
+  pty.Send("1.00 -10.50 179.99\r\n");  // the tail of a record sent before we listened
+  pty.Send("01    1.00   2.00   3.00  10.00  20.00  30.00\r\n");
+  pty.Send("\x01\x02garbage\xff\r\n");
+  pty.Send("01    4.00   5.");                     // half a record...
+  pty.Send("00   6.00  40.00  50.00  60.00\r\n");  // ...and the rest in another write
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.parser.records == 2; }));
+  EXPECT_EQ(t.parser.garbage, 1u);
+  EXPECT_EQ(t.parser.partial, 1u);
+  EXPECT_DOUBLE_EQ(t.parser.last.pos_cm[1], 5.0);
+  EXPECT_DOUBLE_EQ(t.parser.last.roll, 60.0);
+
+  // Unplugged in the middle of a record: the line hangs up.
+  pty.Send("01    7.00");
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.parser.length > 0; }));
+  pty.Close();
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.fd < 0; }));
+  EXPECT_EQ(t.unplugs, 1u);
+  EXPECT_EQ(t.parser.partial, 2u);  // the record cut by the unplug
+  EXPECT_NE(strstr(t.error, "lost"), nullptr) << t.error;
+  // Nothing there: polling keeps trying, without crashing and without spinning on open().
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(TrackerDevice_Poll(&t, now));
+
+  // Plugged back (a new terminal behind the same name).
+  Pty again;
+  ASSERT_TRUE(again.Open());
+  unlink(link.c_str());
+  ASSERT_EQ(symlink(again.name, link.c_str()), 0);
+  close(again.line);
+  again.line = -1;
+  now += kTrackerRetryMs;
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.fd >= 0; }));
+  EXPECT_EQ(t.connects, 2u);
+  EXPECT_EQ(again.Receive(), std::string(Tracker_SetupCommands(true)));
+  again.Send("01   -1.00  -2.00  -3.00   1.00   2.00   3.00\r\n");
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.parser.records == 3; }));
+  EXPECT_DOUBLE_EQ(t.parser.last.pos_cm[0], -1.0);
+  TrackerDevice_Close(&t);
+  again.Close();
+  unlink(link.c_str());
+}
+
+TEST(TrackerDevice, ClosingTheFarEndGivesEioAndAPlugBackIsCounted) {
+  // Here the program holds the master side and the test plays the device on the slave:
+  // when the slave closes, reading the master fails with EIO.
+  int master = -1, slave = -1;
+  char name[128];
+  ASSERT_EQ(openpty(&master, &slave, name, nullptr, nullptr), 0);
+  MakeRaw(master);
+  MakeRaw(slave);
+  TrackerConfig cfg;
+  cfg.centimetres = true;
+  TrackerDevice t{};
+  TrackerDevice_AttachFd(&t, master, cfg);
+  const char rec[] = "01    1.00   2.00   3.00  10.00  20.00  30.00\r\n";
+  ASSERT_EQ(write(slave, rec, sizeof rec - 1), static_cast<ssize_t>(sizeof rec - 1));
+  int64_t now = 0;
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.parser.records == 1; }));
+  close(slave);
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.fd < 0; }));
+  EXPECT_EQ(t.unplugs, 1u);
+  EXPECT_NE(strstr(t.error, "Input/output error"), nullptr) << t.error;
+  EXPECT_FALSE(TrackerDevice_Poll(&t, now + 10000));  // no path: it stays unplugged
+
+  int master2 = -1, slave2 = -1;
+  ASSERT_EQ(openpty(&master2, &slave2, name, nullptr, nullptr), 0);
+  MakeRaw(master2);
+  MakeRaw(slave2);
+  TrackerDevice_AttachFd(&t, master2, cfg);
+  EXPECT_EQ(t.connects, 2u);
+  ASSERT_EQ(write(slave2, rec, sizeof rec - 1), static_cast<ssize_t>(sizeof rec - 1));
+  ASSERT_TRUE(PollUntil(&t, &now, [&] { return t.parser.records == 2; }));
+  EXPECT_EQ(t.unplugs, 1u);
+  TrackerDevice_Close(&t);
+  close(slave2);
+}
+
+TEST(TrackerDevice, RejectsABadBaudAndAMissingDeviceClearly) {
+  TrackerConfig cfg;
+  cfg.baud = 1234;
+  TrackerDevice t;
+  char error[256];
+  EXPECT_FALSE(TrackerDevice_Open(&t, "/dev/null", cfg, 0, error, sizeof error));
+  EXPECT_NE(strstr(error, "baud 1234"), nullptr) << error;
+  cfg.baud = 9600;
+  EXPECT_FALSE(TrackerDevice_Open(&t, "/nonexistent/ttyUSB9", cfg, 0, error, sizeof error));
+  EXPECT_NE(strstr(error, "cannot open /nonexistent/ttyUSB9"), nullptr) << error;
+  EXPECT_EQ(strchr(error, '\n'), nullptr);
+  EXPECT_FALSE(TrackerDevice_Poll(&t, 0));  // before the retry time: nothing, no crash
+  EXPECT_FALSE(TrackerDevice_Poll(&t, kTrackerRetryMs * 2));
+  TrackerDevice_Close(&t);
+}
+
+// ---- Input logs
+// ----------------------------------------------------------------------------------
+
+TEST(InputLog, LinesRoundTripWithExactNumbers) {
+  InputRecord r{};
+  r.step = 120;
+  r.kind = InputKind::kPose;
+  r.index = 2;
+  r.pos_e6[0] = 10500000, r.pos_e6[1] = -500000, r.pos_e6[2] = 1;
+  r.deg_e6[0] = 110000000, r.deg_e6[1] = -1, r.deg_e6[2] = 0;
+  char line[256], error[128];
+  ASSERT_TRUE(InputLog_Format(r, line, sizeof line));
+  EXPECT_STREQ(line, "120 pose 2 10.500000 -0.500000 0.000001 110.000000 -0.000001 0.000000");
+  InputRecord back{};
+  ASSERT_EQ(InputLog_Parse(line, &back, error, sizeof error), 1) << error;
+  EXPECT_EQ(back.step, 120);
+  EXPECT_EQ(back.index, 2);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(back.pos_e6[k], r.pos_e6[k]);
+    EXPECT_EQ(back.deg_e6[k], r.deg_e6[k]);
+  }
+  EXPECT_EQ(InputLog_Parse("# a comment", &back, error, sizeof error), 0);
+  EXPECT_EQ(InputLog_Parse("   ", &back, error, sizeof error), 0);
+  ASSERT_EQ(InputLog_Parse("7 tap 0 open", &back, error, sizeof error), 1);
+  EXPECT_EQ(back.kind, InputKind::kTap);
+  EXPECT_TRUE(back.on);
+  ASSERT_EQ(InputLog_Parse("9 splash off", &back, error, sizeof error), 1);
+  EXPECT_FALSE(back.on);
+  EXPECT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5", &back, error, sizeof error), -1);
+  EXPECT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5 6.1234567", &back, error, sizeof error), -1);
+  EXPECT_EQ(InputLog_Parse("x reset", &back, error, sizeof error), -1);
+  EXPECT_EQ(InputLog_Parse("3 jump", &back, error, sizeof error), -1);
+  EXPECT_NE(strstr(error, "jump"), nullptr);
+  int64_t v = 0;
+  EXPECT_TRUE(InputLog_ParseE6("-0.5", &v));
+  EXPECT_EQ(v, -500000);
+  EXPECT_TRUE(InputLog_ParseE6("12", &v));
+  EXPECT_EQ(v, 12000000);
+  EXPECT_FALSE(InputLog_ParseE6("1e3", &v));
+  EXPECT_FALSE(InputLog_ParseE6("", &v));
+  EXPECT_FALSE(InputLog_ParseE6(".", &v));
+}
+
+TEST(InputLog, ReaderFindsTheEndAndRefusesStepsOutOfOrder) {
+  const std::string path = TempPath("order.log");
+  FILE* f = fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs("# shizuku input log 1\n5 tap 0 open\n5 tap 0 closed\n9 reset\n3 tap 0 open\n", f);
+  fclose(f);
+  InputLogReader r;
+  char error[512];
+  EXPECT_FALSE(InputLogReader_Open(&r, path.c_str(), error, sizeof error));
+  EXPECT_NE(strstr(error, ":5: step 3 comes after step 9"), nullptr) << error;
+  f = fopen(path.c_str(), "w");
+  fputs("5 tap 0 open\n5 tap 0 closed\n9 reset\n12 end\n", f);
+  fclose(f);
+  ASSERT_TRUE(InputLogReader_Open(&r, path.c_str(), error, sizeof error)) << error;
+  EXPECT_EQ(r.end_step, 12);
+  InputRecord rec;
+  EXPECT_FALSE(InputLogReader_Next(&r, 4, &rec));
+  ASSERT_TRUE(InputLogReader_Next(&r, 5, &rec));
+  EXPECT_TRUE(rec.on);
+  ASSERT_TRUE(InputLogReader_Next(&r, 5, &rec));
+  EXPECT_FALSE(rec.on);
+  EXPECT_FALSE(InputLogReader_Next(&r, 5, &rec));
+  EXPECT_FALSE(InputLogReader_Next(&r, 8, &rec));
+  ASSERT_TRUE(InputLogReader_Next(&r, 9, &rec));
+  EXPECT_EQ(rec.kind, InputKind::kReset);
+  InputLogReader_Close(&r);
+  unlink(path.c_str());
+}
+
+// ---- Input -> pose, and replay giving the live run's hash -----------------------------------
+
+ControlRay RayFrom(double ox, double oy, double oz, double tx, double ty, double tz) {
+  ControlRay r{};
+  const double d[3] = {tx - ox, ty - oy, tz - oz};
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  r.origin[0] = ox, r.origin[1] = oy, r.origin[2] = oz;
+  for (int k = 0; k < 3; ++k) r.dir[k] = d[k] / len;
+  return r;
+}
+
+TEST(Control, DragsInAPlaneFacingTheCameraAndStaysAboveTheTable) {
+  static SceneDesc desc;
+  ASSERT_TRUE(Scene_LoadBuiltin("lab", &desc, nullptr));
+  Control c;
+  Control_Init(&c, desc);
+  EXPECT_EQ(c.selected, 0);  // the beaker: the only movable container
+  Control_CycleSelection(&c);
+  EXPECT_EQ(c.selected, 0);
+  const double eye[3] = {0, 20, 100};
+  // A ray through the beaker's centre picks it; one through the glass does not.
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], -20, 5.3, 0)), 0);
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 0, 6.2, 0)), -1);
+  const double view[3] = {0, -0.2, -1};
+  ASSERT_TRUE(Control_BeginDrag(&c, RayFrom(eye[0], eye[1], eye[2], -20, 6.3, 0), view));
+  InputRecord r;
+  // Up by 10 cm and right by 5, in the plane z = 0.
+  ASSERT_TRUE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], -15, 16.3, 0), &r));
+  EXPECT_EQ(r.kind, InputKind::kPose);
+  EXPECT_EQ(r.index, 0);
+  EXPECT_EQ(r.pos_e6[0], -15000000);
+  EXPECT_EQ(r.pos_e6[1], 15300000);
+  EXPECT_EQ(r.pos_e6[2], 0);
+  // Down into the table: held with its bottom on it.
+  ASSERT_TRUE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], -15, -20, 0), &r));
+  EXPECT_NEAR(static_cast<double>(r.pos_e6[1]) / 1e6, 5.3, 1e-5);
+  Control_EndDrag(&c);
+  EXPECT_FALSE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], 0, 0, 0), &r));
+  // Tilted by 90 degrees and pushed down, its side rests on the table: C.y = outer radius.
+  ASSERT_TRUE(Control_Tilt(&c, 90, 0, &r));
+  EXPECT_EQ(r.deg_e6[0], 90000000);
+  EXPECT_NEAR(Control_LowestPoint(&c, 0, c.pos[0], c.ang[0]), 5.3 - 4.3, 1e-9);
+  ASSERT_TRUE(Control_BeginDrag(&c, RayFrom(eye[0], eye[1], eye[2], -15, 5.3, 0), view));
+  ASSERT_TRUE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], -15, -20, 0), &r));
+  EXPECT_NEAR(static_cast<double>(r.pos_e6[1]) / 1e6, 4.3, 1e-5);
+  ASSERT_TRUE(Control_Tilt(&c, 100, 0, &r));
+  EXPECT_EQ(r.deg_e6[0], -170000000);  // kept within +-180
+  const double pos[3] = {1, 2, 3}, ang[3] = {0, 0, 0};
+  EXPECT_FALSE(Control_SetPose(&c, 1, pos, ang, &r));  // the glass is not movable
+}
+
+alignas(16) unsigned char g_live[1 << 20];
+alignas(16) unsigned char g_replay[1 << 20];
+
+TEST(InputLog, AReplayGivesTheLiveRunsStateHash) {
+#if !defined(SHIZUKU_HAVE_SET_POSE)
+  GTEST_SKIP() << "the core has no World::SetContainerPose: input cannot move containers";
+#else
+  static SceneDesc desc;
+  ASSERT_TRUE(Scene_LoadBuiltin("tap-cup", &desc, nullptr));
+  desc.containers[0].movable = true;  // the cup, moved by "input" below
+  const std::string path = TempPath("replay.log");
+  static World<Fixed> live, replay, untouched;
+  ASSERT_EQ(live.Init(desc, g_live, sizeof g_live), WorldError::kOk);
+  Control c;
+  Control_Init(&c, desc);
+  InputLogWriter w;
+  char error[256];
+  ASSERT_TRUE(
+      InputLogWriter_Open(&w, path.c_str(), "scene tap-cup real fixed", error, sizeof error));
+  const double eye[3] = {0, 15, 80}, view[3] = {0, 0, -1};
+  // The "person": grabs the cup at step 30, slides it out from under the tap, tips it back
+  // under, and at step 200 resets the world; the run ends at step 300.
+  int64_t step = 0;
+  const int64_t end = 300;
+  for (; step < end; ++step) {
+    std::vector<InputRecord> now;
+    InputRecord r;
+    Control_Sync(&c, live);
+    if (step == 30) {
+      ASSERT_TRUE(Control_BeginDrag(&c, RayFrom(eye[0], eye[1], eye[2], 0, 4.7, 0), view));
+    }
+    if (step > 30 && step < 90 &&
+        Control_Drag(&c,
+                     RayFrom(eye[0], eye[1], eye[2], static_cast<double>(step - 30) * 0.2, 4.7, 0),
+                     &r)) {
+      now.push_back(r);
+    }
+    if (step >= 100 && step < 130 && Control_Tilt(&c, 1.5, -0.5, &r)) now.push_back(r);
+    if (step == 200) {
+      r = InputRecord{};
+      r.kind = InputKind::kReset;
+      now.push_back(r);
+    }
+    for (InputRecord& x : now) {
+      x.step = step;
+      InputLogWriter_Write(&w, x);
+      if (x.kind == InputKind::kReset) {
+        ASSERT_EQ(live.Init(desc, g_live, sizeof g_live), WorldError::kOk);
+        Control_Reset(&c);
+      } else {
+        ASSERT_TRUE(Input_Apply(&live, x));
+      }
+    }
+    if (step == 150) {
+      // Mid-run, the input clearly moved the cup.
+      ASSERT_TRUE(untouched.Init(desc, g_replay, sizeof g_replay) == WorldError::kOk);
+      for (int k = 0; k <= 150; ++k) untouched.Step();
+      EXPECT_NE(live.StateHash(), untouched.StateHash());
+      EXPECT_NE(ToDouble(live.container(0).pose.position.x), 0.0);
+    }
+    live.Step();
+  }
+  InputRecord e{};
+  e.kind = InputKind::kEnd;
+  e.step = step;
+  InputLogWriter_Write(&w, e);
+  ASSERT_TRUE(InputLogWriter_Close(&w));
+  EXPECT_GT(w.records, 60u);
+
+  InputLogReader rd;
+  ASSERT_TRUE(InputLogReader_Open(&rd, path.c_str(), error, sizeof error)) << error;
+  ASSERT_EQ(rd.end_step, end);
+  ASSERT_EQ(replay.Init(desc, g_replay, sizeof g_replay), WorldError::kOk);
+  for (int64_t s = 0; s < rd.end_step; ++s) {
+    InputRecord r;
+    while (InputLogReader_Next(&rd, s, &r)) {
+      if (r.kind == InputKind::kReset) {
+        ASSERT_EQ(replay.Init(desc, g_replay, sizeof g_replay), WorldError::kOk);
+      } else if (r.kind != InputKind::kEnd) {
+        ASSERT_TRUE(Input_Apply(&replay, r));
+      }
+    }
+    ASSERT_FALSE(rd.failed) << rd.error;
+    replay.Step();
+  }
+  InputLogReader_Close(&rd);
+  EXPECT_EQ(replay.steps(), live.steps());
+  EXPECT_EQ(replay.StateHash(), live.StateHash());
+  unlink(path.c_str());
+#endif
+}
+
+// ---- PNG ---------------------------------------------------------------------------------------
+
+TEST(Png, ChecksumsMatchTheirSpecifications) {
+  const uint8_t iend[4] = {'I', 'E', 'N', 'D'};
+  EXPECT_EQ(Png_Crc32(0, iend, 4), 0xAE426082u);  // every PNG's last four bytes
+  const char* wiki = "Wikipedia";
+  EXPECT_EQ(Png_Adler32(1, reinterpret_cast<const uint8_t*>(wiki), 9), 0x11E60398u);
+  // Adler-32 over more than one 5552-byte block.
+  std::vector<uint8_t> big(100000, 0xff);
+  uint32_t a = 1, b = 0;
+  for (uint8_t x : big) a = (a + x) % 65521, b = (b + a) % 65521;
+  EXPECT_EQ(Png_Adler32(1, big.data(), big.size()), b << 16 | a);
+}
+
+TEST(Png, WritesAndReadsBackStoredAndCompressedImages) {
+  const int w = 150, h = 200;  // 90 KB of rows: more than one stored block and one IDAT
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) {
+    // Flat areas (runs), a gradient (Sub wins) and noise (literals).
+    const size_t y = i / (w * 3), x = i % (w * 3);
+    rgb[i] = static_cast<uint8_t>(y < 60 ? 40 : y < 120 ? x / 2 + y : (i * 2654435761u) >> 13);
+  }
+  const std::string path = TempPath("img.png");
+  char error[256];
+  for (PngMode mode : {PngMode::kStored, PngMode::kCompressed}) {
+    ASSERT_TRUE(Png_WriteRgb(path.c_str(), rgb.data(), w, h, error, sizeof error, mode)) << error;
+    std::vector<uint8_t> back(rgb.size());
+    int bw = 0, bh = 0;
+    ASSERT_TRUE(Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error))
+        << error;
+    EXPECT_EQ(bw, w);
+    EXPECT_EQ(bh, h);
+    EXPECT_EQ(back, rgb);
+    FILE* f = fopen(path.c_str(), "r+b");
+    ASSERT_NE(f, nullptr);
+    fseek(f, 0, SEEK_END);
+    const long size = ftell(f);
+    if (mode == PngMode::kCompressed) {
+      EXPECT_LT(size, static_cast<long>(rgb.size() / 2));
+    }
+    // A flipped byte is caught.
+    fseek(f, 1000, SEEK_SET);
+    const int c = fgetc(f);
+    fseek(f, 1000, SEEK_SET);
+    fputc(c ^ 1, f);
+    fclose(f);
+    EXPECT_FALSE(
+        Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error));
+  }
+  EXPECT_FALSE(Png_WriteRgb("/nonexistent/dir/x.png", rgb.data(), w, h, error, sizeof error));
+  EXPECT_NE(strstr(error, "/nonexistent/dir/x.png"), nullptr);
+  unlink(path.c_str());
+}
+
+}  // namespace
+}  // namespace shizuku

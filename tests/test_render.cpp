@@ -1,0 +1,620 @@
+// The renderer, headless (EGL surfaceless on Mesa's llvmpipe): pixels of built-in scenes at
+// fixed steps, small golden images, and shizuku-demo in a window under Xvfb.
+//
+// Golden images: tests/golden/<scene>.png, 160x120. After a deliberate change of the
+// picture, regenerate them with
+//   SHIZUKU_UPDATE_GOLDEN=1 ctest --test-dir build -R Render
+// and look at them before committing.
+#if SHIZUKU_TEST_RENDER
+
+#include <GLES2/gl2.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "platform.h"
+#include "png_write.h"
+#include "render_gles/render_frame.h"
+#include "render_gles/render_geometry.h"
+#include "render_gles/renderer.h"
+#include "shizuku/container.h"
+#include "shizuku/scene.h"
+#include "shizuku/world.h"
+
+#if SHIZUKU_TEST_XTEST
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
+#endif
+
+namespace shizuku {
+namespace {
+
+constexpr int kMaxW = 320, kMaxH = 240;
+
+// One headless context for the whole suite.
+class RenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    PlatformOptions o;
+    o.width = kMaxW;
+    o.height = kMaxH;
+    char error[256];
+    ok_ = Platform_OpenSurfaceless(o, &platform_, error, sizeof error);
+    if (!ok_) why_ = error;
+  }
+  static void TearDownTestSuite() {
+    if (ok_) platform_.close(&platform_);
+    ok_ = false;
+  }
+  void SetUp() override {
+    if (!ok_) GTEST_SKIP() << "no headless EGL display: " << why_;
+  }
+  static bool ok_;
+  static std::string why_;
+  static Platform platform_;
+};
+bool RenderTest::ok_ = false;
+std::string RenderTest::why_;
+Platform RenderTest::platform_;
+
+MeshVertex g_vertices[kRenderEnvelopeVertices];
+uint16_t g_indices[kRenderEnvelopeIndices];
+uint8_t g_scratch[kMaxW * kMaxH * 4];
+
+struct Shot {
+  int w, h;
+  std::vector<uint8_t> rgb;
+  RenderStats stats;
+  const uint8_t* At(int x, int y) const { return &rgb[(static_cast<size_t>(y) * w + x) * 3]; }
+};
+
+SceneDesc LoadScene(const char* name) {
+  SceneDesc d;
+  EXPECT_TRUE(Scene_LoadBuiltin(name, &d, nullptr)) << name;
+  return d;
+}
+
+// Steps a world of `desc` and renders it.
+template <class R>
+struct Scene {
+  SceneDesc desc;
+  World<R> world;
+  MeshBuffer mesh;
+  std::vector<unsigned char> buffer;  // the world's memory (new[]: aligned for any type)
+  explicit Scene(const SceneDesc& d, int steps)
+      : desc(d), world(), mesh(), buffer(World<R>::BufferBytes(d) + 64) {
+    EXPECT_EQ(world.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+    for (int i = 0; i < steps; ++i) world.Step();
+  }
+  Shot Render(int w, int h, const RenderLayers& layers, const Camera* camera = nullptr) {
+    char error[256];
+    Renderer* r = Renderer_Create(desc, error, sizeof error);
+    EXPECT_NE(r, nullptr) << error;
+    Shot s{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 3), RenderStats{}};
+    if (r == nullptr) return s;
+    *Renderer_Layers(r) = layers;
+    *Renderer_Camera(r) = camera != nullptr ? *camera : Render_DefaultCamera(desc, w, h);
+    mesh = MeshBuffer{};
+    mesh.vertices = g_vertices;
+    mesh.indices = g_indices;
+    mesh.vertex_capacity = kRenderEnvelopeVertices;
+    mesh.index_capacity = kRenderEnvelopeIndices;
+    static RenderFrame f;
+    f = RenderFrame{};
+    PuddleState puddle;
+    PuddleState_Init(&puddle, desc);
+    RenderFrame_FromWorld(world, &mesh, &puddle, &f, Renderer_Camera(r));
+    f.selected = -1;
+    f.hud = nullptr;
+    Renderer_Draw(r, f, w, h);
+    glFinish();
+    EXPECT_EQ(Renderer_GlError(), 0u);
+    EXPECT_TRUE(Platform_ReadRgb(w, h, s.rgb.data(), g_scratch));
+    s.stats = Renderer_Stats(r);
+    Renderer_Destroy(r);
+    return s;
+  }
+};
+
+int MaxDiff(const uint8_t* a, const uint8_t* b) {
+  int m = 0;
+  for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(static_cast<int>(a[k]) - b[k]));
+  return m;
+}
+
+// Largest difference between two shots in the 3x3 pixels about (x, y).
+int NearDiff(const Shot& a, const Shot& b, int x, int y) {
+  int m = 0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int px = x + dx, py = y + dy;
+      if (px < 0 || py < 0 || px >= a.w || py >= a.h) continue;
+      m = std::max(m, MaxDiff(a.At(px, py), b.At(px, py)));
+    }
+  }
+  return m;
+}
+
+int CountDiff(const Shot& a, const Shot& b, int threshold) {
+  int n = 0;
+  for (int y = 0; y < a.h; ++y) {
+    for (int x = 0; x < a.w; ++x) n += MaxDiff(a.At(x, y), b.At(x, y)) > threshold;
+  }
+  return n;
+}
+
+RenderLayers Without(bool RenderLayers::*layer) {
+  RenderLayers l;
+  l.*layer = false;
+  return l;
+}
+
+TEST_F(RenderTest, TheStreamIsVisibleBetweenTheSpoutAndTheSurface) {
+  // lab at 1 s: the tap (x = 25, y = 40) runs into the tank; the beaker is still at x <= 14.
+  Scene<Fixed> s(LoadScene("lab"), 60);
+  const Shot with = s.Render(kMaxW, kMaxH, RenderLayers{});
+  const Shot without = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+  EXPECT_GT(with.stats.envelope_vertices, 0u);
+  const Camera cam = Render_DefaultCamera(s.desc, kMaxW, kMaxH);
+  const double surface =
+      ToDouble(s.world.container(2).pose.position.y + s.world.container(2).level);
+  int seen = 0, samples = 0;
+  for (double y = 38; y > surface + 1.5; y -= (38 - surface) / 12) {
+    float px = 0, py = 0;
+    ASSERT_TRUE(Camera_Project(cam, V3{25, static_cast<float>(y), 0}, kMaxW, kMaxH, &px, &py));
+    ++samples;
+    const int d = NearDiff(with, without, static_cast<int>(px), static_cast<int>(py));
+    seen += d > 24;
+  }
+  EXPECT_GE(samples, 10);
+  EXPECT_GE(seen, samples - 1) << seen << " of " << samples << " points on the stream's line";
+  // Away from the stream nothing changes: the same line 8 cm to the left.
+  int elsewhere = 0;
+  for (double y = 38; y > 20; y -= 2) {
+    float px = 0, py = 0;
+    Camera_Project(cam, V3{17, static_cast<float>(y), 0}, kMaxW, kMaxH, &px, &py);
+    elsewhere += NearDiff(with, without, static_cast<int>(px), static_cast<int>(py)) > 24;
+  }
+  EXPECT_EQ(elsewhere, 0);
+}
+
+TEST_F(RenderTest, LiquidInATiltedContainerLiesFlatInTheWorld) {
+  // spill-tilt at 3 s: the beaker is tipped 40 degrees about z. Looked at level with the
+  // liquid's surface, a horizontal surface is seen edge-on, on the picture's middle row: the
+  // top edge of the liquid is that row across the liquid's whole width.
+  Scene<Fixed> s(LoadScene("spill-tilt"), 180);
+  const ContainerState<Fixed>& c = s.world.container(0);
+  ASSERT_GT(Angle_ToDegrees(c.pose.theta), 35.0);
+  ASSERT_GT(c.volume_ul, 100000);
+  const float surface = static_cast<float>(ToDouble(c.pose.position.y + c.level));
+  Camera cam{};
+  cam.eye = {0, surface, 40};
+  cam.target = {0, surface, 0};
+  cam.up = {0, 1, 0};
+  cam.fov_y = 0.7f;
+  cam.aspect = static_cast<float>(kMaxW) / kMaxH;
+  cam.z_near = 1;
+  cam.z_far = 500;
+  RenderLayers no_glass;
+  no_glass.glass = false;
+  no_glass.table = false;
+  const Shot with = s.Render(kMaxW, kMaxH, no_glass, &cam);
+  RenderLayers nothing = no_glass;
+  nothing.liquid = false;
+  const Shot without = s.Render(kMaxW, kMaxH, nothing, &cam);
+  // Where the flat top is, from the liquid mesh: its cap vertices (normal = up) in the world.
+  static LiquidSolid solid;
+  static LiquidClipScratch scratch;
+  static MeshVertex mesh[kRenderLiquidVertices];
+  LiquidSolid_Build(ContainerGeom_FromDesc(s.desc.containers[0]), kRenderSectors, &solid);
+  const V3 up = Render_ToV3(c.up_local);
+  const LiquidClipInfo info = Liquid_Clip(solid, up, static_cast<float>(ToDouble(c.level)),
+                                          &scratch, mesh, kRenderLiquidVertices);
+  ASSERT_EQ(info.cap_loops, 1u);
+  float cap_lo = 1e9f, cap_hi = -1e9f;
+  for (uint32_t i = 0; i < info.vertices; ++i) {
+    const V3 n{mesh[i].normal[0], mesh[i].normal[1], mesh[i].normal[2]};
+    if (V3_Dot(n, up) < 0.999f) continue;
+    const V3 p{mesh[i].position[0], mesh[i].position[1], mesh[i].position[2]};
+    const V3 world = Render_ToV3(c.pose.position) + Render_ToV3(c.rotation.c0) * p.x +
+                     Render_ToV3(c.rotation.c1) * p.y + Render_ToV3(c.rotation.c2) * p.z;
+    EXPECT_NEAR(world.y, surface, 1e-3);  // the cap is level in the world
+    float px = 0, py = 0;
+    ASSERT_TRUE(Camera_Project(cam, world, kMaxW, kMaxH, &px, &py));
+    cap_lo = std::min(cap_lo, px), cap_hi = std::max(cap_hi, px);
+  }
+  ASSERT_GT(cap_hi - cap_lo, 40) << "the flat top should span many columns";
+  // In the picture: over the flat top's columns the liquid's top edge is one row, the middle
+  // one (where a level plane through the eye is seen).
+  std::vector<int> tops;
+  for (int x = static_cast<int>(cap_lo) + 2; x < static_cast<int>(cap_hi) - 2; ++x) {
+    int top = -1;
+    for (int y = 0; y < kMaxH && top < 0; ++y) {
+      if (MaxDiff(with.At(x, y), without.At(x, y)) > 16) top = y;
+    }
+    tops.push_back(top);
+  }
+  const int lo = *std::min_element(tops.begin(), tops.end());
+  const int hi = *std::max_element(tops.begin(), tops.end());
+  EXPECT_GE(lo, 0) << "a column over the flat top without liquid";
+  EXPECT_LE(hi - lo, 1) << "top edge spans rows " << lo << ".." << hi;
+  EXPECT_NEAR((lo + hi) / 2.0, kMaxH / 2.0, 1.5);
+  // The container itself is tipped: its glass's top edge is not level.
+  RenderLayers glass_only = nothing;
+  glass_only.glass = true;
+  const Shot glass = s.Render(kMaxW, kMaxH, glass_only, &cam);
+  int first = -1, first_top = 0, last_top = 0;
+  for (int x = 0; x < kMaxW; ++x) {
+    for (int y = 0; y < kMaxH; ++y) {
+      if (MaxDiff(glass.At(x, y), without.At(x, y)) > 8) {
+        if (first < 0) first = x, first_top = y;
+        last_top = y;
+        break;
+      }
+    }
+  }
+  ASSERT_GE(first, 0);
+  EXPECT_GT(std::abs(first_top - last_top), 20) << "the glass should look tipped";
+}
+
+TEST_F(RenderTest, AnEmptyContainerShowsNoLiquidAndAFilledOneDoes) {
+  const SceneDesc desc = LoadScene("tap-cup");
+  RenderLayers no_liquid;
+  no_liquid.liquid = false;
+  {
+    Scene<Fixed> s(desc, 0);  // the cup is empty at the start
+    ASSERT_EQ(s.world.container(0).volume_ul, 0);
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = s.Render(kMaxW, kMaxH, no_liquid);
+    EXPECT_EQ(CountDiff(a, b, 0), 0);
+    EXPECT_EQ(a.stats.liquid_vertices, 0u);
+  }
+  {
+    Scene<Fixed> s(desc, 6 * 60);  // 150 mL in it
+    ASSERT_GT(s.world.container(0).volume_ul, 100000);
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = s.Render(kMaxW, kMaxH, no_liquid);
+    EXPECT_GT(CountDiff(a, b, 16), 300);
+    EXPECT_GT(a.stats.liquid_vertices, 0u);
+  }
+}
+
+TEST_F(RenderTest, BothModelsDrawWithEveryScalarType) {
+  for (ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
+    SceneDesc desc = LoadScene("lab");
+    desc.model = model;
+    Scene<Fixed> fixed(desc, 60);
+    Scene<float> single(desc, 60);
+    Scene<double> dbl(desc, 60);
+    const Shot a = fixed.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = single.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot c = dbl.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot none = dbl.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+    for (const Shot* s : {&a, &b, &c}) {
+      EXPECT_GT(s->stats.envelope_vertices, 0u);
+      EXPECT_EQ(s->stats.envelope_segments_dropped, 0u);
+      EXPECT_EQ(s->stats.liquid_overflow, 0);
+      EXPECT_GE(s->stats.draw_calls, 5);
+      EXPECT_LE(s->stats.draw_calls, 40);  // few draw calls, whatever the stream does
+    }
+    // The falling liquid is in the picture...
+    EXPECT_GT(CountDiff(c, none, 24), 100);
+    // ...and the three scalar types simulate the same scene: the pictures agree closely.
+    EXPECT_LT(CountDiff(a, c, 48), kMaxW * kMaxH / 100);
+    EXPECT_LT(CountDiff(b, c, 48), kMaxW * kMaxH / 100);
+  }
+}
+
+TEST_F(RenderTest, TheLiquidMeshHoldsTheCoresVolume) {
+  // The drawn liquid body (the clipped inner solid) encloses the volume the core keeps.
+  int checked = 0;
+  for (const char* name : {"spill-tilt", "dunk-scoop", "lab"}) {
+    Scene<double> s(LoadScene(name), 150);
+    static LiquidSolid solid;
+    static LiquidClipScratch scratch;
+    static MeshVertex out[kRenderLiquidVertices];
+    for (int i = 0; i < s.world.container_count(); ++i) {
+      const ContainerState<double>& c = s.world.container(i);
+      if (c.volume_ul < 20000) continue;
+      const ContainerGeom g = ContainerGeom_FromDesc(s.desc.containers[i]);
+      LiquidSolid_Build(g, kRenderSectors, &solid);
+      const V3 up{static_cast<float>(c.up_local.x), static_cast<float>(c.up_local.y),
+                  static_cast<float>(c.up_local.z)};
+      const LiquidClipInfo info =
+          Liquid_Clip(solid, up, static_cast<float>(c.level), &scratch, out, kRenderLiquidVertices);
+      ASSERT_FALSE(info.overflow);
+      EXPECT_EQ(info.cap_loops, 1u);
+      const double ml = Mesh_SoupVolume(out, info.vertices);
+      const double core = static_cast<double>(c.volume_ul + c.displaced_ul) / 1000.0;
+      EXPECT_NEAR(ml, core, 0.02 * core + 0.5) << name << " " << c.name;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(RenderGeometry, GlassIsAClosedSolidOfTheRightVolume) {
+  static MeshVertex v[1 << 15];
+  static uint16_t idx[1 << 17];
+  for (const char* name : {"lab", "dunk-scoop"}) {
+    const SceneDesc desc = LoadScene(name);
+    for (int i = 0; i < desc.container_count; ++i) {
+      GeomBuilder b{v, idx, 1u << 15, 1u << 17, 0, 0, false};
+      const ContainerGeom g = ContainerGeom_FromDesc(desc.containers[i]);
+      const GlassRanges r = Geom_Glass(g, kRenderSectors, &b);
+      ASSERT_FALSE(b.overflow);
+      const double glass = Mesh_IndexedVolume(v, idx, 0, b.index_count);
+      const ContainerShape<double> shape = ContainerShape_FromDesc<double>(desc.containers[i]);
+      const Vec3<double> up{0, 1, 0};
+      const double outer = Container_OuterVolume(shape, up, shape.half_height);
+      const double inner = Container_Volume(shape, up, shape.half_height);
+      EXPECT_NEAR(glass, outer - inner, 0.02 * (outer - inner)) << desc.containers[i].name;
+      EXPECT_GT(r.outer_count, 0u);
+      EXPECT_GT(r.inner_count, 0u);
+      EXPECT_GT(r.rim_count, 0u);
+    }
+  }
+}
+
+// ---- Golden images -------------------------------------------------------------------------
+
+// Scenes whose golden image must exist; other built-in scenes are compared when theirs does.
+bool IsPinned(const char* name) {
+  for (const char* p : {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle"}) {
+    if (strcmp(p, name) == 0) return true;
+  }
+  return false;
+}
+
+TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
+  const bool update = getenv("SHIZUKU_UPDATE_GOLDEN") != nullptr &&
+                      strcmp(getenv("SHIZUKU_UPDATE_GOLDEN"), "0") != 0;
+  constexpr int w = 160, h = 120;
+  static uint8_t golden[w * h * 3];
+  for (int k = 0; k < Scene_BuiltinCount(); ++k) {
+    const char* name = Scene_BuiltinName(k);
+    const SceneDesc desc = LoadScene(name);
+    // 40 % into the scene's duration: streams running, containers on their way.
+    const int steps =
+        static_cast<int>(static_cast<double>(desc.duration.e6) / 1e6 * 0.4 * desc.step_hz);
+    Scene<Fixed> s(desc, steps);
+    const Shot shot = s.Render(w, h, RenderLayers{});
+    const std::string path = std::string(SHIZUKU_SOURCE_DIR) + "/tests/golden/" + name + ".png";
+    char error[512];
+    if (update) {
+      ASSERT_TRUE(Png_WriteRgb(path.c_str(), shot.rgb.data(), w, h, error, sizeof error)) << error;
+      printf("wrote %s\n", path.c_str());
+      continue;
+    }
+    int gw = 0, gh = 0;
+    const bool pinned = IsPinned(name);
+    if (!pinned && access(path.c_str(), R_OK) != 0) {
+      // A built-in scene added after these images were made: reported, not failed.
+      printf(
+          "no golden image for the built-in scene '%s' (SHIZUKU_UPDATE_GOLDEN=1 ctest -R "
+          "Render writes it)\n",
+          name);
+      continue;
+    }
+    ASSERT_TRUE(Png_ReadRgb(path.c_str(), golden, sizeof golden, &gw, &gh, error, sizeof error))
+        << error << " (SHIZUKU_UPDATE_GOLDEN=1 ctest -R Render writes it)";
+    ASSERT_EQ(gw, w);
+    ASSERT_EQ(gh, h);
+    int off = 0;
+    double sum = 0;
+    for (int i = 0; i < w * h; ++i) {
+      const int d = MaxDiff(&shot.rgb[i * 3], &golden[i * 3]);
+      off += d > 40;
+      sum += d;
+    }
+    // Tolerance: another Mesa or CPU may round a little differently at edges.
+    EXPECT_LT(off, w * h / 100) << name << ": " << off << " pixels differ by more than 40";
+    EXPECT_LT(sum / (w * h), 3.0) << name << ": mean difference " << sum / (w * h);
+    if (off >= w * h / 100) {
+      const std::string got = std::string(SHIZUKU_BINARY_DIR) + "/golden-" + name + ".png";
+      Png_WriteRgb(got.c_str(), shot.rgb.data(), w, h, error, sizeof error);
+      ADD_FAILURE() << "this run's picture: " << got;
+    }
+  }
+}
+
+// ---- shizuku-demo in a window under Xvfb --------------------------------------------------------
+
+std::string TempPath(const char* name) {
+  return std::string("/tmp/shizuku_render_") + std::to_string(getpid()) + "_" + name;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::string s;
+  FILE* f = fopen(path.c_str(), "r");
+  if (f == nullptr) return s;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+  fclose(f);
+  return s;
+}
+
+std::string Field(const std::string& out, const char* key) {
+  const size_t at = out.find(key);
+  if (at == std::string::npos) return "";
+  const size_t end = out.find('\n', at);
+  return out.substr(at + strlen(key), end - at - strlen(key));
+}
+
+// Runs shizuku-demo with `args`, stdout into `out_path`; returns the child's pid.
+pid_t Spawn(const std::vector<std::string>& args, const std::string& out_path) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    FILE* out = freopen(out_path.c_str(), "w", stdout);
+    (void)out;
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(SHIZUKU_DEMO_PATH));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SHIZUKU_DEMO_PATH, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int WaitExit(pid_t pid, int seconds) {
+  for (int i = 0; i < seconds * 20; ++i) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    usleep(50000);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  return -2;
+}
+
+TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
+#if !SHIZUKU_TEST_XTEST
+  GTEST_SKIP() << "built without XTest (libxtst-dev)";
+#else
+  const char* display_name = getenv("DISPLAY");
+  if (getenv("SHIZUKU_WINDOW_TEST") == nullptr || display_name == nullptr) {
+    GTEST_SKIP() << "needs an X server: ctest -R RenderWindow runs it under xvfb-run";
+  }
+  Display* dpy = XOpenDisplay(nullptr);
+  ASSERT_NE(dpy, nullptr) << "cannot open display " << display_name;
+  int ev = 0, er = 0, major = 0, minor = 0;
+  ASSERT_TRUE(XTestQueryExtension(dpy, &ev, &er, &major, &minor)) << "no XTEST extension";
+
+  // A scene with one movable cup and nothing scripted, so that only the mouse moves it.
+  const std::string scene = TempPath("cup.scene");
+  FILE* f = fopen(scene.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs(
+      "[scene]\nname = mouse-cup\nduration = 60\n"
+      "[container cup]\nshape = cylinder\nradius = 3\nheight = 8\nwall = 0.2\n"
+      "position = 0 4.2 0\nvolume = 150\nmovable = yes\n"
+      "[container tray]\nshape = box\nsize = 30 2 10\nwall = 0.3\nposition = 12 2.3 -20\n",
+      f);
+  fclose(f);
+  SceneDesc desc;
+  {
+    std::string text = ReadAll(scene);
+    ASSERT_TRUE(Scene_Parse(text.data(), text.size(), scene.c_str(), &desc, nullptr));
+  }
+  const std::string log = TempPath("mouse.log"), out = TempPath("live.txt");
+  const pid_t pid = Spawn({scene, "--platform", "x11", "--size", "640x480", "--record", log}, out);
+
+  // Wait for its window.
+  Window win = 0;
+  for (int i = 0; i < 200 && win == 0; ++i) {
+    Window root_ret, parent, *children = nullptr;
+    unsigned n = 0;
+    XQueryTree(dpy, DefaultRootWindow(dpy), &root_ret, &parent, &children, &n);
+    for (unsigned k = 0; k < n && win == 0; ++k) {
+      char* name = nullptr;
+      if (XFetchName(dpy, children[k], &name) && name != nullptr) {
+        if (strstr(name, "shizuku-demo: mouse-cup") != nullptr) win = children[k];
+        XFree(name);
+      }
+    }
+    if (children != nullptr) XFree(children);
+    if (win == 0) usleep(50000);
+  }
+  ASSERT_NE(win, 0u) << "no shizuku-demo window appeared";
+  usleep(500000);  // a few frames
+
+  const Camera cam = Render_DefaultCamera(desc, 640, 480);
+  float cx = 0, cy = 0, rx = 0, ry = 0;
+  ASSERT_TRUE(Camera_Project(cam, V3{0, 4.2f, 0}, 640, 480, &cx, &cy));
+  ASSERT_TRUE(Camera_Project(cam, V3{12, 9.2f, 0}, 640, 480, &rx, &ry));
+  int ox = 0, oy = 0;
+  Window child;
+  XTranslateCoordinates(dpy, win, DefaultRootWindow(dpy), 0, 0, &ox, &oy, &child);
+  auto move = [&](float x, float y) {
+    XTestFakeMotionEvent(dpy, -1, ox + static_cast<int>(x), oy + static_cast<int>(y), CurrentTime);
+    XFlush(dpy);
+    usleep(30000);
+  };
+  // The frame is on the screen: not one flat colour.
+  {
+    XWindowAttributes wa;
+    XGetWindowAttributes(dpy, win, &wa);
+    XImage* img = XGetImage(dpy, win, 0, 0, static_cast<unsigned>(wa.width),
+                            static_cast<unsigned>(wa.height), AllPlanes, ZPixmap);
+    ASSERT_NE(img, nullptr);
+    const unsigned long first = XGetPixel(img, 0, wa.height - 1);
+    int different = 0;
+    for (int y = 0; y < wa.height; y += 7) {
+      for (int x = 0; x < wa.width; x += 7) different += XGetPixel(img, x, y) != first;
+    }
+    XDestroyImage(img);
+    EXPECT_GT(different, 100);
+  }
+  // Drag the cup 12 cm right and 5 cm up, then tip it with the wheel; quit with q.
+  move(cx, cy);
+  XTestFakeButtonEvent(dpy, 1, True, CurrentTime);
+  XFlush(dpy);
+  usleep(50000);
+  for (int i = 1; i <= 20; ++i) {
+    const float t = static_cast<float>(i) / 20.0f;
+    move(cx + (rx - cx) * t, cy + (ry - cy) * t);
+  }
+  XTestFakeButtonEvent(dpy, 1, False, CurrentTime);
+  for (int i = 0; i < 4; ++i) {
+    XTestFakeButtonEvent(dpy, 4, True, CurrentTime);
+    XTestFakeButtonEvent(dpy, 4, False, CurrentTime);
+    XFlush(dpy);
+    usleep(30000);
+  }
+  usleep(300000);
+  XSetInputFocus(dpy, win, RevertToParent, CurrentTime);
+  const KeyCode q = XKeysymToKeycode(dpy, XK_q);
+  XTestFakeKeyEvent(dpy, q, True, CurrentTime);
+  XTestFakeKeyEvent(dpy, q, False, CurrentTime);
+  XFlush(dpy);
+  const int rc = WaitExit(pid, 30);
+  XCloseDisplay(dpy);
+  ASSERT_EQ(rc, 0) << ReadAll(out);
+  const std::string live = ReadAll(out);
+
+  // The cup followed the mouse.
+  double x = 0, y = 0, z = 0, ml = 0;
+  ASSERT_EQ(
+      sscanf(Field(live, "container cup: ").c_str(), "%lf mL at %lf %lf %lf", &ml, &x, &y, &z), 4)
+      << live;
+  EXPECT_NEAR(x, 12, 1.5) << live;
+  EXPECT_NEAR(y, 9.2, 1.5) << live;
+  const std::string log_text = ReadAll(log);
+  EXPECT_NE(log_text.find(" pose 0 "), std::string::npos) << log_text;
+  EXPECT_NE(log_text.find(" end"), std::string::npos);
+  // Tipped by the wheel: 4 notches of 5 degrees.
+  EXPECT_NE(log_text.find(" 20.000000 0.000000 0.000000\n"), std::string::npos) << log_text;
+
+  // Replaying the log headless gives the very same state.
+  const std::string replay_out = TempPath("replay.txt");
+  const pid_t rp =
+      Spawn({scene, "--headless", "--bench", "--size", "64x48", "--input", log}, replay_out);
+  ASSERT_EQ(WaitExit(rp, 120), 0) << ReadAll(replay_out);
+  const std::string replay = ReadAll(replay_out);
+  EXPECT_FALSE(Field(live, "state_hash ").empty());
+  EXPECT_EQ(Field(replay, "state_hash "), Field(live, "state_hash ")) << live << replay;
+  EXPECT_EQ(Field(replay, "container cup: "), Field(live, "container cup: "));
+  unlink(scene.c_str());
+  unlink(log.c_str());
+  unlink(out.c_str());
+  unlink(replay_out.c_str());
+#endif
+}
+
+}  // namespace
+}  // namespace shizuku
+
+#endif  // SHIZUKU_TEST_RENDER
