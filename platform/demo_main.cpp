@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -52,6 +53,8 @@ constexpr const char* kUsage =
     "  --input LOG           replay an input log (live input is then ignored)\n"
     "  --loop                replay the scene's script every `duration` seconds\n"
     "  --bench               headless timing run: one frame per step, no PNG files\n"
+    "  --compare-models N    timing runs of the key-particle model and the conventional model\n"
+    "                        at N particles per mL, in turn (5 rounds each), and their ratio\n"
     "  --no-hud              no heads-up text\n"
     "  --msaa N              multisampling (0 default)\n"
     "  --touch DEV           an evdev touch screen (/dev/input/eventN)\n"
@@ -84,6 +87,7 @@ struct Options {
   const char* input = nullptr;
   bool loop = false;
   bool bench = false;
+  int compare_per_ml = 0;  // --compare-models N: key-particle vs conventional at N per mL
   bool hud = true;
   int msaa = 0;
   const char* touch = nullptr;
@@ -177,6 +181,10 @@ Options ParseArgs(int argc, char** argv) {
       o.loop = true;
     } else if (strcmp(a, "--bench") == 0) {
       o.bench = true;
+    } else if (strcmp(a, "--compare-models") == 0) {
+      const long n = ParseLong(a, value(), 1, 1000);
+      o.compare_per_ml = static_cast<int>(n);
+      o.bench = true;
     } else if (strcmp(a, "--no-hud") == 0) {
       o.hud = false;
     } else if (strcmp(a, "--msaa") == 0) {
@@ -258,6 +266,11 @@ class Durations {
     return count_ > 0 ? static_cast<double>(sum_ns_) / 1e6 / static_cast<double>(count_) : 0;
   }
   int64_t count() const { return count_; }
+  void Clear() {
+    for (int64_t b = 0; b < kBins; ++b) bins_[b] = 0;
+    count_ = 0;
+    sum_ns_ = 0;
+  }
 
  private:
   static constexpr int64_t kBins = 100000;
@@ -275,7 +288,7 @@ void OnSignal(int) {
   g_quit = 1;
 }
 
-alignas(16) unsigned char g_world_buffer[1 << 20];
+alignas(16) unsigned char g_world_buffer[8 << 20];  // the conventional model at N = 40 is big
 MeshVertex g_mesh_vertices[kRenderEnvelopeVertices];
 uint16_t g_mesh_indices[kRenderEnvelopeIndices];
 uint8_t* g_rgb = nullptr;  // one frame, read back
@@ -382,7 +395,9 @@ struct Session {
   int64_t start_ns;
   char hud_text[1024];
   double fps_smooth;
-  double last_draw_ms;  // headless: mesh + draw + finish of the last frame
+  double last_draw_ms;    // headless: mesh + draw + finish of the last frame
+  bool quiet;             // --compare-models: no per-run report
+  int64_t last_error_ul;  // the last run's volume ledger error
 };
 
 void Queue(Session* s, const InputRecord& r) {
@@ -825,6 +840,8 @@ int Run(Session* s) {
   }
   const double wall = static_cast<double>(NowNs() - s->start_ns) / 1e9;
   const VolumeLedger l = w->Ledger();
+  s->last_error_ul = l.error_ul;
+  if (s->quiet) return 0;
   printf(
       "shizuku-demo: %s (%s, %s model) on %s %dx%d: %lld steps, %.2f s simulated "
       "in %.2f s\n",
@@ -994,7 +1011,44 @@ int main(int argc, char** argv) {
   signal(SIGTERM, OnSignal);
 
   int rc;
-  if (strcmp(o.real, "float") == 0) {
+  if (o.compare_per_ml > 0) {
+    // Both models in one process, in turn, order alternating by round; medians over rounds
+    // of each run's median frame time (step + mesh + draw + glFinish, one frame per step).
+    constexpr int kRounds = 5;
+    double median_ms[2][kRounds] = {}, mean_ms[2][kRounds] = {};
+    s.quiet = true;
+    rc = 0;
+    for (int r = 0; r < kRounds && rc == 0; ++r) {
+      for (int k = 0; k < 2 && rc == 0; ++k) {
+        const int m = (r % 2 == 0) ? k : 1 - k;
+        desc.model = m == 0 ? ModelKind::kKey : ModelKind::kConventional;
+        desc.particles_per_ml = o.compare_per_ml;
+        s.run_step = 0;
+        g_frames.Clear();
+        g_steps.Clear();
+        rc = Run<Fixed>(&s);
+        if (s.last_error_ul != 0) rc = 1;
+        median_ms[m][r] = g_frames.QuantileMs(0.5);
+        mean_ms[m][r] = g_frames.MeanMs();
+      }
+    }
+    auto median_of = [](double* v) {
+      std::sort(v, v + kRounds);
+      return v[kRounds / 2];
+    };
+    const double key = median_of(median_ms[0]), conv = median_of(median_ms[1]);
+    const double key_mean = median_of(mean_ms[0]), conv_mean = median_of(mean_ms[1]);
+    printf(
+        "compare-models %s %dx%d (%s): %d rounds, one frame per step (step + mesh + draw + "
+        "glFinish)\n",
+        desc.name, platform.width, platform.height, platform.name, kRounds);
+    printf("  key particles      frame ms median %.3f  mean %.3f  fps %.1f\n", key, key_mean,
+           key_mean > 0 ? 1000.0 / key_mean : 0.0);
+    printf("  conventional N=%-3d frame ms median %.3f  mean %.3f  fps %.1f\n", o.compare_per_ml,
+           conv, conv_mean, conv_mean > 0 ? 1000.0 / conv_mean : 0.0);
+    printf("  conventional / key: %.2fx on the median frame, %.2fx on the mean\n",
+           key > 0 ? conv / key : 0.0, key_mean > 0 ? conv_mean / key_mean : 0.0);
+  } else if (strcmp(o.real, "float") == 0) {
     rc = Run<float>(&s);
   } else if (strcmp(o.real, "double") == 0) {
     rc = Run<double>(&s);

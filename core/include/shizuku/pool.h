@@ -148,7 +148,9 @@ class Pool {
   uint16_t peak() const { return peak_; }
   bool Full() const { return free_head_ == 0; }
   /// Bytes this pool's storage occupies.
-  size_t bytes() const { return (sizeof(T) + 2 * sizeof(uint16_t)) * (capacity_ + 1u); }
+  size_t bytes() const {
+    return items_ == nullptr ? 0 : (sizeof(T) + 2 * sizeof(uint16_t)) * (capacity_ + 1u);
+  }
 
  private:
   static constexpr uint16_t kAlive = 0xffff;  // next_[slot] of a live slot
