@@ -1218,10 +1218,8 @@ uint64_t World<R>::StateHash() const {
     h.AddI64(emitters_[i].accum);
     h.AddU8(emitters_[i].flowed ? 1 : 0);
   }
-  for (uint16_t s = 1; s <= particles_.capacity(); ++s) {
-    if (!particles_.AliveAt(s)) continue;
-    const KeyParticle<R>& p = particles_.At(s);
-    h.AddU32(s);
+  auto add_particle = [&h](uint16_t slot, const KeyParticle<R>& p) {
+    h.AddU32(slot);
     h.Add(p.position.x);
     h.Add(p.position.y);
     h.Add(p.position.z);
@@ -1230,21 +1228,16 @@ uint64_t World<R>::StateHash() const {
     h.Add(p.previous.z);
     h.AddU32(static_cast<uint32_t>(p.volume_ul));
     h.AddU32(p.absorbed);
+  };
+  for (uint16_t s = 1; s <= particles_.capacity(); ++s) {
+    if (!particles_.AliveAt(s)) continue;
+    const KeyParticle<R>& p = particles_.At(s);
+    add_particle(s, p);
     h.AddU32(p.age);
     h.AddU32(static_cast<uint32_t>(p.older) << 16 | p.newer);
   }
   for (uint16_t s = 1; s <= droplets_.capacity(); ++s) {
-    if (!droplets_.AliveAt(s)) continue;
-    const KeyParticle<R>& p = droplets_.At(s);
-    h.AddU32(s);
-    h.Add(p.position.x);
-    h.Add(p.position.y);
-    h.Add(p.position.z);
-    h.Add(p.previous.x);
-    h.Add(p.previous.y);
-    h.Add(p.previous.z);
-    h.AddU32(static_cast<uint32_t>(p.volume_ul));
-    h.AddU32(p.absorbed);
+    if (droplets_.AliveAt(s)) add_particle(s, droplets_.At(s));
   }
   for (uint16_t s = 1; s <= grains_.capacity(); ++s) {
     if (!grains_.AliveAt(s)) continue;
