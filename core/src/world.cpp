@@ -984,7 +984,7 @@ void World<R>::SplitStretched() {
       const R age = dt_ * FromInt<R>(particles_.At(next).age);  // the younger one's
       if (age > params_.split_ratio * breakup) {
         CutAfter(ss, s);
-        break;  // the rest is a new segment, visited later in slot order or next step
+        break;  // the rest is a segment of its own now, visited later or next step
       }
       s = next;
     }
