@@ -53,8 +53,9 @@ constexpr const char* kUsage =
     "  --input LOG           replay an input log (live input is then ignored)\n"
     "  --loop                replay the scene's script every `duration` seconds\n"
     "  --bench               headless timing run: one frame per step, no PNG files\n"
-    "  --compare-models N    timing runs of the key-particle model and the conventional model\n"
-    "                        at N particles per mL, in turn (5 rounds each), and their ratio\n"
+    "  --compare-models N    timing runs, in turn (5 rounds): key particles without and with\n"
+    "                        splashes, the conventional model at N particles per mL; full\n"
+    "                        frames and the falling liquid's own cost, and their ratios\n"
     "  --no-hud              no heads-up text\n"
     "  --msaa N              multisampling (0 default)\n"
     "  --touch DEV           an evdev touch screen (/dev/input/eventN)\n"
@@ -397,6 +398,7 @@ struct Session {
   double fps_smooth;
   double last_draw_ms;    // headless: mesh + draw + finish of the last frame
   bool quiet;             // --compare-models: no per-run report
+  int64_t falling_ns[3];  // --compare-models: this run's steps, falling geometry, its pass
   int64_t last_error_ul;  // the last run's volume ledger error
 };
 
@@ -588,7 +590,9 @@ void StepOnce(Session* s, World<R>* w, PuddleState* puddle) {
   }
   const int64_t t0 = NowNs();
   w->Step();
-  g_steps.Add(NowNs() - t0);
+  const int64_t dt = NowNs() - t0;
+  g_steps.Add(dt);
+  s->falling_ns[0] += dt;
   ++s->run_step;
 }
 
@@ -637,10 +641,13 @@ void Draw(Session* s, World<R>* w, PuddleState* puddle) {
   mesh.vertex_capacity = kRenderEnvelopeVertices;
   mesh.index_capacity = kRenderEnvelopeIndices;
   Control_Sync(&s->control, *w);
+  const int64_t t0 = NowNs();
   RenderFrame_FromWorld(*w, &mesh, puddle, &g_frame, Renderer_Camera(s->renderer));
+  s->falling_ns[1] += NowNs() - t0;
   g_frame.selected = s->headless ? -1 : s->control.selected;
   g_frame.hud = s->hud ? BuildHud(s, *w) : nullptr;
   Renderer_Draw(s->renderer, g_frame, s->platform->width, s->platform->height);
+  s->falling_ns[2] += Renderer_Stats(s->renderer).falling_pass_ns;
 }
 
 size_t g_rgb_bytes = 0;
@@ -884,6 +891,86 @@ int Run(Session* s) {
   return 0;
 }
 
+// --compare-models N: the thesis's comparison (its table 4.1: the conventional model, key
+// particles without splashes, key particles with splashes) in one process, in turn, the
+// order rotating by round. Two figures per run:
+//  * the full frame (steps + mesh + draw + glFinish, one frame per step), median;
+//  * the falling liquid's own cost per frame: the steps, building its geometry (envelope
+//    meshes and droplets, or the particle quads) and its pass on the GPU (upload + draw,
+//    between two glFinish), summed over the run and divided by the frames. This is what the
+//    thesis compared ("the processing speed of the liquid in the falling state"); a separate
+//    run, because the two glFinish stall the pipeline and would distort the full frame.
+int CompareModels(Session* s, SceneDesc* desc, const Platform& platform) {
+  constexpr int kRounds = 5, kVariants = 3;
+  const char* const names[kVariants] = {"key, no splashes", "key, splashes", "conventional"};
+  const uint32_t features = desc->features;
+  const ModelKind model = desc->model;
+  const int per_ml = desc->particles_per_ml;
+  double frame_median[kVariants][kRounds] = {}, frame_mean[kVariants][kRounds] = {};
+  double falling[kVariants][4][kRounds] = {};  // total, steps, geometry, pass
+  s->quiet = true;
+  for (int r = 0; r < kRounds; ++r) {
+    for (int timed = 0; timed < 2; ++timed) {
+      Renderer_TimeFallingPass(s->renderer, timed == 1);
+      for (int k = 0; k < kVariants; ++k) {
+        const int v = (k + r) % kVariants;
+        desc->features =
+            v == 1 ? features | kFeatureSplash : features & ~static_cast<uint32_t>(kFeatureSplash);
+        desc->model = v == 2 ? ModelKind::kConventional : ModelKind::kKey;
+        desc->particles_per_ml = s->o->compare_per_ml;
+        s->run_step = 0;
+        s->falling_ns[0] = s->falling_ns[1] = s->falling_ns[2] = 0;
+        g_frames.Clear();
+        g_steps.Clear();
+        if (Run<Fixed>(s) != 0) return 1;
+        if (s->last_error_ul != 0) {
+          fprintf(stderr, "shizuku-demo: %s: volume error %lld uL\n", names[v],
+                  static_cast<long long>(s->last_error_ul));
+          return 1;
+        }
+        const double frames = static_cast<double>(g_frames.count() > 0 ? g_frames.count() : 1);
+        if (timed == 1) {
+          for (int c = 0; c < 3; ++c)
+            falling[v][c + 1][r] = static_cast<double>(s->falling_ns[c]) / 1e3 / frames;
+          falling[v][0][r] = falling[v][1][r] + falling[v][2][r] + falling[v][3][r];
+        } else {
+          frame_median[v][r] = g_frames.QuantileMs(0.5);
+          frame_mean[v][r] = g_frames.MeanMs();
+        }
+      }
+    }
+  }
+  Renderer_TimeFallingPass(s->renderer, false);
+  desc->features = features;
+  desc->model = model;
+  desc->particles_per_ml = per_ml;
+  auto median_of = [](double* v) {
+    std::sort(v, v + kRounds);
+    return v[kRounds / 2];
+  };
+  double med[kVariants], mean[kVariants], fall[kVariants][4];
+  for (int v = 0; v < kVariants; ++v) {
+    med[v] = median_of(frame_median[v]);
+    mean[v] = median_of(frame_mean[v]);
+    for (int c = 0; c < 4; ++c) fall[v][c] = median_of(falling[v][c]);
+  }
+  printf("compare-models %s %dx%d (%s), conventional at N = %d/mL: %d rounds, in turn\n",
+         desc->name, platform.width, platform.height, platform.name, s->o->compare_per_ml, kRounds);
+  printf("  %-17s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
+         "falling liquid, us per frame = steps + geometry + pass");
+  for (int v = 0; v < kVariants; ++v) {
+    printf("  %-17s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", names[v], med[v],
+           mean[v], mean[v] > 0 ? 1000.0 / mean[v] : 0.0, fall[v][0], fall[v][1], fall[v][2],
+           fall[v][3]);
+  }
+  for (int v = 0; v < 2; ++v) {
+    printf("  conventional / %-16s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
+           names[v], med[v] > 0 ? med[2] / med[v] : 0.0, mean[v] > 0 ? mean[2] / mean[v] : 0.0,
+           fall[v][0] > 0 ? fall[2][0] / fall[v][0] : 0.0);
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace shizuku
 
@@ -1012,42 +1099,7 @@ int main(int argc, char** argv) {
 
   int rc;
   if (o.compare_per_ml > 0) {
-    // Both models in one process, in turn, order alternating by round; medians over rounds
-    // of each run's median frame time (step + mesh + draw + glFinish, one frame per step).
-    constexpr int kRounds = 5;
-    double median_ms[2][kRounds] = {}, mean_ms[2][kRounds] = {};
-    s.quiet = true;
-    rc = 0;
-    for (int r = 0; r < kRounds && rc == 0; ++r) {
-      for (int k = 0; k < 2 && rc == 0; ++k) {
-        const int m = (r % 2 == 0) ? k : 1 - k;
-        desc.model = m == 0 ? ModelKind::kKey : ModelKind::kConventional;
-        desc.particles_per_ml = o.compare_per_ml;
-        s.run_step = 0;
-        g_frames.Clear();
-        g_steps.Clear();
-        rc = Run<Fixed>(&s);
-        if (s.last_error_ul != 0) rc = 1;
-        median_ms[m][r] = g_frames.QuantileMs(0.5);
-        mean_ms[m][r] = g_frames.MeanMs();
-      }
-    }
-    auto median_of = [](double* v) {
-      std::sort(v, v + kRounds);
-      return v[kRounds / 2];
-    };
-    const double key = median_of(median_ms[0]), conv = median_of(median_ms[1]);
-    const double key_mean = median_of(mean_ms[0]), conv_mean = median_of(mean_ms[1]);
-    printf(
-        "compare-models %s %dx%d (%s): %d rounds, one frame per step (step + mesh + draw + "
-        "glFinish)\n",
-        desc.name, platform.width, platform.height, platform.name, kRounds);
-    printf("  key particles      frame ms median %.3f  mean %.3f  fps %.1f\n", key, key_mean,
-           key_mean > 0 ? 1000.0 / key_mean : 0.0);
-    printf("  conventional N=%-3d frame ms median %.3f  mean %.3f  fps %.1f\n", o.compare_per_ml,
-           conv, conv_mean, conv_mean > 0 ? 1000.0 / conv_mean : 0.0);
-    printf("  conventional / key: %.2fx on the median frame, %.2fx on the mean\n",
-           key > 0 ? conv / key : 0.0, key_mean > 0 ? conv_mean / key_mean : 0.0);
+    rc = CompareModels(&s, &desc, platform);
   } else if (strcmp(o.real, "float") == 0) {
     rc = Run<float>(&s);
   } else if (strcmp(o.real, "double") == 0) {

@@ -3,6 +3,7 @@
 
 #include <GLES2/gl2.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -171,6 +172,7 @@ struct Renderer {
   GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
   GLuint font_texture;
   GLuint bound_vbo;
+  bool time_falling_pass;
 
   // CPU side of the dynamic buffers and scratch, allocated once with the renderer.
   LiquidSolid solids[kMaxContainers];
@@ -565,6 +567,9 @@ RenderLayers* Renderer_Layers(Renderer* r) {
 RenderStats Renderer_Stats(const Renderer* r) {
   return r->stats;
 }
+void Renderer_TimeFallingPass(Renderer* r, bool on) {
+  r->time_falling_pass = on;
+}
 unsigned Renderer_GlError() {
   return glGetError();
 }
@@ -637,6 +642,11 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   // Falling liquid: the envelope meshes, world coordinates. Drawn before the containers,
   // with depth, so that glass in front of a stream tints it.
   if (L.envelope && f.envelope != nullptr && f.envelope->index_count > 0) {
+    std::chrono::steady_clock::time_point pass_start;
+    if (r->time_falling_pass) {
+      glFinish();
+      pass_start = std::chrono::steady_clock::now();
+    }
     const MeshBuffer& m = *f.envelope;
     const uint32_t nv =
         m.vertex_count < kRenderEnvelopeVertices ? m.vertex_count : kRenderEnvelopeVertices;
@@ -656,6 +666,12 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->static_ibo);
     r->stats.envelope_vertices = nv;
     r->stats.envelope_segments_dropped = m.segments_dropped;
+    if (r->time_falling_pass) {
+      glFinish();
+      r->stats.falling_pass_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                     std::chrono::steady_clock::now() - pass_start)
+                                     .count();
+    }
   }
 
   // Liquid bodies of every container, into one dynamic buffer (container frames).

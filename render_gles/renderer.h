@@ -70,6 +70,9 @@ struct RenderStats {
   uint32_t envelope_segments_dropped;  ///< left out by Envelope_BuildMesh (buffer full)
   uint32_t liquid_vertices;
   int liquid_overflow;  ///< containers whose liquid did not fit (not drawn)
+  /// With Renderer_TimeFallingPass on: the falling liquid's pass (upload + draw), from a
+  /// glFinish before it to a glFinish after it, nanoseconds; 0 otherwise.
+  int64_t falling_pass_ns;
 };
 
 /// Colours derived from the scene (RGBA 0..1): each container's glass and liquid, the
@@ -98,6 +101,9 @@ void Renderer_Draw(Renderer* r, const RenderFrame& frame, int width, int height)
 Camera* Renderer_Camera(Renderer* r);
 RenderLayers* Renderer_Layers(Renderer* r);
 RenderStats Renderer_Stats(const Renderer* r);
+/// Benchmarks: time the falling liquid's pass on its own (RenderStats::falling_pass_ns).
+/// Costs two glFinish a frame, which stall the pipeline: off for frame-rate figures.
+void Renderer_TimeFallingPass(Renderer* r, bool on);
 /// The first GL error since the last call (0: none), as glGetError gives it.
 unsigned Renderer_GlError();
 

@@ -73,6 +73,9 @@ if(SHIZUKU_WITH_GLES)
   shizuku_program_test(demo_conventional_model PROGRAM shizuku-demo
     ARGS tap-cup --bench --seconds 2 --size 64x48 --model conventional
     STDOUT "conventional model.*volume error 0 uL")
+  shizuku_program_test(demo_compare_models PROGRAM shizuku-demo
+    ARGS lab --compare-models 40 --seconds 2 --size 160x120
+    STDOUT "key, no splashes .*key, splashes .*conventional .*conventional / key, no splashes +full frame [0-9.]+x \\(median\\) [0-9.]+x \\(mean\\); falling liquid [0-9.]+x")
   shizuku_program_test(demo_unknown_option PROGRAM shizuku-demo ARGS --frobnicate RC 2
     STDERR "frobnicate" STDERR_LINES 1)
   shizuku_program_test(demo_bad_size PROGRAM shizuku-demo ARGS --size 12 RC 2

@@ -97,13 +97,15 @@ struct Scene {
     EXPECT_EQ(world.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
     for (int i = 0; i < steps; ++i) world.Step();
   }
-  Shot Render(int w, int h, const RenderLayers& layers, const Camera* camera = nullptr) {
+  Shot Render(int w, int h, const RenderLayers& layers, const Camera* camera = nullptr,
+              bool time_falling_pass = false) {
     char error[256];
     Renderer* r = Renderer_Create(desc, error, sizeof error);
     EXPECT_NE(r, nullptr) << error;
     Shot s{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 3), RenderStats{}};
     if (r == nullptr) return s;
     *Renderer_Layers(r) = layers;
+    Renderer_TimeFallingPass(r, time_falling_pass);
     *Renderer_Camera(r) = camera != nullptr ? *camera : Render_DefaultCamera(desc, w, h);
     mesh = MeshBuffer{};
     mesh.vertices = g_vertices;
@@ -313,6 +315,24 @@ TEST_F(RenderTest, BothModelsDrawWithEveryScalarType) {
     // ...and the three scalar types simulate the same scene: the pictures agree closely.
     EXPECT_LT(CountDiff(a, c, 48), kMaxW * kMaxH / 100);
     EXPECT_LT(CountDiff(b, c, 48), kMaxW * kMaxH / 100);
+  }
+}
+
+TEST_F(RenderTest, TheFallingPassIsTimedOnlyWhenAskedAndDrawsTheSame) {
+  // --compare-models times the falling liquid's pass between two glFinish; the timing must
+  // not change the picture, and must be 0 when off or when nothing falls.
+  for (ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
+    SceneDesc desc = LoadScene("lab");
+    desc.model = model;
+    Scene<Fixed> falling(desc, 60), still(desc, 0);
+    const Shot plain = falling.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot timed = falling.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, true);
+    const Shot nothing = still.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, true);
+    EXPECT_EQ(plain.stats.falling_pass_ns, 0);
+    EXPECT_GT(timed.stats.falling_pass_ns, 0);
+    EXPECT_EQ(nothing.stats.envelope_vertices, 0u);
+    EXPECT_EQ(nothing.stats.falling_pass_ns, 0);
+    EXPECT_EQ(CountDiff(plain, timed, 0), 0);
   }
 }
 
