@@ -294,12 +294,26 @@ MeshVertex g_mesh_vertices[kRenderEnvelopeVertices];
 uint16_t g_mesh_indices[kRenderEnvelopeIndices];
 uint8_t* g_rgb = nullptr;  // one frame, read back
 
-// The contact sheet: kContactTiles frames at half size, tiled 4 x 2.
+// The contact sheet: kContactTiles frames at half size, tiled 4 x 2: the first frame, the
+// last, and between them, from each equal share of the run, its frame with the most liquid
+// in the air (the stream, the pour), so that the sheet tells the experiment's story.
 struct Contact {
   int tile_w, tile_h;
   int filled;
-  uint8_t* pixels;  // (4 tile_w) x (2 tile_h) RGB
+  bool has[kContactTiles];
+  int64_t score[kContactTiles];  // the tile's frame: µL in the air
+  uint8_t* pixels;               // (4 tile_w) x (2 tile_h) RGB
 };
+
+// Which tile frame k of `frames` competes for (-1: none), and whether it takes the tile.
+int ContactTile(int k, int frames) {
+  if (frames <= kContactTiles) return k;
+  if (k == 0) return 0;
+  if (k == frames - 1) return kContactTiles - 1;
+  // Tiles 1 .. kContactTiles-2 share the frames 1 .. frames-2 equally.
+  const int inner = kContactTiles - 2;
+  return 1 + static_cast<int>(static_cast<int64_t>(k - 1) * inner / (frames - 2));
+}
 Contact g_contact;
 
 bool MakeDirs(const char* path, char* error, size_t n) {
@@ -328,6 +342,8 @@ bool MakeDirs(const char* path, char* error, size_t n) {
 void ContactAdd(int tile, const uint8_t* rgb, int w, int h, double t_s) {
   Contact& c = g_contact;
   if (c.pixels == nullptr || tile < 0 || tile >= kContactTiles) return;
+  if (!c.has[tile]) ++c.filled;
+  c.has[tile] = true;
   const int tx = (tile % 4) * c.tile_w, ty = (tile / 4) * c.tile_h;
   const int sheet_w = 4 * c.tile_w;
   for (int y = 0; y < c.tile_h; ++y) {
@@ -360,7 +376,6 @@ void ContactAdd(int tile, const uint8_t* rgb, int w, int h, double t_s) {
       }
     }
   }
-  ++c.filled;
 }
 
 // The state of one run that does not depend on the scalar type.
@@ -794,13 +809,13 @@ int Run(Session* s) {
           fprintf(stderr, "shizuku-demo: %s\n", error);
           return 1;
         }
-        for (int j = 0; j < kContactTiles; ++j) {
-          const int at = frames <= kContactTiles
-                             ? j
-                             : (j * (frames - 1) + (kContactTiles - 1) / 2) / (kContactTiles - 1);
-          if (at == k)
-            ContactAdd(j, g_rgb, s->platform->width, s->platform->height,
-                       static_cast<double>(w->time_us()) / 1e6);
+        const int tile = ContactTile(k, frames);
+        const VolumeLedger l = w->Ledger();
+        const int64_t in_air = l.falling_ul + l.droplets_ul;
+        if (!g_contact.has[tile] || in_air > g_contact.score[tile]) {
+          g_contact.score[tile] = in_air;
+          ContactAdd(tile, g_rgb, s->platform->width, s->platform->height,
+                     static_cast<double>(w->time_us()) / 1e6);
         }
       }
     }
