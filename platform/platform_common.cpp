@@ -1,10 +1,12 @@
-// Helpers shared by the EGL backends: reading the frame back, EGL error names.
+// Helpers shared by the EGL backends: reading the frame back, EGL error names, and the EGL
+// set-up and tear-down they have in common (platform_egl.h).
 #include <EGL/egl.h>
 #include <GLES2/gl2.h>
 
 #include <cstdlib>
 
 #include "platform.h"
+#include "platform_egl.h"
 
 namespace shizuku {
 
@@ -79,6 +81,72 @@ void Platform_EglTerminate(void* display) {
   eglTerminate(static_cast<EGLDisplay>(display));
 #endif
   eglReleaseThread();
+}
+
+EglState Egl_Empty() {
+  return EglState{EGL_NO_DISPLAY, nullptr, EGL_NO_SURFACE, EGL_NO_CONTEXT};
+}
+
+const char* Egl_InitAndChoose(EglState* e, EGLint surface_bit, int depth_bits, int samples,
+                              EGLint native_visual) {
+  if (e->display == EGL_NO_DISPLAY) return "no EGL display";
+  if (!eglInitialize(e->display, nullptr, nullptr)) return "eglInitialize failed";
+  if (!eglBindAPI(EGL_OPENGL_ES_API)) return "no OpenGL ES API";
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const EGLint s = attempt == 0 ? samples : 0;
+    if (attempt == 1 && samples == 0) break;
+    const EGLint attribs[] = {EGL_SURFACE_TYPE,
+                              surface_bit,
+                              EGL_RENDERABLE_TYPE,
+                              EGL_OPENGL_ES2_BIT,
+                              EGL_RED_SIZE,
+                              8,
+                              EGL_GREEN_SIZE,
+                              8,
+                              EGL_BLUE_SIZE,
+                              8,
+                              EGL_DEPTH_SIZE,
+                              depth_bits,
+                              EGL_SAMPLE_BUFFERS,
+                              s > 0 ? 1 : 0,
+                              EGL_SAMPLES,
+                              s,
+                              EGL_NONE};
+    EGLConfig configs[64];
+    EGLint count = 0;
+    if (!eglChooseConfig(e->display, attribs, configs, 64, &count)) count = 0;
+    for (EGLint i = 0; i < count; ++i) {
+      EGLint id = 0;
+      if (native_visual == 0 ||
+          (eglGetConfigAttrib(e->display, configs[i], EGL_NATIVE_VISUAL_ID, &id) &&
+           id == native_visual)) {
+        e->config = configs[i];
+        return nullptr;
+      }
+    }
+  }
+  return native_visual != 0 ? "no OpenGL ES 2.0 config of the native format"
+                            : "no OpenGL ES 2.0 config";
+}
+
+const char* Egl_MakeCurrent(EglState* e) {
+  const EGLint attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
+  e->context = eglCreateContext(e->display, e->config, EGL_NO_CONTEXT, attribs);
+  if (e->context == EGL_NO_CONTEXT) return "cannot create an ES 2 context";
+  if (!eglMakeCurrent(e->display, e->surface, e->surface, e->context)) {
+    return "eglMakeCurrent failed";
+  }
+  return nullptr;
+}
+
+void Egl_Close(EglState* e) {
+  if (e->display != EGL_NO_DISPLAY) {
+    eglMakeCurrent(e->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (e->surface != EGL_NO_SURFACE) eglDestroySurface(e->display, e->surface);
+    if (e->context != EGL_NO_CONTEXT) eglDestroyContext(e->display, e->context);
+    Platform_EglTerminate(e->display);
+  }
+  *e = Egl_Empty();
 }
 
 }  // namespace shizuku

@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "platform.h"
+#include "platform_egl.h"
 
 #if SHIZUKU_HAVE_DRM
 
@@ -43,9 +44,7 @@ struct DrmState {
   gbm_surface* surface;
   gbm_bo* previous;
   bool crtc_set;
-  EGLDisplay egl;
-  EGLContext context;
-  EGLSurface egl_surface;
+  EglState egl;
   uint8_t* scratch;
 };
 DrmState g_d;
@@ -79,7 +78,7 @@ bool Poll(Platform*, PlatformEvent*) {
 }
 
 void Swap(Platform*) {
-  eglSwapBuffers(g_d.egl, g_d.egl_surface);
+  eglSwapBuffers(g_d.egl.display, g_d.egl.surface);
   gbm_bo* bo = gbm_surface_lock_front_buffer(g_d.surface);
   if (bo == nullptr) return;
   const uint32_t fb = FbFor(bo);
@@ -114,12 +113,7 @@ bool ReadRgb(Platform* p, uint8_t* rgb) {
 
 void Close(Platform* p) {
   if (!g_d.open) return;
-  if (g_d.egl != EGL_NO_DISPLAY) {
-    eglMakeCurrent(g_d.egl, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (g_d.egl_surface != EGL_NO_SURFACE) eglDestroySurface(g_d.egl, g_d.egl_surface);
-    if (g_d.context != EGL_NO_CONTEXT) eglDestroyContext(g_d.egl, g_d.context);
-    Platform_EglTerminate(g_d.egl);
-  }
+  Egl_Close(&g_d.egl);
   if (g_d.saved_crtc != nullptr) {
     drmModeCrtc* c = g_d.saved_crtc;
     drmModeSetCrtc(g_d.fd, c->crtc_id, c->buffer_id, c->x, c->y, &g_d.connector_id, 1, &c->mode);
@@ -187,9 +181,7 @@ bool Platform_OpenDrm(const PlatformOptions& o, Platform* out, char* error, size
   g_d = DrmState{};
   g_d.open = true;
   g_d.fd = -1;
-  g_d.egl = EGL_NO_DISPLAY;
-  g_d.context = EGL_NO_CONTEXT;
-  g_d.egl_surface = EGL_NO_SURFACE;
+  g_d.egl = Egl_Empty();
   char why[200];
   g_d.fd = OpenCard(o.device, why, sizeof why);
   if (g_d.fd < 0) return Fail(out, error, n, why);
@@ -250,45 +242,16 @@ bool Platform_OpenDrm(const PlatformOptions& o, Platform* out, char* error, size
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_display == nullptr) return Fail(out, error, n, "no eglGetPlatformDisplayEXT");
-  g_d.egl = get_display(EGL_PLATFORM_GBM_KHR, g_d.gbm, nullptr);
-  if (g_d.egl == EGL_NO_DISPLAY || !eglInitialize(g_d.egl, nullptr, nullptr)) {
-    return Fail(out, error, n, "no EGL display on GBM");
+  EglState& e = g_d.egl;
+  e.display = get_display(EGL_PLATFORM_GBM_KHR, g_d.gbm, nullptr);
+  if (const char* what =
+          Egl_InitAndChoose(&e, EGL_WINDOW_BIT, 16, 0, static_cast<EGLint>(GBM_FORMAT_XRGB8888))) {
+    return Fail(out, error, n, what);
   }
-  eglBindAPI(EGL_OPENGL_ES_API);
-  const EGLint attribs[] = {EGL_SURFACE_TYPE,
-                            EGL_WINDOW_BIT,
-                            EGL_RENDERABLE_TYPE,
-                            EGL_OPENGL_ES2_BIT,
-                            EGL_RED_SIZE,
-                            8,
-                            EGL_GREEN_SIZE,
-                            8,
-                            EGL_BLUE_SIZE,
-                            8,
-                            EGL_DEPTH_SIZE,
-                            16,
-                            EGL_NONE};
-  EGLConfig configs[64];
-  EGLint count = 0;
-  eglChooseConfig(g_d.egl, attribs, configs, 64, &count);
-  EGLConfig config = nullptr;
-  for (int i = 0; i < count && config == nullptr; ++i) {
-    EGLint id = 0;
-    if (eglGetConfigAttrib(g_d.egl, configs[i], EGL_NATIVE_VISUAL_ID, &id) &&
-        static_cast<uint32_t>(id) == GBM_FORMAT_XRGB8888) {
-      config = configs[i];
-    }
-  }
-  if (config == nullptr) return Fail(out, error, n, "no EGL config for GBM_FORMAT_XRGB8888");
-  g_d.egl_surface = eglCreateWindowSurface(
-      g_d.egl, config, reinterpret_cast<EGLNativeWindowType>(g_d.surface), nullptr);
-  if (g_d.egl_surface == EGL_NO_SURFACE) return Fail(out, error, n, "cannot create the surface");
-  const EGLint context_attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-  g_d.context = eglCreateContext(g_d.egl, config, EGL_NO_CONTEXT, context_attribs);
-  if (g_d.context == EGL_NO_CONTEXT) return Fail(out, error, n, "cannot create an ES 2 context");
-  if (!eglMakeCurrent(g_d.egl, g_d.egl_surface, g_d.egl_surface, g_d.context)) {
-    return Fail(out, error, n, "eglMakeCurrent failed");
-  }
+  e.surface = eglCreateWindowSurface(e.display, e.config,
+                                     reinterpret_cast<EGLNativeWindowType>(g_d.surface), nullptr);
+  if (e.surface == EGL_NO_SURFACE) return Fail(out, error, n, "cannot create the surface");
+  if (const char* what = Egl_MakeCurrent(&e)) return Fail(out, error, n, what);
   g_d.scratch = static_cast<uint8_t*>(malloc(static_cast<size_t>(w) * h * 4));
   if (g_d.scratch == nullptr) return Fail(out, error, n, "out of memory");
   out->name = "drm";

@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "platform.h"
+#include "platform_egl.h"
 
 #ifndef EGL_PLATFORM_SURFACELESS_MESA
 #define EGL_PLATFORM_SURFACELESS_MESA 0x31DD
@@ -24,9 +25,7 @@ namespace {
 
 struct Surfaceless {
   bool open;
-  EGLDisplay display;
-  EGLContext context;
-  EGLSurface surface;
+  EglState egl;
   uint8_t* scratch;
 };
 Surfaceless g_s;
@@ -43,12 +42,7 @@ bool ReadRgb(Platform* p, uint8_t* rgb) {
 
 void Close(Platform* p) {
   if (!g_s.open) return;
-  if (g_s.display != EGL_NO_DISPLAY) {
-    eglMakeCurrent(g_s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (g_s.surface != EGL_NO_SURFACE) eglDestroySurface(g_s.display, g_s.surface);
-    if (g_s.context != EGL_NO_CONTEXT) eglDestroyContext(g_s.display, g_s.context);
-    Platform_EglTerminate(g_s.display);
-  }
+  Egl_Close(&g_s.egl);
   free(g_s.scratch);
   g_s = Surfaceless{};
   if (p != nullptr) p->impl = nullptr;
@@ -70,9 +64,7 @@ bool Platform_OpenSurfaceless(const PlatformOptions& o, Platform* out, char* err
   *out = Platform{};
   g_s = Surfaceless{};
   g_s.open = true;
-  g_s.display = EGL_NO_DISPLAY;
-  g_s.context = EGL_NO_CONTEXT;
-  g_s.surface = EGL_NO_SURFACE;
+  g_s.egl = Egl_Empty();
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (client == nullptr || strstr(client, "EGL_MESA_platform_surfaceless") == nullptr) {
     snprintf(error, n,
@@ -84,45 +76,15 @@ bool Platform_OpenSurfaceless(const PlatformOptions& o, Platform* out, char* err
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_display == nullptr) return Fail(out, error, n, "no eglGetPlatformDisplayEXT");
-  g_s.display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (g_s.display == EGL_NO_DISPLAY) return Fail(out, error, n, "no EGL display");
-  if (!eglInitialize(g_s.display, nullptr, nullptr)) {
-    return Fail(out, error, n, "eglInitialize failed");
+  EglState& e = g_s.egl;
+  e.display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (const char* what = Egl_InitAndChoose(&e, EGL_PBUFFER_BIT, 24, o.samples, 0)) {
+    return Fail(out, error, n, what);
   }
-  if (!eglBindAPI(EGL_OPENGL_ES_API)) return Fail(out, error, n, "no OpenGL ES API");
-  EGLConfig config = nullptr;
-  EGLint count = 0;
-  for (int attempt = 0; attempt < 2 && count == 0; ++attempt) {
-    const EGLint samples = attempt == 0 ? o.samples : 0;
-    const EGLint attribs[] = {EGL_SURFACE_TYPE,
-                              EGL_PBUFFER_BIT,
-                              EGL_RENDERABLE_TYPE,
-                              EGL_OPENGL_ES2_BIT,
-                              EGL_RED_SIZE,
-                              8,
-                              EGL_GREEN_SIZE,
-                              8,
-                              EGL_BLUE_SIZE,
-                              8,
-                              EGL_DEPTH_SIZE,
-                              24,
-                              EGL_SAMPLE_BUFFERS,
-                              samples > 0 ? 1 : 0,
-                              EGL_SAMPLES,
-                              samples,
-                              EGL_NONE};
-    if (!eglChooseConfig(g_s.display, attribs, &config, 1, &count)) count = 0;
-  }
-  if (count == 0) return Fail(out, error, n, "no pbuffer config with OpenGL ES 2.0");
   const EGLint surface_attribs[] = {EGL_WIDTH, o.width, EGL_HEIGHT, o.height, EGL_NONE};
-  g_s.surface = eglCreatePbufferSurface(g_s.display, config, surface_attribs);
-  if (g_s.surface == EGL_NO_SURFACE) return Fail(out, error, n, "cannot create a pbuffer");
-  const EGLint context_attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-  g_s.context = eglCreateContext(g_s.display, config, EGL_NO_CONTEXT, context_attribs);
-  if (g_s.context == EGL_NO_CONTEXT) return Fail(out, error, n, "cannot create an ES 2 context");
-  if (!eglMakeCurrent(g_s.display, g_s.surface, g_s.surface, g_s.context)) {
-    return Fail(out, error, n, "eglMakeCurrent failed");
-  }
+  e.surface = eglCreatePbufferSurface(e.display, e.config, surface_attribs);
+  if (e.surface == EGL_NO_SURFACE) return Fail(out, error, n, "cannot create a pbuffer");
+  if (const char* what = Egl_MakeCurrent(&e)) return Fail(out, error, n, what);
   g_s.scratch = static_cast<uint8_t*>(malloc(static_cast<size_t>(o.width) * o.height * 4));
   if (g_s.scratch == nullptr) return Fail(out, error, n, "out of memory");
   out->name = "surfaceless";

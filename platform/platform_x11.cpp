@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "platform.h"
+#include "platform_egl.h"
 
 #if SHIZUKU_HAVE_X11
 
@@ -32,9 +33,7 @@ struct X11State {
   Window window;
   Colormap colormap;
   Atom wm_delete;
-  EGLDisplay egl;
-  EGLContext context;
-  EGLSurface surface;
+  EglState egl;
   uint8_t* scratch;
   int scratch_w, scratch_h;
 };
@@ -120,7 +119,7 @@ bool Poll(Platform* p, PlatformEvent* e) {
 }
 
 void Swap(Platform*) {
-  eglSwapBuffers(g_x.egl, g_x.surface);
+  eglSwapBuffers(g_x.egl.display, g_x.egl.surface);
 }
 
 bool ReadRgb(Platform* p, uint8_t* rgb) {
@@ -135,12 +134,7 @@ bool ReadRgb(Platform* p, uint8_t* rgb) {
 
 void Close(Platform* p) {
   if (!g_x.open) return;
-  if (g_x.egl != EGL_NO_DISPLAY) {
-    eglMakeCurrent(g_x.egl, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (g_x.surface != EGL_NO_SURFACE) eglDestroySurface(g_x.egl, g_x.surface);
-    if (g_x.context != EGL_NO_CONTEXT) eglDestroyContext(g_x.egl, g_x.context);
-    Platform_EglTerminate(g_x.egl);
-  }
+  Egl_Close(&g_x.egl);
   if (g_x.display != nullptr) {
     if (g_x.window != 0) XDestroyWindow(g_x.display, g_x.window);
     if (g_x.colormap != 0) XFreeColormap(g_x.display, g_x.colormap);
@@ -167,9 +161,7 @@ bool Platform_OpenX11(const PlatformOptions& o, Platform* out, char* error, size
   *out = Platform{};
   g_x = X11State{};
   g_x.open = true;
-  g_x.egl = EGL_NO_DISPLAY;
-  g_x.context = EGL_NO_CONTEXT;
-  g_x.surface = EGL_NO_SURFACE;
+  g_x.egl = Egl_Empty();
   const char* name = getenv("DISPLAY");
   if (name == nullptr || name[0] == 0) {
     snprintf(error, n, "x11: DISPLAY is not set");
@@ -185,41 +177,18 @@ bool Platform_OpenX11(const PlatformOptions& o, Platform* out, char* error, size
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  EglState& e = g_x.egl;
   if (get_display != nullptr && client != nullptr &&
       strstr(client, "EGL_EXT_platform_x11") != nullptr) {
-    g_x.egl = get_display(EGL_PLATFORM_X11_EXT, g_x.display, nullptr);
+    e.display = get_display(EGL_PLATFORM_X11_EXT, g_x.display, nullptr);
   } else {
-    g_x.egl = eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(g_x.display));
+    e.display = eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(g_x.display));
   }
-  if (g_x.egl == EGL_NO_DISPLAY) return Fail(out, error, n, "no EGL display for X11");
-  if (!eglInitialize(g_x.egl, nullptr, nullptr)) return Fail(out, error, n, "eglInitialize failed");
-  if (!eglBindAPI(EGL_OPENGL_ES_API)) return Fail(out, error, n, "no OpenGL ES API");
-  EGLConfig config = nullptr;
-  EGLint count = 0;
-  for (int attempt = 0; attempt < 2 && count == 0; ++attempt) {
-    const EGLint samples = attempt == 0 ? o.samples : 0;
-    const EGLint attribs[] = {EGL_SURFACE_TYPE,
-                              EGL_WINDOW_BIT,
-                              EGL_RENDERABLE_TYPE,
-                              EGL_OPENGL_ES2_BIT,
-                              EGL_RED_SIZE,
-                              8,
-                              EGL_GREEN_SIZE,
-                              8,
-                              EGL_BLUE_SIZE,
-                              8,
-                              EGL_DEPTH_SIZE,
-                              24,
-                              EGL_SAMPLE_BUFFERS,
-                              samples > 0 ? 1 : 0,
-                              EGL_SAMPLES,
-                              samples,
-                              EGL_NONE};
-    if (!eglChooseConfig(g_x.egl, attribs, &config, 1, &count)) count = 0;
+  if (const char* what = Egl_InitAndChoose(&e, EGL_WINDOW_BIT, 24, o.samples, 0)) {
+    return Fail(out, error, n, what);
   }
-  if (count == 0) return Fail(out, error, n, "no window config with OpenGL ES 2.0");
   EGLint visual_id = 0;
-  eglGetConfigAttrib(g_x.egl, config, EGL_NATIVE_VISUAL_ID, &visual_id);
+  eglGetConfigAttrib(e.display, e.config, EGL_NATIVE_VISUAL_ID, &visual_id);
   XVisualInfo templ{};
   templ.visualid = static_cast<VisualID>(visual_id);
   int nvis = 0;
@@ -248,16 +217,11 @@ bool Platform_OpenX11(const PlatformOptions& o, Platform* out, char* error, size
     XNextEvent(g_x.display, &ev);
     if (ev.type == MapNotify && ev.xmap.window == g_x.window) break;
   }
-  g_x.surface = eglCreateWindowSurface(g_x.egl, config,
-                                       static_cast<EGLNativeWindowType>(g_x.window), nullptr);
-  if (g_x.surface == EGL_NO_SURFACE) return Fail(out, error, n, "cannot create a window surface");
-  const EGLint context_attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-  g_x.context = eglCreateContext(g_x.egl, config, EGL_NO_CONTEXT, context_attribs);
-  if (g_x.context == EGL_NO_CONTEXT) return Fail(out, error, n, "cannot create an ES 2 context");
-  if (!eglMakeCurrent(g_x.egl, g_x.surface, g_x.surface, g_x.context)) {
-    return Fail(out, error, n, "eglMakeCurrent failed");
-  }
-  eglSwapInterval(g_x.egl, o.vsync ? 1 : 0);
+  e.surface = eglCreateWindowSurface(e.display, e.config,
+                                     static_cast<EGLNativeWindowType>(g_x.window), nullptr);
+  if (e.surface == EGL_NO_SURFACE) return Fail(out, error, n, "cannot create a window surface");
+  if (const char* what = Egl_MakeCurrent(&e)) return Fail(out, error, n, what);
+  eglSwapInterval(e.display, o.vsync ? 1 : 0);
   out->name = "x11";
   out->width = o.width;
   out->height = o.height;
