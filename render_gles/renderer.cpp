@@ -18,10 +18,11 @@ namespace {
 
 constexpr uint32_t kStaticVertices = 1u << 17;
 constexpr uint32_t kStaticIndices = 1u << 19;
-constexpr float kTapRadius = 0.6f;    // cm, the tap's pipe
-constexpr float kTapRise = 3.0f;      // cm, the vertical pipe above the outflow point
-constexpr float kTapArm = 6.0f;       // cm, the arm (pointing away from the scene's middle)
-constexpr float kPuddleDepth = 0.4f;  // cm: the puddle's area is its volume / this depth
+constexpr float kTapRadius = 0.6f;           // cm, the tap's pipe
+constexpr float kTapRise = 3.0f;             // cm, the vertical pipe above the outflow point
+constexpr float kTapArm = 6.0f;              // cm, the arm (pointing away from the scene's middle)
+constexpr float kPuddleDepth = 0.4f;         // cm: the puddle's area is its volume / this depth
+constexpr float kTableBelowGround = -0.05f;  // cm: the table top, a hair below ground_y
 
 const char* const kLitVertex = R"(
 attribute vec3 a_position;
@@ -172,6 +173,7 @@ struct Renderer {
   GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
   GLuint font_texture;
   GLuint bound_vbo;
+  float min_tap_y;  // the lowest point of any tap
   bool time_falling_pass;
 
   // CPU side of the dynamic buffers and scratch, allocated once with the renderer.
@@ -313,8 +315,42 @@ void SetModel(Renderer* r, const M4& m) {
   glUniformMatrix4fv(r->lit->model, 1, GL_FALSE, m.m);
 }
 
+// The lowest world height of a static part drawn with container c's pose.
+float LowestY(const Renderer* r, const Part& p, const RenderContainer& c) {
+  float lowest = 1e30f;
+  for (uint32_t k = 0; k < p.count; ++k) {
+    const float* v = r->static_vertices[p.base + r->static_indices[p.first + k]].position;
+    const float y = c.position.y + c.axis_x.y * v[0] + c.axis_y.y * v[1] + c.axis_z.y * v[2];
+    lowest = y < lowest ? y : lowest;
+  }
+  return lowest;
+}
+
+// Whether the table may be drawn as a background: from an eye above its top, a plane hides
+// nothing that lies above it; so it needs the depth test only when the eye is below it or
+// something reaches under its top (a container pushed into it, a scene's track, the
+// falling liquid's mesh in the step it lands).
+bool TableIsBackground(const Renderer* r, const RenderFrame& f, V3 eye) {
+  const float top = r->ground_y + kTableBelowGround;
+  if (!(eye.y > top)) return false;
+  const int n = f.container_count < r->container_count ? f.container_count : r->container_count;
+  for (int i = 0; i < n; ++i) {
+    if (LowestY(r, r->containers[i].outer, f.containers[i]) < top) return false;
+  }
+  if (r->layers.envelope && f.envelope != nullptr) {
+    const MeshBuffer& m = *f.envelope;
+    const uint32_t nv =
+        m.vertex_count < kRenderEnvelopeVertices ? m.vertex_count : kRenderEnvelopeVertices;
+    for (uint32_t k = 0; k < nv; ++k) {
+      if (m.vertices[k].position[1] < top) return false;
+    }
+  }
+  return r->min_tap_y > top;
+}
+
 void BuildStatic(Renderer* r, const SceneDesc& scene) {
   uint32_t vu = 0, iu = 0;
+  r->min_tap_y = 1e30f;
   V3 lo{1e30f, 0, 1e30f}, hi{-1e30f, 0, -1e30f};
   auto extend = [&](float x, float z, float m) {
     lo.x = std::fmin(lo.x, x - m), lo.z = std::fmin(lo.z, z - m);
@@ -342,6 +378,7 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
     const SourceDesc& s = scene.sources[i];
     const V3 p{E6(s.position.x), E6(s.position.y), E6(s.position.z)};
     extend(p.x, p.z, 25);
+    r->min_tap_y = std::fmin(r->min_tap_y, p.y - kTapRadius);
     GeomBuilder b = StaticBuilder(r, &vu, &iu);
     const V3 elbow{p.x, p.y + kTapRise, p.z};
     const float side = p.x >= mid_x ? 1.0f : -1.0f;
@@ -358,7 +395,7 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
   GeomBuilder t = StaticBuilder(r, &vu, &iu);
   // A hair below the table top: container bottoms rest exactly on ground_y and would
   // otherwise fight the table for the same depth.
-  Geom_Rect(lo.x - 150, lo.z - 100, hi.x + 150, hi.z + 40, r->ground_y - 0.05f, &t);
+  Geom_Rect(lo.x - 150, lo.z - 100, hi.x + 150, hi.z + 40, r->ground_y + kTableBelowGround, &t);
   r->table = Finish(t, &vu, &iu);
   GeomBuilder p = StaticBuilder(r, &vu, &iu);
   Geom_UnitDisc(48, &p);
@@ -612,7 +649,10 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   if (L.table) {
     const float wood[4] = {0.50f, 0.43f, 0.36f, 1};
     SetMaterial(r, wood, 1, kMatTable);
+    r->stats.table_as_background = L.table_background && TableIsBackground(r, f, eye);
+    if (r->stats.table_as_background) glDisable(GL_DEPTH_TEST);
     DrawPart(r, r->table);
+    glEnable(GL_DEPTH_TEST);
   }
   if (L.taps) {
     const float metal[4] = {0.62f, 0.64f, 0.68f, 1};

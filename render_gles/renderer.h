@@ -61,6 +61,10 @@ struct RenderLayers {
   bool glass = true;
   bool liquid = true;
   bool hud = true;
+  /// Draw the table as a background (no depth test) when nothing reaches below its top and
+  /// the eye is above it: the same picture, and a third of the table's cost on a software
+  /// rasteriser. False: always with the depth test (the tests compare the two).
+  bool table_background = true;
 };
 
 /// Counters of the last Renderer_Draw.
@@ -69,7 +73,8 @@ struct RenderStats {
   uint32_t envelope_vertices;
   uint32_t envelope_segments_dropped;  ///< left out by Envelope_BuildMesh (buffer full)
   uint32_t liquid_vertices;
-  int liquid_overflow;  ///< containers whose liquid did not fit (not drawn)
+  int liquid_overflow;       ///< containers whose liquid did not fit (not drawn)
+  bool table_as_background;  ///< the table went without the depth test this frame
   /// With Renderer_TimeFallingPass on: the falling liquid's pass (upload + draw), from a
   /// glFinish before it to a glFinish after it, nanoseconds; 0 otherwise.
   int64_t falling_pass_ns;

@@ -336,6 +336,36 @@ TEST_F(RenderTest, TheFallingPassIsTimedOnlyWhenAskedAndDrawsTheSame) {
   }
 }
 
+TEST_F(RenderTest, TheTableAsABackgroundGivesTheSamePicture) {
+  // Seen from above with nothing under its top, the table goes without the depth test;
+  // every other case takes the depth test. Either way the picture is the depth-tested one.
+  RenderLayers depth;
+  depth.table_background = false;
+  SceneDesc lab = LoadScene("lab");
+  for (int steps : {0, 60, 480}) {
+    Scene<Fixed> s(lab, steps);
+    const Shot fast = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot slow = s.Render(kMaxW, kMaxH, depth);
+    EXPECT_TRUE(fast.stats.table_as_background) << steps;
+    EXPECT_FALSE(slow.stats.table_as_background);
+    EXPECT_EQ(CountDiff(fast, slow, 0), 0) << steps;
+  }
+  // A cup sunk 2 cm into the table: the table must hide its foot, so it is depth-tested.
+  SceneDesc sunk = LoadScene("tap-cup");
+  sunk.containers[0].position.y.e6 -= 2000000;
+  Scene<Fixed> s(sunk, 30);
+  const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+  const Shot b = s.Render(kMaxW, kMaxH, depth);
+  EXPECT_FALSE(a.stats.table_as_background);
+  EXPECT_EQ(CountDiff(a, b, 0), 0);
+  // An eye below the table top sees its underside, which hides what stands on it.
+  Scene<Fixed> lab60(lab, 60);
+  Camera below = Render_DefaultCamera(lab, kMaxW, kMaxH);
+  below.eye.y = static_cast<float>(lab.ground_y.e6) / 1e6f - 5.0f;
+  const Shot c = lab60.Render(kMaxW, kMaxH, RenderLayers{}, &below);
+  EXPECT_FALSE(c.stats.table_as_background);
+}
+
 TEST_F(RenderTest, TheLiquidMeshHoldsTheCoresVolume) {
   // The drawn liquid body (the clipped inner solid) encloses the volume the core keeps.
   int checked = 0;
