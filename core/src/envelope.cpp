@@ -105,14 +105,14 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
     Vec3<R> n = Normalize(p.previous - p.position);  // as a segment's front ring: -u
     if (n == Vec3_Zero<R>()) n = Vec3<R>{R(), FromInt<R>(1), R()};
     const Vec3<R> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
-    const R r = w.DropletRadius(ds) * w.ring_scale();
+    const R tip = w.DropletRadius(ds);
+    const R r = tip * w.ring_scale();
     MeshVertex* v = mesh->vertices + base;
     for (uint32_t k = 0; k < a; ++k) {
       const Vec3<R> dir =
           ref * w.ring_cos(static_cast<int>(k)) + side * w.ring_sin(static_cast<int>(k));
       Put(v + k, p.position + dir * r, dir);
     }
-    const R tip = w.DropletRadius(ds);
     Put(v + a, p.position - n * tip, -n);
     Put(v + a + 1, p.position + n * tip, n);
     uint16_t* idx = mesh->indices + mesh->index_count;
