@@ -166,8 +166,9 @@ Fixed Rsqrt(Fixed x) {
   if (x.raw() <= 0) return Fixed::Max();
   // Normalise so the integer root keeps 31 significant bits: v = raw * 4^k in [2^61, 2^63).
   uint64_t v = static_cast<uint64_t>(x.raw());
-  int k = 0;
-  while (v < (uint64_t{1} << 61)) v <<= 2, ++k;
+  const int lz = __builtin_clzll(v);  // v >= 2^(63 - lz): the smallest k with v 4^k >= 2^61
+  const int k = lz > 1 ? (lz - 1) / 2 : 0;
+  v <<= 2 * k;
   const uint64_t t = Isqrt64(v);  // sqrt(x) * 2^(8 + k)
   // 1/sqrt(x) in Q16.16 = 2^(24 + k) / t.
   const uint64_t q = ((uint64_t{1} << (24 + k)) + t / 2) / t;
@@ -274,8 +275,9 @@ Vec3<Fixed> Normalize(Vec3<Fixed> a) {
   // for a short vector (|a| of a few hundred raw units) that rounding alone was an error of
   // tens of LSB in the result. Scaling s by 4^k into [2^60, 2^62) when it is smaller keeps
   // |v| * 2^k below 2^31, so |v| * 2^(16 + k) fits easily.
-  int k = 0;
-  while (s < (uint64_t{1} << 60)) s <<= 2, ++k;
+  const int lz = __builtin_clzll(s);  // s >= 2^(63 - lz): the smallest k with s 4^k >= 2^60
+  const int k = lz > 2 ? (lz - 2) / 2 : 0;
+  s <<= 2 * k;
   const int64_t l = Isqrt64(s);
   const int64_t scale = int64_t{65536} << k;  // k <= 30
   auto c = [l, scale](Fixed v) {
