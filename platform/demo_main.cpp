@@ -290,9 +290,7 @@ void OnSignal(int) {
 }
 
 alignas(16) unsigned char g_world_buffer[8 << 20];  // the conventional model at N = 40 is big
-MeshVertex g_mesh_vertices[kRenderEnvelopeVertices];
-uint16_t g_mesh_indices[kRenderEnvelopeIndices];
-uint8_t* g_rgb = nullptr;  // one frame, read back
+uint8_t* g_rgb = nullptr;                           // one frame, read back
 
 // The contact sheet: kContactTiles frames at half size, tiled 4 x 2: the first frame, the
 // last, and between them, from each equal share of the run, its frame with the most liquid
@@ -411,10 +409,12 @@ struct Session {
   int64_t start_ns;
   char hud_text[1024];
   double fps_smooth;
-  double last_draw_ms;    // headless: mesh + draw + finish of the last frame
-  bool quiet;             // --compare-models: no per-run report
-  int64_t falling_ns[3];  // --compare-models: this run's steps, falling geometry, its pass
-  int64_t last_error_ul;  // the last run's volume ledger error
+  double last_draw_ms;      // headless: mesh + draw + finish of the last frame
+  bool quiet;               // --compare-models: no per-run report
+  int64_t falling_ns[3];    // --compare-models: this run's steps, falling geometry, its pass
+  int64_t frames_dropping;  // frames whose falling liquid did not all fit the buffer
+  uint32_t most_dropped;    // the most segments or particles left out of one frame
+  int64_t last_error_ul;    // the last run's volume ledger error
 };
 
 void Queue(Session* s, const InputRecord& r) {
@@ -650,11 +650,7 @@ RenderFrame g_frame;
 template <class R>
 void Draw(Session* s, World<R>* w, PuddleState* puddle) {
   static MeshBuffer mesh;
-  mesh = MeshBuffer{};
-  mesh.vertices = g_mesh_vertices;
-  mesh.indices = g_mesh_indices;
-  mesh.vertex_capacity = kRenderEnvelopeVertices;
-  mesh.index_capacity = kRenderEnvelopeIndices;
+  mesh = Renderer_EnvelopeBuffer(s->renderer);
   Control_Sync(&s->control, *w);
   const int64_t t0 = NowNs();
   RenderFrame_FromWorld(*w, &mesh, puddle, &g_frame, Renderer_Camera(s->renderer));
@@ -662,7 +658,14 @@ void Draw(Session* s, World<R>* w, PuddleState* puddle) {
   g_frame.selected = s->headless ? -1 : s->control.selected;
   g_frame.hud = s->hud ? BuildHud(s, *w) : nullptr;
   Renderer_Draw(s->renderer, g_frame, s->platform->width, s->platform->height);
-  s->falling_ns[2] += Renderer_Stats(s->renderer).falling_pass_ns;
+  const RenderStats stats = Renderer_Stats(s->renderer);
+  s->falling_ns[2] += stats.falling_pass_ns;
+  if (stats.envelope_segments_dropped > 0) {
+    ++s->frames_dropping;
+    if (stats.envelope_segments_dropped > s->most_dropped) {
+      s->most_dropped = stats.envelope_segments_dropped;
+    }
+  }
 }
 
 size_t g_rgb_bytes = 0;
@@ -890,6 +893,13 @@ int Run(Session* s) {
            ToDouble(c.pose.position.y), ToDouble(c.pose.position.z));
   }
   printf("volume error %lld uL\n", static_cast<long long>(l.error_ul));
+  if (s->frames_dropping > 0) {
+    printf(
+        "falling liquid not all drawn in %lld frames (at most %u parts left out of one: the "
+        "renderer's buffer holds %u vertices)\n",
+        static_cast<long long>(s->frames_dropping), s->most_dropped,
+        Renderer_EnvelopeBuffer(s->renderer).vertex_capacity);
+  }
   printf("state_hash %016llx\n", static_cast<unsigned long long>(w->StateHash()));
   if (s->pending_dropped > 0) {
     printf("input: %llu commands dropped (queue full)\n",
@@ -935,12 +945,18 @@ int CompareModels(Session* s, SceneDesc* desc, const Platform& platform) {
         desc->particles_per_ml = s->o->compare_per_ml;
         s->run_step = 0;
         s->falling_ns[0] = s->falling_ns[1] = s->falling_ns[2] = 0;
+        s->frames_dropping = 0;
         g_frames.Clear();
         g_steps.Clear();
         if (Run<Fixed>(s) != 0) return 1;
         if (s->last_error_ul != 0) {
           fprintf(stderr, "shizuku-demo: %s: volume error %lld uL\n", names[v],
                   static_cast<long long>(s->last_error_ul));
+          return 1;
+        }
+        if (s->frames_dropping > 0) {
+          fprintf(stderr, "shizuku-demo: %s: falling liquid not all drawn in %lld frames\n",
+                  names[v], static_cast<long long>(s->frames_dropping));
           return 1;
         }
         const double frames = static_cast<double>(g_frames.count() > 0 ? g_frames.count() : 1);
@@ -1051,7 +1067,12 @@ int main(int argc, char** argv) {
   }
   s.platform = &platform;
   s.headless = strcmp(platform.name, "surfaceless") == 0;
+  // The renderer sizes its falling-liquid buffer for the conventional model at the N the
+  // run will use.
+  const int scene_per_ml = desc.particles_per_ml;
+  if (o.compare_per_ml > 0) desc.particles_per_ml = o.compare_per_ml;
   s.renderer = Renderer_Create(desc, error, sizeof error);
+  desc.particles_per_ml = scene_per_ml;
   if (s.renderer == nullptr) {
     fprintf(stderr, "shizuku-demo: %s\n", error);
     platform.close(&platform);

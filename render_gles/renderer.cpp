@@ -12,6 +12,7 @@
 
 #include "render_gles/render_font.h"
 #include "render_gles/render_geometry.h"
+#include "shizuku/world.h"
 
 namespace shizuku {
 namespace {
@@ -173,6 +174,9 @@ struct Renderer {
   GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
   GLuint font_texture;
   GLuint bound_vbo;
+  uint32_t envelope_vertices, envelope_indices;  // capacities of the falling liquid's buffers
+  MeshVertex* envelope_cpu;
+  uint16_t* envelope_cpu_indices;
   float min_tap_y;  // the lowest point of any tap
   bool time_falling_pass;
 
@@ -340,7 +344,7 @@ bool TableIsBackground(const Renderer* r, const RenderFrame& f, V3 eye) {
   if (r->layers.envelope && f.envelope != nullptr) {
     const MeshBuffer& m = *f.envelope;
     const uint32_t nv =
-        m.vertex_count < kRenderEnvelopeVertices ? m.vertex_count : kRenderEnvelopeVertices;
+        m.vertex_count < r->envelope_vertices ? m.vertex_count : r->envelope_vertices;
     for (uint32_t k = 0; k < nv; ++k) {
       if (m.vertices[k].position[1] < top) return false;
     }
@@ -414,11 +418,11 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
 void BuildDynamic(Renderer* r) {
   glGenBuffers(1, &r->envelope_vbo);
   glBindBuffer(GL_ARRAY_BUFFER, r->envelope_vbo);
-  glBufferData(GL_ARRAY_BUFFER, kRenderEnvelopeVertices * sizeof(MeshVertex), nullptr,
+  glBufferData(GL_ARRAY_BUFFER, r->envelope_vertices * sizeof(MeshVertex), nullptr,
                GL_DYNAMIC_DRAW);
   glGenBuffers(1, &r->envelope_ibo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->envelope_ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, kRenderEnvelopeIndices * sizeof(uint16_t), nullptr,
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, r->envelope_indices * sizeof(uint16_t), nullptr,
                GL_DYNAMIC_DRAW);
   glGenBuffers(1, &r->liquid_vbo);
   glBindBuffer(GL_ARRAY_BUFFER, r->liquid_vbo);
@@ -549,6 +553,17 @@ Renderer* Renderer_Create(const SceneDesc& scene, char* error, size_t error_size
     return nullptr;
   }
   memset(static_cast<void*>(r), 0, sizeof *r);
+  r->envelope_vertices = Render_EnvelopeVertices(scene);
+  r->envelope_indices = r->envelope_vertices / 4 * 6;  // quads: 6 indices per 4 vertices
+  if (r->envelope_indices < 6 * kRenderEnvelopeVertices)
+    r->envelope_indices = 6 * kRenderEnvelopeVertices;
+  r->envelope_cpu = new (std::nothrow) MeshVertex[r->envelope_vertices];
+  r->envelope_cpu_indices = new (std::nothrow) uint16_t[r->envelope_indices];
+  if (r->envelope_cpu == nullptr || r->envelope_cpu_indices == nullptr) {
+    snprintf(error, error_size, "render: out of memory");
+    Renderer_Destroy(r);
+    return nullptr;
+  }
   r->layers = RenderLayers{};
   r->container_count = scene.container_count;
   r->source_count = scene.source_count;
@@ -592,7 +607,29 @@ void Renderer_Destroy(Renderer* r) {
   if (r->pixel_lit.id != 0) glDeleteProgram(r->pixel_lit.id);
   if (r->vertex_lit.id != 0) glDeleteProgram(r->vertex_lit.id);
   if (r->text != 0) glDeleteProgram(r->text);
+  delete[] r->envelope_cpu;
+  delete[] r->envelope_cpu_indices;
   delete r;
+}
+
+uint32_t Render_EnvelopeVertices(const SceneDesc& scene) {
+  static SceneDesc conventional;  // a SceneDesc is large; this runs once per renderer
+  conventional = scene;
+  conventional.model = ModelKind::kConventional;
+  const uint64_t quads = World_DefaultCapacity(conventional).grains;
+  uint64_t v = 4 * quads;
+  if (v < kRenderEnvelopeVertices) v = kRenderEnvelopeVertices;
+  if (v > kRenderEnvelopeMaxVertices) v = kRenderEnvelopeMaxVertices;
+  return static_cast<uint32_t>(v);
+}
+
+MeshBuffer Renderer_EnvelopeBuffer(Renderer* r) {
+  MeshBuffer m{};
+  m.vertices = r->envelope_cpu;
+  m.indices = r->envelope_cpu_indices;
+  m.vertex_capacity = r->envelope_vertices;
+  m.index_capacity = r->envelope_indices;
+  return m;
 }
 
 Camera* Renderer_Camera(Renderer* r) {
@@ -689,9 +726,8 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
     }
     const MeshBuffer& m = *f.envelope;
     const uint32_t nv =
-        m.vertex_count < kRenderEnvelopeVertices ? m.vertex_count : kRenderEnvelopeVertices;
-    const uint32_t ni =
-        m.index_count < kRenderEnvelopeIndices ? m.index_count : kRenderEnvelopeIndices;
+        m.vertex_count < r->envelope_vertices ? m.vertex_count : r->envelope_vertices;
+    const uint32_t ni = m.index_count < r->envelope_indices ? m.index_count : r->envelope_indices;
     glBindBuffer(GL_ARRAY_BUFFER, r->envelope_vbo);
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(nv * sizeof(MeshVertex)),
                     m.vertices);

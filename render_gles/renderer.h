@@ -24,8 +24,11 @@
 
 namespace shizuku {
 
-constexpr uint32_t kRenderEnvelopeVertices = 16384;  ///< envelope mesh capacity (vertices)
-constexpr uint32_t kRenderEnvelopeIndices = 6 * 16384;
+/// The falling liquid's mesh: at least this many vertices (key-particle envelopes and
+/// droplets), more for a scene whose conventional model needs them (Render_EnvelopeVertices).
+constexpr uint32_t kRenderEnvelopeVertices = 16384;
+/// 16-bit indices: one draw call addresses at most this many vertices.
+constexpr uint32_t kRenderEnvelopeMaxVertices = 65536;
 constexpr uint32_t kRenderLiquidVertices = 65536;  ///< all liquid bodies of one frame
 constexpr int kRenderHudChars = 2048;              ///< characters of heads-up text
 
@@ -95,6 +98,12 @@ Camera Render_DefaultCamera(const SceneDesc& scene, int width, int height);
 
 struct Renderer;
 
+/// Vertices the falling liquid's buffer holds for `scene`: kRenderEnvelopeVertices, or a quad
+/// for every particle the scene's conventional model can have in the air at its
+/// `particles_per_ml` (its World_DefaultCapacity; the demo switches models at run time), at
+/// most kRenderEnvelopeMaxVertices (16384 quads; beyond that quads are dropped and counted).
+uint32_t Render_EnvelopeVertices(const SceneDesc& scene);
+
 /// Needs a current GLES 2.0 context. Builds the scene's fixed geometry and every buffer.
 /// Null on failure, with a one-line reason in `error`.
 Renderer* Renderer_Create(const SceneDesc& scene, char* error, size_t error_size);
@@ -102,6 +111,10 @@ void Renderer_Destroy(Renderer* r);
 
 /// Draws one frame into the current framebuffer (width x height pixels).
 void Renderer_Draw(Renderer* r, const RenderFrame& frame, int width, int height);
+
+/// An empty mesh over the renderer's own CPU buffer for the falling liquid (sized by
+/// Render_EnvelopeVertices at Renderer_Create): build into it, then pass it in the frame.
+MeshBuffer Renderer_EnvelopeBuffer(Renderer* r);
 
 Camera* Renderer_Camera(Renderer* r);
 RenderLayers* Renderer_Layers(Renderer* r);

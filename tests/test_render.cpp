@@ -68,8 +68,6 @@ bool RenderTest::ok_ = false;
 std::string RenderTest::why_;
 Platform RenderTest::platform_;
 
-MeshVertex g_vertices[kRenderEnvelopeVertices];
-uint16_t g_indices[kRenderEnvelopeIndices];
 uint8_t g_scratch[kMaxW * kMaxH * 4];
 
 struct Shot {
@@ -107,11 +105,7 @@ struct Scene {
     *Renderer_Layers(r) = layers;
     Renderer_TimeFallingPass(r, time_falling_pass);
     *Renderer_Camera(r) = camera != nullptr ? *camera : Render_DefaultCamera(desc, w, h);
-    mesh = MeshBuffer{};
-    mesh.vertices = g_vertices;
-    mesh.indices = g_indices;
-    mesh.vertex_capacity = kRenderEnvelopeVertices;
-    mesh.index_capacity = kRenderEnvelopeIndices;
+    mesh = Renderer_EnvelopeBuffer(r);
     static RenderFrame f;
     f = RenderFrame{};
     PuddleState puddle;
@@ -364,6 +358,27 @@ TEST_F(RenderTest, TheTableAsABackgroundGivesTheSamePicture) {
   below.eye.y = static_cast<float>(lab.ground_y.e6) / 1e6f - 5.0f;
   const Shot c = lab60.Render(kMaxW, kMaxH, RenderLayers{}, &below);
   EXPECT_FALSE(c.stats.table_as_background);
+}
+
+TEST_F(RenderTest, EveryConventionalParticleIsDrawnAtThePeak) {
+  // The falling liquid's buffer is sized from the scene: lab at 40 particles/mL, at the step
+  // with the most particles in the air (the pour), draws every one of them.
+  SceneDesc desc = LoadScene("lab");
+  desc.model = ModelKind::kConventional;
+  desc.particles_per_ml = 40;
+  int peak_step = 0, peak = 0;
+  {
+    Scene<Fixed> probe(desc, 0);
+    for (int i = 1; i <= 720; ++i) {
+      probe.world.Step();
+      if (probe.world.grains().count() > peak) peak = probe.world.grains().count(), peak_step = i;
+    }
+  }
+  ASSERT_GT(peak, 4096);  // more quads than the minimum buffer (16384 vertices) holds
+  Scene<Fixed> s(desc, peak_step);
+  const Shot shot = s.Render(kMaxW, kMaxH, RenderLayers{});
+  EXPECT_EQ(shot.stats.envelope_segments_dropped, 0u);
+  EXPECT_EQ(shot.stats.envelope_vertices, 4u * static_cast<uint32_t>(peak));
 }
 
 TEST_F(RenderTest, TheLiquidMeshHoldsTheCoresVolume) {
