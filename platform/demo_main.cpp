@@ -230,8 +230,17 @@ Options ParseArgs(int argc, char** argv) {
       scene_given = true;
     }
   }
-  if (o.record != nullptr && o.input != nullptr && strcmp(o.record, o.input) == 0) {
-    Usage("--record and --input name the same file ('%s')", o.record);
+  if (o.record != nullptr && o.input != nullptr) {
+    // The same file by any name (./a.log and a.log, a link): recording would truncate the log
+    // being replayed.
+    struct stat a, b;
+    if (strcmp(o.record, o.input) == 0 || (stat(o.record, &a) == 0 && stat(o.input, &b) == 0 &&
+                                           a.st_dev == b.st_dev && a.st_ino == b.st_ino)) {
+      Usage("--record and --input name the same file ('%s')", o.record);
+    }
+  }
+  if (o.compare_per_ml > 0 && (o.record != nullptr || o.input != nullptr)) {
+    Usage("%s runs the scene many times: it takes no --record or --input", "--compare-models");
   }
   return o;
 }
@@ -800,7 +809,7 @@ int Run(Session* s) {
     for (int k = 0; k < frames && !g_quit; ++k) {
       const int64_t target = frames == 1 ? total : (k * total + (frames - 1) / 2) / (frames - 1);
       const int64_t t0 = NowNs();
-      while (s->run_step < target) StepOnce(s, w, &puddle);
+      while (s->run_step < target && !g_quit) StepOnce(s, w, &puddle);
       const int64_t t_draw = NowNs();
       Draw(s, w, &puddle);
       glFinish();
@@ -1031,6 +1040,13 @@ int main(int argc, char** argv) {
       return 2;
     }
     s.replay = true;
+    // The writer's note says which scene it recorded: replaying it on another is allowed (a
+    // log of taps fits any scene with a tap) but is worth a word.
+    char scene[64] = "";
+    if (sscanf(s.reader.info, "scene %63s", scene) == 1 && strcmp(scene, desc.name) != 0) {
+      fprintf(stderr, "shizuku-demo: %s was recorded on scene '%s', replaying on '%s'\n", o.input,
+              scene, desc.name);
+    }
   }
 
   PlatformOptions po;

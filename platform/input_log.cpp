@@ -1,6 +1,9 @@
 #include "input_log.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -107,8 +110,9 @@ int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
   char w[64];
   InputRecord r{};
   s = Word(s, w, sizeof w);
-  if (!ParseInt(w, 0, INT64_MAX / 2, &r.step)) {
-    snprintf(error, n, "'%s' is not a step number", w);
+  if (!ParseInt(w, 0, kInputLogMaxStep, &r.step)) {
+    snprintf(error, n, "'%s' is not a step number (0 to %lld)", w,
+             static_cast<long long>(kInputLogMaxStep));
     return -1;
   }
   s = Word(s, w, sizeof w);
@@ -215,7 +219,14 @@ bool ReadRecord(InputLogReader* r, InputRecord* out) {
     ++r->line;
     const size_t len = strlen(line);
     if (len > 0 && line[len - 1] != '\n' && !feof(r->file)) {
-      snprintf(r->error, sizeof r->error, "%s:%d: line too long", r->path, r->line);
+      // fgets stops at a newline or a full buffer; shorter without one means a NUL byte.
+      snprintf(r->error, sizeof r->error, "%s:%d: %s", r->path, r->line,
+               len + 1 < sizeof line ? "a NUL byte in the line" : "line too long");
+      r->failed = true;
+      return false;
+    }
+    if (len == 0 && !feof(r->file)) {
+      snprintf(r->error, sizeof r->error, "%s:%d: a NUL byte in the line", r->path, r->line);
       r->failed = true;
       return false;
     }
@@ -228,6 +239,10 @@ bool ReadRecord(InputLogReader* r, InputRecord* out) {
       return false;
     }
     if (k > 0) return true;
+  }
+  if (ferror(r->file)) {
+    snprintf(r->error, sizeof r->error, "%s: cannot read: %s", r->path, strerror(errno));
+    r->failed = true;
   }
   return false;
 }
@@ -243,6 +258,45 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
     snprintf(error, n, "%s: cannot open: %s", path, strerror(errno));
     return false;
   }
+  struct stat st;
+  if (fstat(fileno(r->file), &st) != 0 || S_ISDIR(st.st_mode)) {
+    snprintf(error, n, "%s: not a file", path);
+    InputLogReader_Close(r);
+    return false;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    // A pipe or a terminal cannot be read twice: copy it to a temporary file first.
+    FILE* copy = tmpfile();
+    if (copy == nullptr) {
+      snprintf(error, n, "%s: cannot make a temporary copy: %s", path, strerror(errno));
+      InputLogReader_Close(r);
+      return false;
+    }
+    char buf[4096];
+    size_t got;
+    while ((got = fread(buf, 1, sizeof buf, r->file)) > 0) {
+      if (fwrite(buf, 1, got, copy) != got) break;
+    }
+    const bool bad = ferror(r->file) != 0 || ferror(copy) != 0;
+    fclose(r->file);
+    r->file = copy;
+    if (bad) {
+      snprintf(error, n, "%s: cannot read: %s", path, strerror(errno));
+      InputLogReader_Close(r);
+      return false;
+    }
+    rewind(r->file);
+  }
+  // The header: the first line names the format, the second (optional) says what wrote it.
+  char head[256];
+  if (fgets(head, sizeof head, r->file) == nullptr ||
+      strncmp(head, "# shizuku input log 1", 21) != 0) {
+    snprintf(error, n,
+             "%s: not a shizuku input log (its first line must be '# shizuku input log 1')", path);
+    InputLogReader_Close(r);
+    return false;
+  }
+  rewind(r->file);
   // First pass: check every line, find `end` and the order of steps.
   InputRecord rec{};
   int64_t last = 0;
@@ -261,9 +315,26 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
     InputLogReader_Close(r);
     return false;
   }
+  if (fseek(r->file, 0, SEEK_SET) != 0) {
+    snprintf(error, n, "%s: cannot read it twice: %s", path, strerror(errno));
+    InputLogReader_Close(r);
+    return false;
+  }
+  clearerr(r->file);
+  if (fgets(head, sizeof head, r->file) != nullptr &&
+      fgets(head, sizeof head, r->file) != nullptr && head[0] == '#') {
+    const char* t = head + 1;
+    while (*t == ' ') ++t;
+    snprintf(r->info, sizeof r->info, "%.*s", static_cast<int>(strcspn(t, "\r\n")), t);
+  }
   rewind(r->file);
   r->line = 0;
   r->has_pending = ReadRecord(r, &r->pending);
+  if (r->failed) {
+    snprintf(error, n, "%s", r->error);
+    InputLogReader_Close(r);
+    return false;
+  }
   return true;
 }
 

@@ -61,9 +61,13 @@ void InputLogWriter_Write(InputLogWriter* w, const InputRecord& r);
 /// Flushes and closes; false if anything could not be written.
 bool InputLogWriter_Close(InputLogWriter* w);
 
+/// The largest step a log may name: a day at the highest step rate (240 Hz).
+constexpr int64_t kInputLogMaxStep = int64_t{86400} * 240;
+
 struct InputLogReader {
   FILE* file;
   int line;             ///< line number of the last line read
+  char info[160];       ///< the writer's second comment line (scene, type, rate), or empty
   InputRecord pending;  ///< the next record, read ahead
   bool has_pending;
   bool failed;       ///< a bad line was found (message in `error`)
@@ -71,7 +75,9 @@ struct InputLogReader {
   char path[256];
   char error[512];
 };
-/// Opens a log and finds its `end` step. False, with a one-line message, on any bad line.
+/// Opens a log and finds its `end` step. False, with a one-line message, on any bad line,
+/// a read error, or a file that does not start with `# shizuku input log 1`. A pipe or
+/// other stream that cannot be read twice is spooled to a temporary file first.
 bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_t n);
 /// The next record to apply before `step`: true and fills `out` while there is one whose
 /// step is `step`. Records of earlier steps than `step` are an error (out of order).

@@ -498,9 +498,13 @@ TEST(InputLog, ReaderFindsTheEndAndRefusesStepsOutOfOrder) {
   EXPECT_FALSE(InputLogReader_Open(&r, path.c_str(), error, sizeof error));
   EXPECT_NE(strstr(error, ":5: step 3 comes after step 9"), nullptr) << error;
   f = fopen(path.c_str(), "w");
-  fputs("5 tap 0 open\n5 tap 0 closed\n9 reset\n12 end\n", f);
+  fputs(
+      "# shizuku input log 1\n# scene lab real fixed step_hz 60\n5 tap 0 open\n"
+      "5 tap 0 closed\n9 reset\n12 end\n",
+      f);
   fclose(f);
   ASSERT_TRUE(InputLogReader_Open(&r, path.c_str(), error, sizeof error)) << error;
+  EXPECT_STREQ(r.info, "scene lab real fixed step_hz 60");
   EXPECT_EQ(r.end_step, 12);
   InputRecord rec;
   EXPECT_FALSE(InputLogReader_Next(&r, 4, &rec));
@@ -514,6 +518,64 @@ TEST(InputLog, ReaderFindsTheEndAndRefusesStepsOutOfOrder) {
   EXPECT_EQ(rec.kind, InputKind::kReset);
   InputLogReader_Close(&r);
   unlink(path.c_str());
+}
+
+TEST(InputLog, ReaderRefusesWhatIsNotALogWithOneLine) {
+  const std::string path = TempPath("bad.log");
+  InputRecord rec;
+  InputLogReader r;
+  char error[512];
+  struct Case {
+    std::string bytes;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"", "not a shizuku input log"},                             // empty (/dev/null)
+      {"# just a comment\n5 reset\n", "not a shizuku input log"},  // no header
+      {"5 reset\n", "not a shizuku input log"},
+      {std::string("# shizuku input log 1\n5 re\0set\n", 31), ":2: a NUL byte in the line"},
+      {"# shizuku input log 1\n99999999999 end\n", ":2: '99999999999' is not a step number"},
+      {"# shizuku input log 1\n" + std::string(600, '7') + "\n", ":2: line too long"},
+  };
+  for (const Case& c : cases) {
+    FILE* f = fopen(path.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    fwrite(c.bytes.data(), 1, c.bytes.size(), f);
+    fclose(f);
+    error[0] = 0;
+    EXPECT_FALSE(InputLogReader_Open(&r, path.c_str(), error, sizeof error)) << c.says;
+    EXPECT_NE(strstr(error, c.says), nullptr) << error;
+    EXPECT_EQ(strchr(error, '\n'), nullptr);
+  }
+  // A directory is not a log either.
+  EXPECT_FALSE(InputLogReader_Open(&r, "/tmp", error, sizeof error));
+  EXPECT_NE(strstr(error, "not a file"), nullptr) << error;
+  (void)rec;
+  unlink(path.c_str());
+}
+
+TEST(InputLog, AReplayReadsFromAPipe) {
+  // `cat play.log | shizuku-demo --input /dev/stdin`: a pipe cannot be read twice, so the
+  // reader spools it; the records still arrive at their steps.
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const char text[] = "# shizuku input log 1\n3 tap 0 open\n7 reset\n9 end\n";
+  ASSERT_EQ(write(fds[1], text, sizeof text - 1), static_cast<ssize_t>(sizeof text - 1));
+  close(fds[1]);
+  char path[64];
+  snprintf(path, sizeof path, "/dev/fd/%d", fds[0]);
+  InputLogReader r;
+  char error[512];
+  ASSERT_TRUE(InputLogReader_Open(&r, path, error, sizeof error)) << error;
+  close(fds[0]);
+  EXPECT_EQ(r.end_step, 9);
+  InputRecord rec;
+  EXPECT_FALSE(InputLogReader_Next(&r, 2, &rec));
+  ASSERT_TRUE(InputLogReader_Next(&r, 3, &rec));
+  EXPECT_EQ(rec.kind, InputKind::kTap);
+  ASSERT_TRUE(InputLogReader_Next(&r, 7, &rec));
+  EXPECT_EQ(rec.kind, InputKind::kReset);
+  InputLogReader_Close(&r);
 }
 
 // ---- Input -> pose, and replay giving the live run's hash -----------------------------------
