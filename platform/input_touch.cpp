@@ -142,8 +142,21 @@ int TouchGesture_Update(TouchGesture* g, const TouchFrame& f, TouchAction* out) 
       out[n++] = a;
       g->drag_slot = -1;
     }
-    const TouchContact& a = f.slots[active[0]];
-    const TouchContact& b = f.slots[active[1]];
+    // Keep twisting with the same two fingers (slot and tracking id) while both are down;
+    // otherwise the first two down make a new pair, and the twist starts again from them.
+    const bool same = g->twisting && f.slots[g->pair_slot[0]].active &&
+                      f.slots[g->pair_slot[1]].active &&
+                      f.slots[g->pair_slot[0]].id == g->pair_id[0] &&
+                      f.slots[g->pair_slot[1]].id == g->pair_id[1];
+    if (!same) {
+      g->twisting = false;
+      for (int k = 0; k < 2; ++k) {
+        g->pair_slot[k] = active[k];
+        g->pair_id[k] = f.slots[active[k]].id;
+      }
+    }
+    const TouchContact& a = f.slots[g->pair_slot[0]];
+    const TouchContact& b = f.slots[g->pair_slot[1]];
     // Screen y grows downwards: negate it so that a counter-clockwise turn is positive.
     const double angle =
         std::atan2(-static_cast<double>(b.y - a.y), static_cast<double>(b.x - a.x)) *

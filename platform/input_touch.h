@@ -68,6 +68,8 @@ struct TouchGesture {
   int drag_slot;      ///< the dragging finger's slot, -1: none
   double last_angle;  ///< degrees, the two fingers' line at the last frame
   bool twisting;
+  int pair_slot[2];  ///< the twisting fingers: a third finger, or one of the two lifted
+  int pair_id[2];    ///< and put down again, starts a new twist instead of jumping
 };
 
 void TouchGesture_Init(TouchGesture* g, TouchAxes axes);

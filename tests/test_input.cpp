@@ -151,6 +151,108 @@ TEST(Touch, TwoFingersTwistAndOneFingerDrags) {
   EXPECT_NEAR(acts[3].twist_deg, 30.0, 0.5);
 }
 
+TEST(Touch, AThirdFingerStartsANewTwistInsteadOfJumping) {
+  // Fingers in slots 1 and 2 twist; a finger landing in slot 0 (which the first two active
+  // slots would now name) must not read as a turn of the line 1-0.
+  TouchGesture g;
+  TouchGesture_Init(&g, TouchAxes{0, 1000, 0, 1000});
+  TouchFrame f{};
+  auto put = [&](int slot, int id, int x, int y) { f.slots[slot] = TouchContact{true, id, x, y}; };
+  auto count = [&]() {
+    f.active = 0;
+    for (const TouchContact& c : f.slots) f.active += c.active;
+  };
+  TouchAction out[4];
+  put(1, 11, 300, 500);
+  put(2, 12, 700, 500);
+  count();
+  TouchGesture_Update(&g, f, out);  // the twist starts
+  put(0, 13, 500, 100);             // a third finger, nothing moves
+  count();
+  int n = TouchGesture_Update(&g, f, out);
+  for (int i = 0; i < n; ++i) EXPECT_NE(out[i].type, TouchActionType::kTwist);
+  // The first pair keeps twisting: finger 2 turns 20 degrees about finger 1.
+  const double a = 20 * 3.14159265358979 / 180;
+  put(2, 12, static_cast<int>(std::lround(300 + 400 * std::cos(a))),
+      static_cast<int>(std::lround(500 - 400 * std::sin(a))));
+  n = TouchGesture_Update(&g, f, out);
+  ASSERT_EQ(n, 1);
+  EXPECT_EQ(out[0].type, TouchActionType::kTwist);
+  EXPECT_NEAR(out[0].twist_deg, 20.0, 0.3);
+  // Finger 1 lifts and a new finger takes its slot: a new pair, no jump.
+  put(1, 14, 900, 900);
+  n = TouchGesture_Update(&g, f, out);
+  for (int i = 0; i < n; ++i) EXPECT_NE(out[i].type, TouchActionType::kTwist);
+}
+
+TEST(Touch, GarbageBytesAndAnUnpluggedDeviceAreSurvived) {
+  // Random records (any type, code and value) and a torn last record: the decoder keeps its
+  // slots in range and never crashes; the gesture sees only sane frames.
+  TouchDecoder d;
+  TouchDecoder_Init(&d);
+  TouchGesture g;
+  TouchGesture_Init(&g, TouchAxes{0, 4095, 0, 4095});
+  uint32_t x = 12345;
+  auto next = [&x]() {
+    x ^= x << 13, x ^= x >> 17, x ^= x << 5;
+    return x;
+  };
+  std::vector<unsigned char> bytes(sizeof(struct input_event) * 4000 + 5);
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<unsigned char>(next());
+  // Every fourth record is EV_ABS with a multitouch code, so that slots really change, and
+  // every eighth a SYN_REPORT, so that frames complete.
+  for (size_t r = 0; r < 4000; ++r) {
+    struct input_event ev;
+    memcpy(&ev, &bytes[r * sizeof ev], sizeof ev);
+    if (r % 4 == 0) {
+      ev.type = EV_ABS;
+      ev.code = static_cast<uint16_t>(ABS_MT_SLOT + next() % 10);
+    } else if (r % 8 == 7) {
+      ev.type = EV_SYN;
+      ev.code = SYN_REPORT;
+    }
+    memcpy(&bytes[r * sizeof ev], &ev, sizeof ev);
+  }
+  struct Check {
+    TouchGesture* g;
+    int frames = 0;
+    static void On(void* user, const TouchFrame& f) {
+      Check* c = static_cast<Check*>(user);
+      ++c->frames;
+      EXPECT_GE(f.active, 0);
+      EXPECT_LE(f.active, kTouchSlots);
+      TouchAction out[4];
+      const int n = TouchGesture_Update(c->g, f, out);
+      EXPECT_LE(n, 3);
+      for (int i = 0; i < n; ++i) EXPECT_TRUE(std::isfinite(out[i].twist_deg));
+    }
+  } check{&g};
+  TouchDecoder_Feed(&d, bytes.data(), bytes.size(), Check::On, &check);
+  EXPECT_EQ(d.events, 4000u);
+  EXPECT_EQ(d.partial_bytes, 5u);  // the torn record waits for its rest
+  EXPECT_GT(check.frames, 0);
+  // The device through TouchDevice_Poll: records, then the writer goes away (unplugged).
+  Pipe p;
+  TouchDevice t{};
+  t.fd = p.fd[0];
+  p.fd[0] = -1;
+  fcntl(t.fd, F_SETFL, O_NONBLOCK);
+  TouchDecoder_Init(&t.decoder);
+  Frames frames;
+  EXPECT_TRUE(TouchDevice_Poll(&t, Frames::On, &frames));  // nothing yet: still there
+  p.Event(EV_ABS, ABS_MT_TRACKING_ID, 3);
+  p.Event(EV_ABS, ABS_MT_POSITION_X, 40);
+  p.Syn();
+  EXPECT_TRUE(TouchDevice_Poll(&t, Frames::On, &frames));
+  ASSERT_EQ(frames.all.size(), 1u);
+  EXPECT_EQ(frames.all[0].slots[0].x, 40);
+  close(p.fd[1]);
+  p.fd[1] = -1;
+  EXPECT_FALSE(TouchDevice_Poll(&t, Frames::On, &frames));  // gone
+  EXPECT_EQ(t.fd, -1);
+  EXPECT_FALSE(TouchDevice_Poll(&t, Frames::On, &frames));  // and stays gone, quietly
+}
+
 TEST(Touch, SynDroppedDiscardsUntilTheNextReport) {
   TouchDecoder d;
   TouchDecoder_Init(&d);
