@@ -211,8 +211,9 @@ Options ParseArgs(int argc, char** argv) {
       const char* s = value();
       double* p = o.calibration.origin;
       char tail = 0;
-      if (sscanf(s, "%lf,%lf,%lf%c", &p[0], &p[1], &p[2], &tail) != 3) {
-        Usage("--tracker-origin: '%s' is not X,Y,Z (cm)", s);
+      if (sscanf(s, "%lf,%lf,%lf%c", &p[0], &p[1], &p[2], &tail) != 3 ||
+          !(std::fabs(p[0]) <= 10000 && std::fabs(p[1]) <= 10000 && std::fabs(p[2]) <= 10000)) {
+        Usage("--tracker-origin: '%s' is not X,Y,Z (cm, each within +-10000)", s);
       }
     } else if (strcmp(a, "--tracker-scale") == 0) {
       o.calibration.scale = ParseDouble(a, value(), -1000, 1000);
@@ -324,14 +325,17 @@ int ContactTile(int k, int frames) {
 Contact g_contact;
 
 bool MakeDirs(const char* path, char* error, size_t n) {
-  char buf[400];
-  snprintf(buf, sizeof buf, "%s", path);
+  char buf[1024];
+  if (snprintf(buf, sizeof buf, "%s", path) >= static_cast<int>(sizeof buf)) {
+    snprintf(error, n, "--out: the path is longer than %zu characters", sizeof buf - 1);
+    return false;
+  }
   for (char* p = buf + 1;; ++p) {
     const bool end = *p == 0;
     if (*p == '/' || end) {
       *p = 0;
       if (mkdir(buf, 0755) != 0 && errno != EEXIST) {
-        snprintf(error, n, "%s: cannot create: %s", buf, strerror(errno));
+        snprintf(error, n, "%.300s: cannot create: %s", buf, strerror(errno));
         return false;
       }
       if (end) break;
@@ -340,7 +344,7 @@ bool MakeDirs(const char* path, char* error, size_t n) {
   }
   struct stat st;
   if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
-    snprintf(error, n, "%s: not a directory", path);
+    snprintf(error, n, "%.300s: not a directory", path);
     return false;
   }
   return true;
@@ -476,9 +480,26 @@ void Tilt(Session* s, double dtheta, double dphi) {
   if (Control_Tilt(&s->control, dtheta, dphi, &r)) Queue(s, r);
 }
 
+// What a toggle stands at once the commands already queued for the next step are applied:
+// pressing a key twice before a step must toggle back.
+bool Pending(const Session* s, InputKind kind, int index, bool now) {
+  for (int i = s->pending_count - 1; i >= 0; --i) {
+    const InputRecord& r = s->pending[i];
+    if (r.kind == kind && (kind != InputKind::kTap || r.index == index)) return r.on;
+    if (r.kind == InputKind::kReset && kind == InputKind::kTap) return false;  // reset: closed
+  }
+  return now;
+}
+
 template <class R>
 void HandleKey(Session* s, World<R>* w, int key) {
   InputRecord r{};
+  if (s->replay && (key == 'o' || key == 'm' || key == 's' || key == 'r')) {
+    static bool told = false;
+    if (!told) printf("shizuku-demo: replaying %s: live commands are ignored\n", s->o->input);
+    told = true;
+    return;
+  }
   switch (key) {
     case 'q':
     case kKeyEscape:
@@ -493,7 +514,7 @@ void HandleKey(Session* s, World<R>* w, int key) {
         if (w->source(i).has_open) continue;  // scheduled by the scene
         r.kind = InputKind::kTap;
         r.index = i;
-        r.on = !w->source(i).input_open;
+        r.on = !Pending(s, InputKind::kTap, i, w->source(i).input_open);
         Queue(s, r);
         any = true;
       }
@@ -503,14 +524,14 @@ void HandleKey(Session* s, World<R>* w, int key) {
     case 'm':
       // The model is chosen when the world is built: switching restarts the scene.
       r.kind = InputKind::kModel;
-      r.on = w->model() != ModelKind::kConventional;
+      r.on = !Pending(s, InputKind::kModel, 0, w->model() == ModelKind::kConventional);
       Queue(s, r);
       printf("shizuku-demo: m: %s model (the scene restarts)\n",
              r.on ? "conventional" : "key-particle");
       break;
     case 's':
       r.kind = InputKind::kSplash;
-      r.on = (s->desc->features & kFeatureSplash) == 0;
+      r.on = !Pending(s, InputKind::kSplash, 0, (s->desc->features & kFeatureSplash) != 0);
       Queue(s, r);
       printf("shizuku-demo: s: splashes %s from the next reset (r)\n", r.on ? "on" : "off");
       break;
@@ -628,9 +649,11 @@ const char* BuildHud(Session* s, const World<R>& w) {
                    static_cast<double>(w.time_us()) / 1e6, RealName<R>(),
                    w.model() == ModelKind::kConventional ? "conventional" : "key");
   if (s->headless) {
-    // Headless frames are seconds of simulation apart: a frame rate would mean nothing.
-    n += snprintf(t + n, cap - static_cast<size_t>(n), "draw %.1f ms  step %.0f us\n",
-                  s->last_draw_ms, g_steps.QuantileMs(0.5) * 1000);
+    // Headless frames are seconds of simulation apart: a frame rate would mean nothing, and
+    // timings would make two runs' PNG files differ. The step number instead (timings are
+    // printed at the end of the run).
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "headless  step %lld of %d Hz\n",
+                  static_cast<long long>(s->run_step), s->desc->step_hz);
   } else {
     n += snprintf(t + n, cap - static_cast<size_t>(n), "fps %.0f  frame %.1f ms  step %.0f us\n",
                   s->fps_smooth, g_frames.QuantileMs(0.5), g_steps.QuantileMs(0.5) * 1000);
@@ -778,6 +801,10 @@ void PollInput(Session* s, World<R>* w) {
       s->tracker_seen = s->tracker.parser.records;
       double pos[3], ang[3];
       Tracker_ToWorld(s->calibration, s->tracker.parser.last, pos, ang);
+      if (!s->tracker.parser.last.has_angles) {
+        // A position-only output list moves the container and leaves its tilt alone.
+        for (int k = 0; k < 3; ++k) ang[k] = s->control.ang[s->control.selected][k];
+      }
       InputRecord r;
       if (Control_SetPose(&s->control, s->control.selected, pos, ang, &r)) Queue(s, r);
     }
@@ -1082,7 +1109,18 @@ int main(int argc, char** argv) {
     }
   }
   s.platform = &platform;
+  if (o.msaa > 0 && platform.samples < o.msaa) {
+    printf("shizuku-demo: --msaa %d: %s gives %d samples\n", o.msaa, platform.name,
+           platform.samples);
+  }
   s.headless = strcmp(platform.name, "surfaceless") == 0;
+  if (s.headless && (o.touch != nullptr || o.tracker != nullptr)) {
+    fprintf(stderr,
+            "shizuku-demo: --touch and --tracker need a live run (a window or drm); a headless "
+            "run takes its input from --input\n");
+    platform.close(&platform);
+    return 2;
+  }
   // The renderer sizes its falling-liquid buffer for the conventional model at the N the
   // run will use.
   const int scene_per_ml = desc.particles_per_ml;
@@ -1130,7 +1168,7 @@ int main(int argc, char** argv) {
   if (o.touch != nullptr) {
     if (!TouchDevice_Open(&s.touch, o.touch, error, sizeof error)) {
       fprintf(stderr, "shizuku-demo: %s\n", error);
-      return 1;
+      return 2;
     }
     TouchGesture_Init(&s.gesture, s.touch.axes);
     s.touch_open = true;
@@ -1138,7 +1176,7 @@ int main(int argc, char** argv) {
   if (o.tracker != nullptr) {
     if (!TrackerDevice_Open(&s.tracker, o.tracker, o.tracker_config, NowNs() / 1000000, error,
                             sizeof error)) {
-      if (s.tracker.path[0] == 0) {
+      if (s.tracker.path[0] == 0 || s.tracker.not_a_line) {
         fprintf(stderr, "shizuku-demo: %s\n", error);
         return 2;
       }

@@ -132,6 +132,13 @@ int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
         snprintf(error, n, "pose: '%s' is not a number with at most 6 decimals", w);
         return -1;
       }
+      // As a scene's own numbers: positions within 10000 cm, angles within 3600 degrees.
+      const int64_t limit = k < 3 ? int64_t{10000} * 1000000 : int64_t{3600} * 1000000;
+      if (*dst > limit || *dst < -limit) {
+        snprintf(error, n, "pose: %s is out of range (%s)", w,
+                 k < 3 ? "-10000..10000 cm" : "-3600..3600 degrees");
+        return -1;
+      }
     }
   } else if (strcmp(w, "tap") == 0) {
     r.kind = InputKind::kTap;

@@ -215,6 +215,7 @@ bool OpenLine(TrackerDevice* t) {
   if (tcgetattr(fd, &tio) != 0) {
     snprintf(t->error, sizeof t->error, "tracker: %s is not a serial line: %s", t->path,
              strerror(errno));
+    t->not_a_line = errno == ENOTTY;
     close(fd);
     return false;
   }

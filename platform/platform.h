@@ -55,6 +55,7 @@ struct PlatformOptions {
 struct Platform {
   const char* name;  ///< "surfaceless", "x11", "drm"
   int width, height;
+  int samples;  ///< multisampling obtained (may be less than PlatformOptions::samples asked)
   /// Next pending event; false when there is none (never blocks).
   bool (*poll)(Platform* p, PlatformEvent* e);
   /// Shows the frame drawn (a no-op for a pbuffer).

@@ -84,7 +84,7 @@ void Platform_EglTerminate(void* display) {
 }
 
 EglState Egl_Empty() {
-  return EglState{EGL_NO_DISPLAY, nullptr, EGL_NO_SURFACE, EGL_NO_CONTEXT};
+  return EglState{EGL_NO_DISPLAY, nullptr, EGL_NO_SURFACE, EGL_NO_CONTEXT, 0};
 }
 
 const char* Egl_InitAndChoose(EglState* e, EGLint surface_bit, int depth_bits, int samples,
@@ -121,6 +121,8 @@ const char* Egl_InitAndChoose(EglState* e, EGLint surface_bit, int depth_bits, i
           (eglGetConfigAttrib(e->display, configs[i], EGL_NATIVE_VISUAL_ID, &id) &&
            id == native_visual)) {
         e->config = configs[i];
+        EGLint got = 0;
+        e->samples = eglGetConfigAttrib(e->display, e->config, EGL_SAMPLES, &got) ? got : 0;
         return nullptr;
       }
     }

@@ -158,10 +158,18 @@ int OpenCard(const char* path, char* why, size_t n) {
       snprintf(why, n, "cannot open %s: %s", node, strerror(errno));
       continue;
     }
+    // A card counts only with a display connected to it (a board may have a render-only
+    // or disconnected card first).
     drmModeRes* res = drmModeGetResources(fd);
-    if (res != nullptr) {
+    bool connected = false;
+    for (int k = 0; res != nullptr && k < res->count_connectors && !connected; ++k) {
+      drmModeConnector* c = drmModeGetConnector(fd, res->connectors[k]);
+      connected = c != nullptr && c->connection == DRM_MODE_CONNECTED && c->count_modes > 0;
+      if (c != nullptr) drmModeFreeConnector(c);
+    }
+    if (res != nullptr) drmModeFreeResources(res);
+    if (connected) {
       found = fd;
-      drmModeFreeResources(res);
     } else {
       close(fd);
     }
@@ -257,6 +265,7 @@ bool Platform_OpenDrm(const PlatformOptions& o, Platform* out, char* error, size
   out->name = "drm";
   out->width = w;
   out->height = h;
+  out->samples = g_d.egl.samples;
   out->poll = Poll;
   out->swap = Swap;
   out->read_rgb = ReadRgb;

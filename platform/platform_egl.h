@@ -13,6 +13,7 @@ struct EglState {
   EGLConfig config;
   EGLSurface surface;  ///< made by the backend with `config`
   EGLContext context;
+  int samples;  ///< multisampling of the chosen config (0: none)
 };
 
 /// Every handle empty (EGL_NO_DISPLAY, ...).

@@ -90,6 +90,7 @@ bool Platform_OpenSurfaceless(const PlatformOptions& o, Platform* out, char* err
   out->name = "surfaceless";
   out->width = o.width;
   out->height = o.height;
+  out->samples = g_s.egl.samples;
   out->poll = Poll;
   out->swap = Swap;
   out->read_rgb = ReadRgb;

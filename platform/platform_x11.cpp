@@ -225,6 +225,7 @@ bool Platform_OpenX11(const PlatformOptions& o, Platform* out, char* error, size
   out->name = "x11";
   out->width = o.width;
   out->height = o.height;
+  out->samples = g_x.egl.samples;
   out->poll = Poll;
   out->swap = Swap;
   out->read_rgb = ReadRgb;

@@ -576,6 +576,10 @@ TEST(InputLog, LinesRoundTripWithExactNumbers) {
   EXPECT_FALSE(back.on);
   EXPECT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5", &back, error, sizeof error), -1);
   EXPECT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5 6.1234567", &back, error, sizeof error), -1);
+  EXPECT_EQ(InputLog_Parse("8 pose 0 99999999999 0 0 0 0 0", &back, error, sizeof error), -1);
+  EXPECT_NE(strstr(error, "out of range"), nullptr) << error;
+  EXPECT_EQ(InputLog_Parse("8 pose 0 10000 -10000 0 3600 -3600 0", &back, error, sizeof error), 1);
+  EXPECT_EQ(InputLog_Parse("8 pose 0 0 0 0 0 3600.000001 0", &back, error, sizeof error), -1);
   EXPECT_EQ(InputLog_Parse("x reset", &back, error, sizeof error), -1);
   EXPECT_EQ(InputLog_Parse("3 jump", &back, error, sizeof error), -1);
   EXPECT_NE(strstr(error, "jump"), nullptr);
