@@ -679,6 +679,137 @@ TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
 #endif
 }
 
+TEST(RenderWindow, TheKeysAndTheRightButtonDoWhatTheControlsSay) {
+#if !SHIZUKU_TEST_XTEST
+  GTEST_SKIP() << "built without XTest (libxtst-dev)";
+#else
+  if (getenv("SHIZUKU_WINDOW_TEST") == nullptr || getenv("DISPLAY") == nullptr) {
+    GTEST_SKIP() << "needs an X server: ctest -R RenderWindow runs it under xvfb-run";
+  }
+  Display* dpy = XOpenDisplay(nullptr);
+  ASSERT_NE(dpy, nullptr);
+  // Two movable cups and a tap with no schedule (only the keys open it).
+  const std::string scene = TempPath("keys.scene");
+  FILE* f = fopen(scene.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs(
+      "[scene]\nname = keys-cups\nduration = 60\n"
+      "[container left]\nshape = cylinder\nradius = 3\nheight = 8\nposition = -8 4.2 0\n"
+      "movable = yes\n"
+      "[container right]\nshape = cylinder\nradius = 3\nheight = 8\nposition = 8 4.2 0\n"
+      "movable = yes\n"
+      "[source tap]\nposition = -8 20 0\nrate = 50\n",
+      f);
+  fclose(f);
+  const std::string log = TempPath("keys.log"), out = TempPath("keys.txt");
+  const pid_t pid = Spawn({scene, "--platform", "x11", "--size", "640x480", "--record", log}, out);
+  Window win = 0;
+  for (int i = 0; i < 200 && win == 0; ++i) {
+    Window root_ret, parent, *children = nullptr;
+    unsigned n = 0;
+    XQueryTree(dpy, DefaultRootWindow(dpy), &root_ret, &parent, &children, &n);
+    for (unsigned k = 0; k < n && win == 0; ++k) {
+      char* name = nullptr;
+      if (XFetchName(dpy, children[k], &name) && name != nullptr) {
+        if (strstr(name, "shizuku-demo: keys-cups") != nullptr) win = children[k];
+        XFree(name);
+      }
+    }
+    if (children != nullptr) XFree(children);
+    if (win == 0) usleep(50000);
+  }
+  ASSERT_NE(win, 0u) << "no shizuku-demo window appeared";
+  usleep(500000);
+  XSetInputFocus(dpy, win, RevertToParent, CurrentTime);
+  int ox = 0, oy = 0;
+  Window child;
+  XTranslateCoordinates(dpy, win, DefaultRootWindow(dpy), 0, 0, &ox, &oy, &child);
+  auto key = [&](KeySym sym) {
+    const KeyCode k = XKeysymToKeycode(dpy, sym);
+    XTestFakeKeyEvent(dpy, k, True, CurrentTime);
+    XTestFakeKeyEvent(dpy, k, False, CurrentTime);
+    XFlush(dpy);
+    usleep(150000);
+  };
+  auto wheel = [&]() {
+    XTestFakeButtonEvent(dpy, 4, True, CurrentTime);
+    XTestFakeButtonEvent(dpy, 4, False, CurrentTime);
+    XFlush(dpy);
+    usleep(150000);
+  };
+  auto hud_pixels = [&]() {
+    XImage* img = XGetImage(dpy, win, 0, 0, 200, 60, AllPlanes, ZPixmap);
+    std::vector<unsigned long> px;
+    if (img == nullptr) return px;
+    for (int y = 0; y < 60; y += 2) {
+      for (int x = 0; x < 200; x += 2) px.push_back(XGetPixel(img, x, y));
+    }
+    XDestroyImage(img);
+    return px;
+  };
+  key(XK_o);  // the tap opens
+  usleep(400000);
+  key(XK_o);  // and closes
+  wheel();    // tips the selected cup (the first)
+  key(XK_Tab);
+  wheel();  // now the second
+  // Right-drag tilts the selected cup too.
+  XTestFakeMotionEvent(dpy, -1, ox + 320, oy + 240, CurrentTime);
+  XTestFakeButtonEvent(dpy, 3, True, CurrentTime);
+  for (int i = 1; i <= 10; ++i) {
+    XTestFakeMotionEvent(dpy, -1, ox + 320 + 4 * i, oy + 240, CurrentTime);
+    XFlush(dpy);
+    usleep(30000);
+  }
+  XTestFakeButtonEvent(dpy, 3, False, CurrentTime);
+  XFlush(dpy);
+  usleep(150000);
+  const std::vector<unsigned long> with_hud = hud_pixels();
+  key(XK_h);  // the heads-up text goes away
+  usleep(200000);
+  const std::vector<unsigned long> without_hud = hud_pixels();
+  key(XK_s);  // splashes on from the next reset
+  key(XK_m);  // the conventional model (the scene restarts)
+  key(XK_r);  // reset
+  usleep(300000);
+  key(XK_q);
+  const int rc = WaitExit(pid, 30);
+  XCloseDisplay(dpy);
+  ASSERT_EQ(rc, 0) << ReadAll(out);
+  ASSERT_FALSE(with_hud.empty());
+  EXPECT_NE(with_hud, without_hud) << "h did not hide the heads-up text";
+  const std::string text = ReadAll(log);
+  const size_t open = text.find(" tap 0 open\n"), closed = text.find(" tap 0 closed\n");
+  EXPECT_NE(open, std::string::npos) << text;
+  EXPECT_NE(closed, std::string::npos) << text;
+  EXPECT_LT(open, closed);
+  // The poses sent: the wheel tipped cup 0 by 5 degrees, then (after Tab) cup 1; then the
+  // right-drag to the right tipped cup 1's top towards +x (theta below the wheel's 5).
+  bool wheel0 = false, wheel1 = false, tipped_right = false;
+  for (size_t at = text.find(" pose "); at != std::string::npos; at = text.find(" pose ", at + 1)) {
+    int index = -1;
+    double x, y, z, theta, phi, psi;
+    if (sscanf(text.c_str() + at, " pose %d %lf %lf %lf %lf %lf %lf", &index, &x, &y, &z, &theta,
+               &phi, &psi) != 7) {
+      continue;
+    }
+    wheel0 |= index == 0 && theta == 5.0 && x == -8.0;
+    wheel1 |= index == 1 && theta == 5.0 && x == 8.0;
+    tipped_right |= index == 1 && theta < 4.0;
+  }
+  EXPECT_TRUE(wheel0) << text;
+  EXPECT_TRUE(wheel1) << text;
+  EXPECT_TRUE(tipped_right) << text;
+  EXPECT_NE(text.find(" splash on\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(" model conventional\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(" reset\n"), std::string::npos) << text;
+  EXPECT_NE(ReadAll(out).find("conventional model"), std::string::npos) << ReadAll(out);
+  unlink(scene.c_str());
+  unlink(log.c_str());
+  unlink(out.c_str());
+#endif
+}
+
 }  // namespace
 }  // namespace shizuku
 
