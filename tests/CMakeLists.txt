@@ -76,6 +76,26 @@ if(SHIZUKU_WITH_GLES)
   shizuku_program_test(demo_compare_models PROGRAM shizuku-demo
     ARGS lab --compare-models 40 --seconds 2 --size 160x120
     STDOUT "key, no splashes .*key, splashes .*conventional .*conventional / key, no splashes +full frame [0-9.]+x \\(median\\) [0-9.]+x \\(mean\\); falling liquid [0-9.]+x")
+  # Input logs: a replay applies each record at its step; bad logs are one-line errors.
+  set(_logs ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  shizuku_program_test(demo_replays_an_input_log PROGRAM shizuku-demo
+    ARGS ${_logs}/cup-tap.scene --input ${_logs}/cup-tap.log --bench --size 64x48
+    STDOUT "180 steps.*container cup: 50.0 mL at 5.50 6.00 0.00.*volume error 0 uL.*state_hash 41253f8e0aed5209")
+  shizuku_program_test(demo_input_log_out_of_order PROGRAM shizuku-demo
+    ARGS ${_logs}/cup-tap.scene --input ${_logs}/out-of-order.log --bench RC 2
+    STDERR "out-of-order.log:3: step 5 comes after step 10" STDERR_LINES 1)
+  shizuku_program_test(demo_input_log_not_a_log PROGRAM shizuku-demo
+    ARGS ${_logs}/cup-tap.scene --input ${_logs}/cup-tap.scene --bench RC 2
+    STDERR "not a shizuku input log" STDERR_LINES 1)
+  shizuku_program_test(demo_input_log_of_another_scene PROGRAM shizuku-demo
+    ARGS tap-cup --input ${_logs}/cup-tap.log --bench --size 64x48
+    STDERR "recorded on scene 'cup-tap', replaying on 'tap-cup'.*container 0 cannot be moved"
+    STDERR_LINES 2)
+  shizuku_program_test(demo_record_onto_the_input PROGRAM shizuku-demo
+    ARGS ${_logs}/cup-tap.scene --input ${_logs}/cup-tap.log --record ${_logs}/../data/cup-tap.log
+    RC 2 STDERR "same file" STDERR_LINES 1)
+  shizuku_program_test(demo_touch_headless PROGRAM shizuku-demo ARGS --headless --touch /dev/null
+    RC 2 STDERR "need a live run" STDERR_LINES 1)
   shizuku_program_test(demo_unknown_option PROGRAM shizuku-demo ARGS --frobnicate RC 2
     STDERR "frobnicate" STDERR_LINES 1)
   shizuku_program_test(demo_bad_size PROGRAM shizuku-demo ARGS --size 12 RC 2
