@@ -57,6 +57,8 @@ constexpr const char* kUsage =
     "                        splashes, the conventional model at N particles per mL; full\n"
     "                        frames and the falling liquid's own cost, and their ratios\n"
     "  --no-hud              no heads-up text\n"
+    "  --layers LIST         draw only these (timing a layer's cost): comma-separated from\n"
+    "                        table,taps,puddle,falling,glass,liquid,hud, or none (default: all)\n"
     "  --msaa N              multisampling (0 default)\n"
     "  --touch DEV           an evdev touch screen (/dev/input/eventN)\n"
     "  --tracker DEV         a Polhemus tracker on a serial line (/dev/ttyUSB0)\n"
@@ -90,6 +92,7 @@ struct Options {
   bool bench = false;
   int compare_per_ml = 0;  // --compare-models N: key-particle vs conventional at N per mL
   bool hud = true;
+  RenderLayers layers;  // --layers
   int msaa = 0;
   const char* touch = nullptr;
   const char* tracker = nullptr;
@@ -188,6 +191,34 @@ Options ParseArgs(int argc, char** argv) {
       o.bench = true;
     } else if (strcmp(a, "--no-hud") == 0) {
       o.hud = false;
+    } else if (strcmp(a, "--layers") == 0) {
+      const char* list = value();
+      RenderLayers none;
+      none.table = none.taps = none.puddle = none.envelope = false;
+      none.glass = none.liquid = none.hud = false;
+      struct Name {
+        const char* word;
+        bool RenderLayers::*layer;
+      };
+      static const Name names[] = {
+          {"table", &RenderLayers::table},   {"taps", &RenderLayers::taps},
+          {"puddle", &RenderLayers::puddle}, {"falling", &RenderLayers::envelope},
+          {"glass", &RenderLayers::glass},   {"liquid", &RenderLayers::liquid},
+          {"hud", &RenderLayers::hud}};
+      for (const char* p = strcmp(list, "none") == 0 ? "" : list; *p != 0;) {
+        const size_t len = strcspn(p, ",");
+        bool known = false;
+        for (const Name& nm : names) {
+          if (len == strlen(nm.word) && strncmp(p, nm.word, len) == 0) {
+            none.*(nm.layer) = true;
+            known = true;
+          }
+        }
+        if (!known) Usage("--layers: '%s' is not a comma-separated list of layers", list);
+        p += len;
+        if (*p == ',') ++p;
+      }
+      o.layers = none;
     } else if (strcmp(a, "--msaa") == 0) {
       o.msaa = static_cast<int>(ParseLong(a, value(), 0, 16));
     } else if (strcmp(a, "--touch") == 0) {
@@ -1132,6 +1163,7 @@ int main(int argc, char** argv) {
     platform.close(&platform);
     return 1;
   }
+  *Renderer_Layers(s.renderer) = o.layers;
   Camera* cam = Renderer_Camera(s.renderer);
   *cam = Render_DefaultCamera(desc, platform.width, platform.height);
   s.target = cam->target;

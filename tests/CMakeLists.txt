@@ -96,6 +96,10 @@ if(SHIZUKU_WITH_GLES)
     RC 2 STDERR "same file" STDERR_LINES 1)
   shizuku_program_test(demo_touch_headless PROGRAM shizuku-demo ARGS --headless --touch /dev/null
     RC 2 STDERR "need a live run" STDERR_LINES 1)
+  shizuku_program_test(demo_layers PROGRAM shizuku-demo
+    ARGS tap-cup --bench --seconds 1 --size 64x48 --layers table,falling STDOUT "frames 61 ")
+  shizuku_program_test(demo_bad_layers PROGRAM shizuku-demo ARGS --layers table,,glas RC 2
+    STDERR "--layers" STDERR_LINES 1)
   shizuku_program_test(demo_unknown_option PROGRAM shizuku-demo ARGS --frobnicate RC 2
     STDERR "frobnicate" STDERR_LINES 1)
   shizuku_program_test(demo_bad_size PROGRAM shizuku-demo ARGS --size 12 RC 2
