@@ -545,6 +545,28 @@ int WaitExit(pid_t pid, int seconds) {
   return -2;
 }
 
+#if SHIZUKU_TEST_XTEST
+// The top-level window whose title contains `title`, waiting up to 10 s for it; 0 if none.
+Window WaitForWindow(Display* dpy, const char* title) {
+  for (int i = 0; i < 200; ++i) {
+    Window win = 0, root_ret, parent, *children = nullptr;
+    unsigned n = 0;
+    XQueryTree(dpy, DefaultRootWindow(dpy), &root_ret, &parent, &children, &n);
+    for (unsigned k = 0; k < n && win == 0; ++k) {
+      char* name = nullptr;
+      if (XFetchName(dpy, children[k], &name) && name != nullptr) {
+        if (strstr(name, title) != nullptr) win = children[k];
+        XFree(name);
+      }
+    }
+    if (children != nullptr) XFree(children);
+    if (win != 0) return win;
+    usleep(50000);
+  }
+  return 0;
+}
+#endif
+
 TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
 #if !SHIZUKU_TEST_XTEST
   GTEST_SKIP() << "built without XTest (libxtst-dev)";
@@ -577,22 +599,7 @@ TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
   const std::string log = TempPath("mouse.log"), out = TempPath("live.txt");
   const pid_t pid = Spawn({scene, "--platform", "x11", "--size", "640x480", "--record", log}, out);
 
-  // Wait for its window.
-  Window win = 0;
-  for (int i = 0; i < 200 && win == 0; ++i) {
-    Window root_ret, parent, *children = nullptr;
-    unsigned n = 0;
-    XQueryTree(dpy, DefaultRootWindow(dpy), &root_ret, &parent, &children, &n);
-    for (unsigned k = 0; k < n && win == 0; ++k) {
-      char* name = nullptr;
-      if (XFetchName(dpy, children[k], &name) && name != nullptr) {
-        if (strstr(name, "shizuku-demo: mouse-cup") != nullptr) win = children[k];
-        XFree(name);
-      }
-    }
-    if (children != nullptr) XFree(children);
-    if (win == 0) usleep(50000);
-  }
+  const Window win = WaitForWindow(dpy, "shizuku-demo: mouse-cup");
   ASSERT_NE(win, 0u) << "no shizuku-demo window appeared";
   usleep(500000);  // a few frames
 
@@ -703,21 +710,7 @@ TEST(RenderWindow, TheKeysAndTheRightButtonDoWhatTheControlsSay) {
   fclose(f);
   const std::string log = TempPath("keys.log"), out = TempPath("keys.txt");
   const pid_t pid = Spawn({scene, "--platform", "x11", "--size", "640x480", "--record", log}, out);
-  Window win = 0;
-  for (int i = 0; i < 200 && win == 0; ++i) {
-    Window root_ret, parent, *children = nullptr;
-    unsigned n = 0;
-    XQueryTree(dpy, DefaultRootWindow(dpy), &root_ret, &parent, &children, &n);
-    for (unsigned k = 0; k < n && win == 0; ++k) {
-      char* name = nullptr;
-      if (XFetchName(dpy, children[k], &name) && name != nullptr) {
-        if (strstr(name, "shizuku-demo: keys-cups") != nullptr) win = children[k];
-        XFree(name);
-      }
-    }
-    if (children != nullptr) XFree(children);
-    if (win == 0) usleep(50000);
-  }
+  const Window win = WaitForWindow(dpy, "shizuku-demo: keys-cups");
   ASSERT_NE(win, 0u) << "no shizuku-demo window appeared";
   usleep(500000);
   XSetInputFocus(dpy, win, RevertToParent, CurrentTime);
