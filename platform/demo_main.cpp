@@ -972,6 +972,16 @@ int Run(Session* s) {
     printf("input: %llu commands dropped (queue full)\n",
            static_cast<unsigned long long>(s->pending_dropped));
   }
+  if (s->o->touch != nullptr) {
+    const TouchDecoder& d = s->touch.decoder;
+    printf(
+        "touch: %llu frames, %llu events, %llu drops (%llu read back from the device), %llu "
+        "events of slots beyond %d\n",
+        static_cast<unsigned long long>(d.frames), static_cast<unsigned long long>(d.events),
+        static_cast<unsigned long long>(d.dropped),
+        static_cast<unsigned long long>(s->touch.resyncs),
+        static_cast<unsigned long long>(d.bad_slots), kTouchSlots);
+  }
   if (s->tracker_open) {
     const TrackerParser& p = s->tracker.parser;
     printf("tracker: %llu records, %llu garbage, %llu partial, %llu other station, %llu unplugs\n",

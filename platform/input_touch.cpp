@@ -30,6 +30,7 @@ bool TouchDecoder_Event(TouchDecoder* d, uint16_t type, uint16_t code, int32_t v
     if (d->dropping) {
       // The events since SYN_DROPPED are lost; drop the partial changes too.
       d->dropping = false;
+      d->needs_resync = true;
       for (int i = 0; i < kTouchSlots; ++i) d->pending[i] = d->frame.slots[i];
       return false;
     }
@@ -68,6 +69,24 @@ bool TouchDecoder_Event(TouchDecoder* d, uint16_t type, uint16_t code, int32_t v
       break;
   }
   return false;
+}
+
+void TouchDecoder_Resync(TouchDecoder* d, const int32_t ids[kTouchSlots],
+                         const int32_t xs[kTouchSlots], const int32_t ys[kTouchSlots],
+                         int current_slot) {
+  d->needs_resync = false;
+  d->frame.active = 0;
+  for (int i = 0; i < kTouchSlots; ++i) {
+    TouchContact& c = d->pending[i];
+    c.id = ids[i];
+    c.active = ids[i] >= 0;
+    c.x = xs[i];
+    c.y = ys[i];
+    d->frame.slots[i] = c;
+    if (c.active) ++d->frame.active;
+  }
+  d->slot = current_slot >= 0 && current_slot < kTouchSlots ? current_slot : -1;
+  ++d->frames;
 }
 
 void TouchDecoder_Feed(TouchDecoder* d, const void* bytes, size_t n,
@@ -200,6 +219,30 @@ bool TouchDevice_Open(TouchDevice* t, const char* path, char* error, size_t n) {
   return true;
 }
 
+namespace {
+
+// Asks the device for every slot's state after a drop (EVIOCGMTSLOTS); a file descriptor that
+// is no evdev device (a pipe) cannot answer, and the decoder carries on from later events.
+void Resync(TouchDevice* t, void (*on_frame)(void* user, const TouchFrame& f), void* user) {
+  t->decoder.needs_resync = false;
+  struct {
+    uint32_t code;
+    int32_t values[kTouchSlots];
+  } q[3];
+  const uint32_t codes[3] = {ABS_MT_TRACKING_ID, ABS_MT_POSITION_X, ABS_MT_POSITION_Y};
+  for (int k = 0; k < 3; ++k) {
+    q[k].code = codes[k];
+    if (ioctl(t->fd, EVIOCGMTSLOTS(sizeof q[k]), &q[k]) < 0) return;
+  }
+  struct input_absinfo slot {};
+  if (ioctl(t->fd, EVIOCGABS(ABS_MT_SLOT), &slot) < 0) return;
+  TouchDecoder_Resync(&t->decoder, q[0].values, q[1].values, q[2].values, slot.value);
+  ++t->resyncs;
+  if (on_frame != nullptr) on_frame(user, t->decoder.frame);
+}
+
+}  // namespace
+
 bool TouchDevice_Poll(TouchDevice* t, void (*on_frame)(void* user, const TouchFrame& f),
                       void* user) {
   if (t->fd < 0) return false;
@@ -208,6 +251,7 @@ bool TouchDevice_Poll(TouchDevice* t, void (*on_frame)(void* user, const TouchFr
     const ssize_t got = read(t->fd, buf, sizeof buf);
     if (got > 0) {
       TouchDecoder_Feed(&t->decoder, buf, static_cast<size_t>(got), on_frame, user);
+      if (t->decoder.needs_resync) Resync(t, on_frame, user);
       continue;
     }
     if (got < 0 && (errno == EAGAIN || errno == EINTR)) return true;

@@ -36,6 +36,7 @@ struct TouchDecoder {
   TouchFrame frame;                   ///< the last complete frame
   int slot;                           ///< the slot ABS_MT_SLOT selected
   bool dropping;                      ///< after SYN_DROPPED, until SYN_REPORT
+  bool needs_resync;                  ///< a drop ended: the device may be asked its state
   unsigned char partial[sizeof(struct input_event)];
   size_t partial_bytes;
   uint64_t events, frames, dropped, bad_slots;
@@ -44,6 +45,12 @@ struct TouchDecoder {
 void TouchDecoder_Init(TouchDecoder* d);
 /// One event; true when it completed a frame (d->frame is then the new state).
 bool TouchDecoder_Event(TouchDecoder* d, uint16_t type, uint16_t code, int32_t value);
+/// After a drop: the whole state as the device reports it (EVIOCGMTSLOTS: each slot's
+/// tracking id and position, and the current slot) replaces what the lost events left;
+/// makes a frame of it.
+void TouchDecoder_Resync(TouchDecoder* d, const int32_t ids[kTouchSlots],
+                         const int32_t xs[kTouchSlots], const int32_t ys[kTouchSlots],
+                         int current_slot);
 /// Raw bytes from the device (any split); calls on_frame(user, frame) for every frame.
 void TouchDecoder_Feed(TouchDecoder* d, const void* bytes, size_t n,
                        void (*on_frame)(void* user, const TouchFrame& f), void* user);
@@ -81,6 +88,7 @@ struct TouchDevice {
   int fd;
   TouchDecoder decoder;
   TouchAxes axes;
+  uint64_t resyncs;  ///< drops after which the device's state was read back
 };
 bool TouchDevice_Open(TouchDevice* t, const char* path, char* error, size_t n);
 /// Reads what is there; false when the device is gone (unplugged; it is then closed).

@@ -253,6 +253,50 @@ TEST(Touch, GarbageBytesAndAnUnpluggedDeviceAreSurvived) {
   EXPECT_FALSE(TouchDevice_Poll(&t, Frames::On, &frames));  // and stays gone, quietly
 }
 
+TEST(Touch, AfterADropTheDevicesStateReplacesWhatWasLost) {
+  // A finger is down; during a drop it lifts and another lands in slot 2. Without the
+  // device's state the first would stay down for ever; the resync puts it right.
+  TouchDecoder d;
+  TouchDecoder_Init(&d);
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_TRACKING_ID, 5);
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_POSITION_X, 10);
+  EXPECT_TRUE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  TouchDecoder_Event(&d, EV_SYN, SYN_DROPPED, 0);
+  EXPECT_FALSE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  EXPECT_TRUE(d.needs_resync);
+  EXPECT_EQ(d.frame.active, 1);  // stale: the lift was lost
+  int32_t ids[kTouchSlots], xs[kTouchSlots], ys[kTouchSlots];
+  for (int i = 0; i < kTouchSlots; ++i) ids[i] = -1, xs[i] = ys[i] = 0;
+  ids[2] = 9, xs[2] = 300, ys[2] = 400;
+  TouchDecoder_Resync(&d, ids, xs, ys, 2);
+  EXPECT_FALSE(d.needs_resync);
+  EXPECT_EQ(d.frame.active, 1);
+  EXPECT_FALSE(d.frame.slots[0].active);
+  EXPECT_TRUE(d.frame.slots[2].active);
+  EXPECT_EQ(d.frame.slots[2].x, 300);
+  // Later changes apply to the resynced state, in the slot the device said is current.
+  TouchDecoder_Event(&d, EV_ABS, ABS_MT_POSITION_X, 310);
+  EXPECT_TRUE(TouchDecoder_Event(&d, EV_SYN, SYN_REPORT, 0));
+  EXPECT_EQ(d.frame.slots[2].x, 310);
+  // Through TouchDevice_Poll on a pipe: the device cannot be asked; nothing breaks.
+  Pipe p;
+  TouchDevice t{};
+  t.fd = p.fd[0];
+  p.fd[0] = -1;
+  fcntl(t.fd, F_SETFL, O_NONBLOCK);
+  TouchDecoder_Init(&t.decoder);
+  p.Event(EV_ABS, ABS_MT_TRACKING_ID, 1);
+  p.Syn();
+  p.Event(EV_SYN, SYN_DROPPED, 0);
+  p.Syn();
+  Frames frames;
+  EXPECT_TRUE(TouchDevice_Poll(&t, Frames::On, &frames));
+  EXPECT_FALSE(t.decoder.needs_resync);
+  EXPECT_EQ(t.resyncs, 0u);
+  EXPECT_EQ(frames.all.size(), 1u);
+  TouchDevice_Close(&t);
+}
+
 TEST(Touch, SynDroppedDiscardsUntilTheNextReport) {
   TouchDecoder d;
   TouchDecoder_Init(&d);
