@@ -193,9 +193,9 @@ Options ParseArgs(int argc, char** argv) {
       o.hud = false;
     } else if (strcmp(a, "--layers") == 0) {
       const char* list = value();
-      RenderLayers none;
-      none.table = none.taps = none.puddle = none.envelope = false;
-      none.glass = none.liquid = none.hud = false;
+      RenderLayers chosen;
+      chosen.table = chosen.taps = chosen.puddle = chosen.envelope = false;
+      chosen.glass = chosen.liquid = chosen.hud = false;
       struct Name {
         const char* word;
         bool RenderLayers::*layer;
@@ -210,7 +210,7 @@ Options ParseArgs(int argc, char** argv) {
         bool known = false;
         for (const Name& nm : names) {
           if (len == strlen(nm.word) && strncmp(p, nm.word, len) == 0) {
-            none.*(nm.layer) = true;
+            chosen.*(nm.layer) = true;
             known = true;
           }
         }
@@ -218,7 +218,7 @@ Options ParseArgs(int argc, char** argv) {
         p += len;
         if (*p == ',') ++p;
       }
-      o.layers = none;
+      o.layers = chosen;
     } else if (strcmp(a, "--msaa") == 0) {
       o.msaa = static_cast<int>(ParseLong(a, value(), 0, 16));
     } else if (strcmp(a, "--touch") == 0) {
