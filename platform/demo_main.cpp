@@ -205,7 +205,8 @@ Options ParseArgs(int argc, char** argv) {
           {"puddle", &RenderLayers::puddle}, {"falling", &RenderLayers::envelope},
           {"glass", &RenderLayers::glass},   {"liquid", &RenderLayers::liquid},
           {"hud", &RenderLayers::hud}};
-      for (const char* p = strcmp(list, "none") == 0 ? "" : list; *p != 0;) {
+      // "none", or names separated by commas; an empty name ("", "a,,b", "a,") is an error.
+      for (const char* p = list; strcmp(list, "none") != 0;) {
         const size_t len = strcspn(p, ",");
         bool known = false;
         for (const Name& nm : names) {
@@ -214,9 +215,9 @@ Options ParseArgs(int argc, char** argv) {
             known = true;
           }
         }
-        if (!known) Usage("--layers: '%s' is not a comma-separated list of layers", list);
-        p += len;
-        if (*p == ',') ++p;
+        if (!known) Usage("--layers: '%s' is not a comma-separated list of layers (or none)", list);
+        if (p[len] == 0) break;
+        p += len + 1;
       }
       o.layers = chosen;
     } else if (strcmp(a, "--msaa") == 0) {
@@ -1032,8 +1033,11 @@ int CompareModels(Session* s, SceneDesc* desc, const Platform& platform) {
           return 1;
         }
         if (s->frames_dropping > 0) {
-          fprintf(stderr, "shizuku-demo: %s: falling liquid not all drawn in %lld frames\n",
-                  names[v], static_cast<long long>(s->frames_dropping));
+          fprintf(stderr,
+                  "shizuku-demo: %s: falling liquid not all drawn in %lld frames (more than "
+                  "%u quads in the air at once): the comparison needs a smaller N\n",
+                  names[v], static_cast<long long>(s->frames_dropping),
+                  Renderer_EnvelopeBuffer(s->renderer).vertex_capacity / 4);
           return 1;
         }
         const double frames = static_cast<double>(g_frames.count() > 0 ? g_frames.count() : 1);

@@ -32,16 +32,20 @@ int64_t ToE6(double v) {
 }
 
 double WrapDegrees(double a) {
-  while (a > 180) a -= 360;
-  while (a < -180) a += 360;
-  return a;
+  if (!std::isfinite(a)) return 0;  // never from a parsed record; never loop on it either
+  return std::remainder(a, 360.0);  // exact, in [-180, 180]
 }
 
 // The pose command for container i's present pose, after keeping it above the table; the
 // control then works on from exactly the numbers it sent.
 bool Emit(Control* c, int i, InputRecord* out) {
+  // Inside what a log may hold (a steep drag ray, a large tracker scale can reach far).
+  for (int k = 0; k < 3; ++k) {
+    c->pos[i][k] = std::fmax(-kInputLogMaxCm, std::fmin(kInputLogMaxCm, c->pos[i][k]));
+  }
   const double lowest = Control_LowestPoint(c, i, c->pos[i], c->ang[i]);
   if (lowest < c->ground_y) c->pos[i][1] += c->ground_y - lowest;
+  if (c->pos[i][1] > kInputLogMaxCm) c->pos[i][1] = kInputLogMaxCm;
   InputRecord r{};
   r.kind = InputKind::kPose;
   r.index = i;

@@ -133,7 +133,8 @@ int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
         return -1;
       }
       // As a scene's own numbers: positions within 10000 cm, angles within 3600 degrees.
-      const int64_t limit = k < 3 ? int64_t{10000} * 1000000 : int64_t{3600} * 1000000;
+      const int64_t limit =
+          static_cast<int64_t>((k < 3 ? kInputLogMaxCm : kInputLogMaxDegrees) * 1e6);
       if (*dst > limit || *dst < -limit) {
         snprintf(error, n, "pose: %s is out of range (%s)", w,
                  k < 3 ? "-10000..10000 cm" : "-3600..3600 degrees");
@@ -219,25 +220,40 @@ bool InputLogWriter_Close(InputLogWriter* w) {
 
 namespace {
 
+// One line without its newline into `line` (at most n - 1 characters): 1 read, 0 the end
+// of the file, -1 an error in r->error (too long, a NUL byte, a read error).
+int ReadLine(InputLogReader* r, char* line, size_t n) {
+  size_t len = 0;
+  int c;
+  while ((c = getc(r->file)) != EOF && c != '\n') {
+    if (c == 0) {
+      snprintf(r->error, sizeof r->error, "%s:%d: a NUL byte in the line", r->path, r->line + 1);
+      return -1;
+    }
+    if (len + 1 >= n) {
+      snprintf(r->error, sizeof r->error, "%s:%d: line too long", r->path, r->line + 1);
+      return -1;
+    }
+    line[len++] = static_cast<char>(c);
+  }
+  line[len] = 0;
+  if (c == EOF && ferror(r->file)) {
+    snprintf(r->error, sizeof r->error, "%s: cannot read: %s", r->path, strerror(errno));
+    return -1;
+  }
+  if (c == EOF && len == 0) return 0;
+  ++r->line;
+  return 1;
+}
+
 // Reads lines until a record (true) or the end of the file (false; `failed` on an error).
 bool ReadRecord(InputLogReader* r, InputRecord* out) {
   char line[512];
-  while (fgets(line, sizeof line, r->file) != nullptr) {
-    ++r->line;
-    const size_t len = strlen(line);
-    if (len > 0 && line[len - 1] != '\n' && !feof(r->file)) {
-      // fgets stops at a newline or a full buffer; shorter without one means a NUL byte.
-      snprintf(r->error, sizeof r->error, "%s:%d: %s", r->path, r->line,
-               len + 1 < sizeof line ? "a NUL byte in the line" : "line too long");
-      r->failed = true;
-      return false;
-    }
-    if (len == 0 && !feof(r->file)) {
-      snprintf(r->error, sizeof r->error, "%s:%d: a NUL byte in the line", r->path, r->line);
-      r->failed = true;
-      return false;
-    }
-    line[strcspn(line, "\r\n")] = 0;
+  for (;;) {
+    const int got = ReadLine(r, line, sizeof line);
+    if (got < 0) r->failed = true;
+    if (got <= 0) return false;
+    line[strcspn(line, "\r")] = 0;
     char why[200];
     const int k = InputLog_Parse(line, out, why, sizeof why);
     if (k < 0) {
@@ -247,10 +263,11 @@ bool ReadRecord(InputLogReader* r, InputRecord* out) {
     }
     if (k > 0) return true;
   }
-  if (ferror(r->file)) {
-    snprintf(r->error, sizeof r->error, "%s: cannot read: %s", r->path, strerror(errno));
-    r->failed = true;
-  }
+}
+
+bool Refuse(InputLogReader* r, char* error, size_t n, const char* message) {
+  snprintf(error, n, "%s", message);
+  InputLogReader_Close(r);
   return false;
 }
 
@@ -260,6 +277,7 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
   *r = InputLogReader{};
   r->end_step = -1;
   snprintf(r->path, sizeof r->path, "%s", path);
+  char message[600];
   r->file = fopen(path, "r");
   if (r->file == nullptr) {
     snprintf(error, n, "%s: cannot open: %s", path, strerror(errno));
@@ -267,44 +285,56 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
   }
   struct stat st;
   if (fstat(fileno(r->file), &st) != 0 || S_ISDIR(st.st_mode)) {
-    snprintf(error, n, "%s: not a file", path);
-    InputLogReader_Close(r);
-    return false;
-  }
-  if (!S_ISREG(st.st_mode)) {
-    // A pipe or a terminal cannot be read twice: copy it to a temporary file first.
-    FILE* copy = tmpfile();
-    if (copy == nullptr) {
-      snprintf(error, n, "%s: cannot make a temporary copy: %s", path, strerror(errno));
-      InputLogReader_Close(r);
-      return false;
-    }
-    char buf[4096];
-    size_t got;
-    while ((got = fread(buf, 1, sizeof buf, r->file)) > 0) {
-      if (fwrite(buf, 1, got, copy) != got) break;
-    }
-    const bool bad = ferror(r->file) != 0 || ferror(copy) != 0;
-    fclose(r->file);
-    r->file = copy;
-    if (bad) {
-      snprintf(error, n, "%s: cannot read: %s", path, strerror(errno));
-      InputLogReader_Close(r);
-      return false;
-    }
-    rewind(r->file);
+    snprintf(message, sizeof message, "%s: not a file", path);
+    return Refuse(r, error, n, message);
   }
   // The header: the first line names the format, the second (optional) says what wrote it.
-  char head[256];
-  if (fgets(head, sizeof head, r->file) == nullptr ||
-      strncmp(head, "# shizuku input log 1", 21) != 0) {
-    snprintf(error, n,
-             "%s: not a shizuku input log (its first line must be '# shizuku input log 1')", path);
-    InputLogReader_Close(r);
-    return false;
+  // It is checked before anything else is read, so that an endless device (/dev/zero) is
+  // refused at once.
+  static const char kHeader[] = "# shizuku input log 1";
+  constexpr size_t kHeaderLength = sizeof kHeader - 1;
+  char head[kHeaderLength + 1];
+  const size_t head_bytes = fread(head, 1, sizeof head, r->file);
+  if (head_bytes < kHeaderLength || memcmp(head, kHeader, kHeaderLength) != 0 ||
+      (head_bytes > kHeaderLength && head[kHeaderLength] != '\n' && head[kHeaderLength] != '\r')) {
+    snprintf(message, sizeof message, "%s: not a shizuku input log (its first line must be '%s')",
+             path, kHeader);
+    return Refuse(r, error, n, message);
   }
-  rewind(r->file);
+  if (!S_ISREG(st.st_mode)) {
+    // A pipe or a terminal cannot be read twice: copy it to a temporary file first (the
+    // header too), at most kInputLogMaxSpoolBytes.
+    FILE* copy = tmpfile();
+    if (copy == nullptr) {
+      snprintf(message, sizeof message, "%s: cannot make a temporary copy: %s", path,
+               strerror(errno));
+      return Refuse(r, error, n, message);
+    }
+    long total = static_cast<long>(head_bytes);
+    bool failed = fwrite(head, 1, head_bytes, copy) != head_bytes;
+    char buf[4096];
+    size_t got;
+    while (!failed && total <= kInputLogMaxSpoolBytes &&
+           (got = fread(buf, 1, sizeof buf, r->file)) > 0) {
+      total += static_cast<long>(got);
+      failed = fwrite(buf, 1, got, copy) != got;
+    }
+    failed = failed || ferror(r->file) != 0;
+    const int saved = errno;
+    fclose(r->file);
+    r->file = copy;
+    if (total > kInputLogMaxSpoolBytes) {
+      snprintf(message, sizeof message, "%s: longer than %ld bytes: not a log", path,
+               kInputLogMaxSpoolBytes);
+      return Refuse(r, error, n, message);
+    }
+    if (failed) {
+      snprintf(message, sizeof message, "%s: cannot read: %s", path, strerror(saved));
+      return Refuse(r, error, n, message);
+    }
+  }
   // First pass: check every line, find `end` and the order of steps.
+  rewind(r->file);
   InputRecord rec{};
   int64_t last = 0;
   while (ReadRecord(r, &rec)) {
@@ -317,31 +347,21 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
     last = rec.step;
     if (rec.kind == InputKind::kEnd) r->end_step = rec.step;
   }
-  if (r->failed) {
-    snprintf(error, n, "%s", r->error);
-    InputLogReader_Close(r);
-    return false;
-  }
-  if (fseek(r->file, 0, SEEK_SET) != 0) {
-    snprintf(error, n, "%s: cannot read it twice: %s", path, strerror(errno));
-    InputLogReader_Close(r);
-    return false;
-  }
-  clearerr(r->file);
-  if (fgets(head, sizeof head, r->file) != nullptr &&
-      fgets(head, sizeof head, r->file) != nullptr && head[0] == '#') {
-    const char* t = head + 1;
+  if (r->failed) return Refuse(r, error, n, r->error);
+  // What wrote it: the second line, when it is a comment.
+  rewind(r->file);
+  r->line = 0;
+  char line[256];
+  if (ReadLine(r, line, sizeof line) > 0 && ReadLine(r, line, sizeof line) > 0 && line[0] == '#') {
+    const char* t = line + 1;
     while (*t == ' ') ++t;
-    snprintf(r->info, sizeof r->info, "%.*s", static_cast<int>(strcspn(t, "\r\n")), t);
+    snprintf(r->info, sizeof r->info, "%.*s", static_cast<int>(strcspn(t, "\r")), t);
   }
   rewind(r->file);
   r->line = 0;
+  r->error[0] = 0;
   r->has_pending = ReadRecord(r, &r->pending);
-  if (r->failed) {
-    snprintf(error, n, "%s", r->error);
-    InputLogReader_Close(r);
-    return false;
-  }
+  if (r->failed) return Refuse(r, error, n, r->error);
   return true;
 }
 

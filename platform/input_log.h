@@ -63,6 +63,12 @@ bool InputLogWriter_Close(InputLogWriter* w);
 
 /// The largest step a log may name: a day at the highest step rate (240 Hz).
 constexpr int64_t kInputLogMaxStep = int64_t{86400} * 240;
+/// Poses are limited as a scene's numbers are: positions within this many cm of the origin,
+/// angles within kInputLogMaxDegrees. Input (Control) keeps what it sends inside them.
+constexpr double kInputLogMaxCm = 10000;
+constexpr double kInputLogMaxDegrees = 3600;
+/// The most a log may hold when it comes through a pipe (spooled to a temporary file).
+constexpr long kInputLogMaxSpoolBytes = 1L << 30;
 
 struct InputLogReader {
   FILE* file;

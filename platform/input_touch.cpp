@@ -231,7 +231,10 @@ void Resync(TouchDevice* t, void (*on_frame)(void* user, const TouchFrame& f), v
   } q[3];
   const uint32_t codes[3] = {ABS_MT_TRACKING_ID, ABS_MT_POSITION_X, ABS_MT_POSITION_Y};
   for (int k = 0; k < 3; ++k) {
+    // The kernel fills only the device's own slots (a 2- or 5-slot panel): the others stay
+    // as set here, no contact.
     q[k].code = codes[k];
+    for (int32_t& v : q[k].values) v = k == 0 ? -1 : 0;
     if (ioctl(t->fd, EVIOCGMTSLOTS(sizeof q[k]), &q[k]) < 0) return;
   }
   struct input_absinfo slot {};

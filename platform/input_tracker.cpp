@@ -213,9 +213,10 @@ bool OpenLine(TrackerDevice* t) {
   }
   struct termios tio;
   if (tcgetattr(fd, &tio) != 0) {
+    const int e = errno;
     snprintf(t->error, sizeof t->error, "tracker: %s is not a serial line: %s", t->path,
-             strerror(errno));
-    t->not_a_line = errno == ENOTTY;
+             strerror(e));
+    t->not_a_line = e == ENOTTY;
     close(fd);
     return false;
   }

@@ -91,8 +91,11 @@ if(SHIZUKU_WITH_GLES)
     ARGS tap-cup --input ${_logs}/cup-tap.log --bench --size 64x48
     STDERR "recorded on scene 'cup-tap', replaying on 'tap-cup'.*container 0 cannot be moved"
     STDERR_LINES 2)
+  # On a copy: if the check ever failed, the source data would not be truncated.
+  configure_file(${_logs}/cup-tap.log ${CMAKE_CURRENT_BINARY_DIR}/logs/cup-tap.log COPYONLY)
+  set(_copy ${CMAKE_CURRENT_BINARY_DIR}/logs)
   shizuku_program_test(demo_record_onto_the_input PROGRAM shizuku-demo
-    ARGS ${_logs}/cup-tap.scene --input ${_logs}/cup-tap.log --record ${_logs}/../data/cup-tap.log
+    ARGS ${_logs}/cup-tap.scene --input ${_copy}/cup-tap.log --record ${_copy}/../logs/cup-tap.log
     RC 2 STDERR "same file" STDERR_LINES 1)
   shizuku_program_test(demo_touch_headless PROGRAM shizuku-demo ARGS --headless --touch /dev/null
     RC 2 STDERR "need a live run" STDERR_LINES 1)

@@ -205,8 +205,14 @@ TEST(Touch, GarbageBytesAndAnUnpluggedDeviceAreSurvived) {
     struct input_event ev;
     memcpy(&ev, &bytes[r * sizeof ev], sizeof ev);
     if (r % 4 == 0) {
+      // Slot changes into the kept range and out of it, contacts starting and ending,
+      // positions: the events that change state.
+      static const uint16_t kCodes[] = {ABS_MT_SLOT, ABS_MT_TRACKING_ID, ABS_MT_POSITION_X,
+                                        ABS_MT_POSITION_Y};
       ev.type = EV_ABS;
-      ev.code = static_cast<uint16_t>(ABS_MT_SLOT + next() % 10);
+      ev.code = kCodes[next() % 4];
+      if (ev.code == ABS_MT_SLOT) ev.value = static_cast<int32_t>(next() % 12);
+      if (ev.code == ABS_MT_TRACKING_ID) ev.value = static_cast<int32_t>(next() % 4) - 1;
     } else if (r % 8 == 7) {
       ev.type = EV_SYN;
       ev.code = SYN_REPORT;
@@ -216,9 +222,11 @@ TEST(Touch, GarbageBytesAndAnUnpluggedDeviceAreSurvived) {
   struct Check {
     TouchGesture* g;
     int frames = 0;
+    int most_down = 0;
     static void On(void* user, const TouchFrame& f) {
       Check* c = static_cast<Check*>(user);
       ++c->frames;
+      if (f.active > c->most_down) c->most_down = f.active;
       EXPECT_GE(f.active, 0);
       EXPECT_LE(f.active, kTouchSlots);
       TouchAction out[4];
@@ -230,7 +238,9 @@ TEST(Touch, GarbageBytesAndAnUnpluggedDeviceAreSurvived) {
   TouchDecoder_Feed(&d, bytes.data(), bytes.size(), Check::On, &check);
   EXPECT_EQ(d.events, 4000u);
   EXPECT_EQ(d.partial_bytes, 5u);  // the torn record waits for its rest
-  EXPECT_GT(check.frames, 0);
+  EXPECT_GT(check.frames, 100);
+  EXPECT_GE(check.most_down, 2);  // the garbage really put fingers down (and twisted them)
+  EXPECT_GT(d.bad_slots, 0u);
   // The device through TouchDevice_Poll: records, then the writer goes away (unplugged).
   Pipe p;
   TouchDevice t{};
@@ -686,6 +696,8 @@ TEST(InputLog, ReaderRefusesWhatIsNotALogWithOneLine) {
       {std::string("# shizuku input log 1\n5 re\0set\n", 31), ":2: a NUL byte in the line"},
       {"# shizuku input log 1\n99999999999 end\n", ":2: '99999999999' is not a step number"},
       {"# shizuku input log 1\n" + std::string(600, '7') + "\n", ":2: line too long"},
+      {"# shizuku input log 12\n5 reset\n", "not a shizuku input log"},  // another version
+      {std::string("# shizuku input log 1\n20 end\0junk", 33), ":2: a NUL byte in the line"},
   };
   for (const Case& c : cases) {
     FILE* f = fopen(path.c_str(), "wb");
@@ -697,9 +709,20 @@ TEST(InputLog, ReaderRefusesWhatIsNotALogWithOneLine) {
     EXPECT_NE(strstr(error, c.says), nullptr) << error;
     EXPECT_EQ(strchr(error, '\n'), nullptr);
   }
-  // A directory is not a log either.
+  // A directory is not a log either, nor an endless device (refused from its first bytes).
   EXPECT_FALSE(InputLogReader_Open(&r, "/tmp", error, sizeof error));
   EXPECT_NE(strstr(error, "not a file"), nullptr) << error;
+  EXPECT_FALSE(InputLogReader_Open(&r, "/dev/zero", error, sizeof error));
+  EXPECT_NE(strstr(error, "not a shizuku input log"), nullptr) << error;
+  // CR LF line ends are fine.
+  FILE* crlf = fopen(path.c_str(), "wb");
+  ASSERT_NE(crlf, nullptr);
+  fputs("# shizuku input log 1\r\n# scene lab\r\n4 reset\r\n6 end\r\n", crlf);
+  fclose(crlf);
+  ASSERT_TRUE(InputLogReader_Open(&r, path.c_str(), error, sizeof error)) << error;
+  EXPECT_EQ(r.end_step, 6);
+  EXPECT_STREQ(r.info, "scene lab");
+  InputLogReader_Close(&r);
   (void)rec;
   unlink(path.c_str());
 }
@@ -765,6 +788,16 @@ TEST(Control, DragsInAPlaneFacingTheCameraAndStaysAboveTheTable) {
   ASSERT_TRUE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], -15, -20, 0), &r));
   EXPECT_NEAR(static_cast<double>(r.pos_e6[1]) / 1e6, 5.3, 1e-5);
   Control_EndDrag(&c);
+  // A ray grazing the drag plane (or a large tracker scale) reaches far: what is sent stays
+  // inside what a log may hold, so that a recorded run always replays.
+  const double far[3] = {12000, 5, -30000}, level[3] = {0, 0, 0};
+  ASSERT_TRUE(Control_SetPose(&c, 0, far, level, &r));
+  EXPECT_EQ(r.pos_e6[0], 10000000000);
+  EXPECT_EQ(r.pos_e6[2], -10000000000);
+  char line[256], error[200];
+  ASSERT_TRUE(InputLog_Format(r, line, sizeof line));
+  InputRecord back;
+  EXPECT_EQ(InputLog_Parse(line, &back, error, sizeof error), 1) << line << ": " << error;
   EXPECT_FALSE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], 0, 0, 0), &r));
   // Tilted by 90 degrees and pushed down, its side rests on the table: C.y = outer radius.
   ASSERT_TRUE(Control_Tilt(&c, 90, 0, &r));
