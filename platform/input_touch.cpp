@@ -116,8 +116,11 @@ void TouchGesture_Init(TouchGesture* g, TouchAxes axes) {
 
 namespace {
 
+// v in 0..1 across the axis (clamped: a contact reported outside the range is at its edge).
 double Unit(int v, int lo, int hi) {
-  return hi > lo ? static_cast<double>(v - lo) / static_cast<double>(hi - lo) : 0.0;
+  if (!(hi > lo)) return 0.0;
+  const double u = (static_cast<double>(v) - lo) / (static_cast<double>(hi) - lo);
+  return u < 0 ? 0.0 : u > 1 ? 1.0 : u;
 }
 
 }  // namespace
@@ -178,7 +181,7 @@ int TouchGesture_Update(TouchGesture* g, const TouchFrame& f, TouchAction* out) 
     const TouchContact& b = f.slots[g->pair_slot[1]];
     // Screen y grows downwards: negate it so that a counter-clockwise turn is positive.
     const double angle =
-        std::atan2(-static_cast<double>(b.y - a.y), static_cast<double>(b.x - a.x)) *
+        std::atan2(-(static_cast<double>(b.y) - a.y), static_cast<double>(b.x) - a.x) *
         (180.0 / 3.14159265358979323846);
     if (g->twisting) {
       double delta = angle - g->last_angle;
