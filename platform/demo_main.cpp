@@ -454,7 +454,6 @@ struct Session {
   int64_t start_ns;
   char hud_text[1024];
   double fps_smooth;
-  double last_draw_ms;      // headless: mesh + draw + finish of the last frame
   bool quiet;               // --compare-models: no per-run report
   int64_t falling_ns[3];    // --compare-models: this run's steps, falling geometry, its pass
   int64_t frames_dropping;  // frames whose falling liquid did not all fit the buffer
@@ -869,12 +868,10 @@ int Run(Session* s) {
       const int64_t target = frames == 1 ? total : (k * total + (frames - 1) / 2) / (frames - 1);
       const int64_t t0 = NowNs();
       while (s->run_step < target && !g_quit) StepOnce(s, w, &puddle);
-      const int64_t t_draw = NowNs();
       Draw(s, w, &puddle);
       glFinish();
       const int64_t t1 = NowNs();
       g_frames.Add(t1 - t0);
-      s->last_draw_ms = static_cast<double>(t1 - t_draw) / 1e6;
       if (!o.bench) {
         if (!WriteFrame(s, k, error, sizeof error)) {
           fprintf(stderr, "shizuku-demo: %s\n", error);
@@ -1024,6 +1021,7 @@ int CompareModels(Session* s, SceneDesc* desc, const Platform& platform) {
         s->run_step = 0;
         s->falling_ns[0] = s->falling_ns[1] = s->falling_ns[2] = 0;
         s->frames_dropping = 0;
+        s->most_dropped = 0;
         g_frames.Clear();
         g_steps.Clear();
         if (Run<Fixed>(s) != 0) return 1;
