@@ -1257,7 +1257,10 @@ int main(int argc, char** argv) {
     const int rows = tiles > 4 ? 2 : 1;
     if (Png_WriteRgb(path, g_contact.pixels, 4 * g_contact.tile_w, rows * g_contact.tile_h, error,
                      sizeof error)) {
-      printf("contact sheet: %s (%d frames spread over the run)\n", path, tiles);
+      printf(
+          "contact sheet: %s (%d frames: the first, the last, and between them the most liquid in "
+          "the air)\n",
+          path, tiles);
     } else {
       fprintf(stderr, "shizuku-demo: %s\n", error);
       rc = rc != 0 ? rc : 1;
