@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "shizuku/decimal.h"
 #include "text_format.h"
 
 namespace shizuku {
@@ -51,9 +52,6 @@ bool IsNameChar(char c) {
 }
 bool IsKeyChar(char c) {
   return IsAlpha(c) || IsDigit(c) || c == '_';
-}
-int DigitOf(char c) {
-  return c - '0';
 }
 
 /// Length of a 0-terminated string. The bound (far above any file name) also keeps the
@@ -176,94 +174,11 @@ const char* Suggest(Str s, const char* const* words, int count) {
 
 // ---- Numbers ----------------------------------------------------------------------------
 
-enum class Num { kOk, kBad, kTooBig };
+// Numbers are read by Decimal_Parse (shizuku/decimal.h), shared with the input-log reader.
+using Num = DecimalResult;
 
-/// Parses [+-]digits[.digits][e|E[+-]digits] (either digit run may be empty, not both) into
-/// value x 10^6, rounded half away from zero. kTooBig when that does not fit an int64.
 Num ParseDec(Str s, int64_t* out) {
-  size_t i = 0;
-  bool negative = false;
-  if (i < s.n && (s.p[i] == '+' || s.p[i] == '-')) {
-    negative = s.p[i] == '-';
-    ++i;
-  }
-  // Up to 19-20 significant digits are kept in `m`; the value is m x 10^exp10. Of the digits
-  // that do not fit, only the first can matter (when it is the rounding digit).
-  constexpr uint64_t kKeepLimit = (UINT64_MAX - 9u) / 10u;
-  uint64_t m = 0;
-  int64_t exp10 = 0;
-  int digits = 0;
-  int first_dropped = 0;
-  bool dropped = false;
-  for (; i < s.n && IsDigit(s.p[i]); ++i, ++digits) {
-    const int d = DigitOf(s.p[i]);
-    if (m <= kKeepLimit) {
-      m = m * 10u + static_cast<uint64_t>(d);
-    } else {
-      ++exp10;
-      if (!dropped) first_dropped = d;
-      dropped = true;
-    }
-  }
-  if (i < s.n && s.p[i] == '.') {
-    for (++i; i < s.n && IsDigit(s.p[i]); ++i, ++digits) {
-      const int d = DigitOf(s.p[i]);
-      if (m <= kKeepLimit) {
-        m = m * 10u + static_cast<uint64_t>(d);
-        --exp10;
-      } else {
-        if (!dropped) first_dropped = d;
-        dropped = true;
-      }
-    }
-  }
-  if (digits == 0) return Num::kBad;
-  if (i < s.n && (s.p[i] == 'e' || s.p[i] == 'E')) {
-    ++i;
-    bool exp_negative = false;
-    if (i < s.n && (s.p[i] == '+' || s.p[i] == '-')) {
-      exp_negative = s.p[i] == '-';
-      ++i;
-    }
-    const size_t start = i;
-    int64_t e = 0;
-    for (; i < s.n && IsDigit(s.p[i]); ++i) {
-      if (e < 100000) e = e * 10 + DigitOf(s.p[i]);
-    }
-    if (i == start) return Num::kBad;
-    exp10 += exp_negative ? -e : e;
-  }
-  if (i != s.n) return Num::kBad;
-  if (m == 0) {
-    *out = 0;
-    return Num::kOk;
-  }
-  const int64_t shift = exp10 + 6;  // value x 10^6 = m x 10^shift
-  uint64_t v = m;
-  if (shift >= 0) {
-    for (int64_t k = 0; k < shift; ++k) {
-      if (v > UINT64_MAX / 10u) return Num::kTooBig;
-      v *= 10u;
-    }
-    if (shift == 0 && dropped && first_dropped >= 5) {
-      if (v >= static_cast<uint64_t>(INT64_MAX)) return Num::kTooBig;
-      ++v;
-    }
-  } else {
-    if (shift < -21) {  // m < 2 x 10^19, so m x 10^shift < 0.002: it rounds to 0
-      *out = 0;
-      return Num::kOk;
-    }
-    int last = 0;
-    for (int64_t k = 0; k < -shift; ++k) {
-      last = static_cast<int>(v % 10u);
-      v /= 10u;
-    }
-    if (last >= 5) ++v;  // half away from zero: the first dropped digit decides alone
-  }
-  if (v > static_cast<uint64_t>(INT64_MAX)) return Num::kTooBig;
-  *out = negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v);
-  return Num::kOk;
+  return Decimal_Parse(s.p, s.n, out);
 }
 
 // ---- 128-bit products for container capacities (no __int128: 32-bit ARM has none) ------
