@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "input_control.h"
-#include "input_log.h"
-#include "input_touch.h"
-#include "input_tracker.h"
-#include "png_write.h"
+#include "platform/common/png_write.h"
+#include "platform/input/input_control.h"
+#include "platform/input/input_log.h"
+#include "platform/input/input_touch.h"
+#include "platform/input/input_tracker.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "platform.h"
-#include "png_write.h"
+#include "platform/common/png_write.h"
+#include "platform/display/display.h"
 #include "render_gles/render_frame.h"
 #include "render_gles/render_geometry.h"
 #include "render_gles/renderer.h"

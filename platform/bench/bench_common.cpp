@@ -1,5 +1,5 @@
 // Shared pieces of the model benchmarks (bench_common.h).
-#include "bench_common.h"
+#include "platform/bench/bench_common.h"
 
 #include <sys/stat.h>
 #include <unistd.h>

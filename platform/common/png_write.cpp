@@ -1,4 +1,4 @@
-#include "png_write.h"
+#include "platform/common/png_write.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "bench_math.h"
-#include "bench_models.h"
+#include "platform/bench/bench_math.h"
+#include "platform/bench/bench_models.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#include "input_log.h"
+#include "platform/input/input_log.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 

@@ -1,10 +1,10 @@
 // The Pareto plot of `shizuku-bench knobs` (bench_svg.h).
-#include "bench_svg.h"
+#include "platform/bench/bench_svg.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "bench_common.h"
+#include "platform/bench/bench_common.h"
 
 namespace shizuku {
 namespace bench {

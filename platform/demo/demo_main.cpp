@@ -19,16 +19,16 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "input_control.h"
-#include "input_log.h"
-#include "input_touch.h"
-#include "input_tracker.h"
-#include "platform.h"
-#include "png_write.h"
+#include "platform/common/png_write.h"
+#include "platform/common/scene_load.h"
+#include "platform/display/display.h"
+#include "platform/input/input_control.h"
+#include "platform/input/input_log.h"
+#include "platform/input/input_touch.h"
+#include "platform/input/input_tracker.h"
 #include "render_gles/render_font.h"
 #include "render_gles/render_frame.h"
 #include "render_gles/renderer.h"
-#include "scene_load.h"
 #include "shizuku/envelope.h"
 #include "shizuku/step_clock.h"
 #include "shizuku/world.h"

@@ -6,7 +6,7 @@
 //
 // References: double/libm for Fixed and float results; long double (64-bit mantissa on
 // x86-64, 113 bits on arm64, plain double on armhf) where the result itself is a double.
-#include "bench_math.h"
+#include "platform/bench/bench_math.h"
 
 #include <algorithm>
 #include <cerrno>

@@ -8,8 +8,8 @@
 // Built when CMake finds Xlib (SHIZUKU_HAVE_X11); otherwise Open says it was not built.
 #include <cstdio>
 
-#include "platform.h"
-#include "platform_egl.h"
+#include "platform/display/display.h"
+#include "platform/display/display_egl.h"
 
 #if SHIZUKU_HAVE_X11
 

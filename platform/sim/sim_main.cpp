@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "report.h"
-#include "scene_load.h"
+#include "platform/common/scene_load.h"
+#include "platform/sim/report_json.h"
+#include "platform/sim/step_stats.h"
 #include "shizuku/envelope.h"
 #include "shizuku/world.h"
-#include "step_stats.h"
 
 namespace shizuku {
 namespace {

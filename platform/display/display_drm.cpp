@@ -12,8 +12,8 @@
 // Built when CMake finds libdrm and libgbm (SHIZUKU_HAVE_DRM).
 #include <cstdio>
 
-#include "platform.h"
-#include "platform_egl.h"
+#include "platform/display/display.h"
+#include "platform/display/display_egl.h"
 
 #if SHIZUKU_HAVE_DRM
 

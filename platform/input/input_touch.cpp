@@ -1,4 +1,4 @@
-#include "input_touch.h"
+#include "platform/input/input_touch.h"
 
 #include <fcntl.h>
 #include <sys/ioctl.h>

@@ -1,4 +1,4 @@
-#include "input_tracker.h"
+#include "platform/input/input_tracker.h"
 
 #include <fcntl.h>
 #include <termios.h>

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_common.h"
+#include "platform/bench/bench_common.h"
 
 namespace shizuku {
 namespace bench {

@@ -1,12 +1,13 @@
 // Helpers shared by the EGL backends: reading the frame back, EGL error names, and the EGL
-// set-up and tear-down they have in common (platform_egl.h).
+// set-up and tear-down they have in common (display_egl.h).
+#include "platform/display/display_egl.h"
+
 #include <EGL/egl.h>
 #include <GLES2/gl2.h>
 
 #include <cstdlib>
 
-#include "platform.h"
-#include "platform_egl.h"
+#include "platform/display/display.h"
 
 namespace shizuku {
 

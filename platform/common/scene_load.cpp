@@ -1,4 +1,4 @@
-#include "scene_load.h"
+#include "platform/common/scene_load.h"
 
 #include <sys/stat.h>
 

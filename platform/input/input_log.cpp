@@ -1,4 +1,4 @@
-#include "input_log.h"
+#include "platform/input/input_log.h"
 
 #include <sys/stat.h>
 

@@ -1,4 +1,4 @@
-#include "input_control.h"
+#include "platform/input/input_control.h"
 
 #include <cmath>
 

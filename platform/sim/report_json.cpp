@@ -1,7 +1,7 @@
 // JSON and text output of a run report.
-#include <cinttypes>
+#include "platform/sim/report_json.h"
 
-#include "report.h"
+#include <cinttypes>
 
 namespace shizuku {
 namespace {

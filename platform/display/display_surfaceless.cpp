@@ -13,8 +13,8 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "platform.h"
-#include "platform_egl.h"
+#include "platform/display/display.h"
+#include "platform/display/display_egl.h"
 
 #ifndef EGL_PLATFORM_SURFACELESS_MESA
 #define EGL_PLATFORM_SURFACELESS_MESA 0x31DD

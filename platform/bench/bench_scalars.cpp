@@ -13,8 +13,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bench_measure.h"
-#include "bench_models.h"
+#include "platform/bench/bench_measure.h"
+#include "platform/bench/bench_models.h"
 
 namespace shizuku {
 namespace bench {

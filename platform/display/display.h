@@ -1,10 +1,10 @@
 // The platform layer: one backend per file behind this small interface (kmscube style: a
 // struct of function pointers filled by the backend's Open function).
 //
-//   platform_surfaceless.cpp  EGL_PLATFORM_SURFACELESS_MESA + a pbuffer: headless, for tests
+//   display_surfaceless.cpp   EGL_PLATFORM_SURFACELESS_MESA + a pbuffer: headless, for tests
 //                             and frame dumps; needs no display and no GPU device
-//   platform_x11.cpp          an X11 window (Xlib) with mouse and keyboard input
-//   platform_drm.cpp          DRM/KMS + GBM: full screen on boards without a desktop
+//   display_x11.cpp           an X11 window (Xlib) with mouse and keyboard input
+//   display_drm.cpp           DRM/KMS + GBM: full screen on boards without a desktop
 //
 // Every backend gives a current OpenGL ES 2.0 context on success. Only one platform is open
 // at a time in a process. Errors are one line, written into the caller's buffer.

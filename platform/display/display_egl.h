@@ -1,4 +1,4 @@
-// The EGL steps the three EGL backends share (platform_common.cpp): initialise a display,
+// The EGL steps the three EGL backends share (display_egl.cpp): initialise a display,
 // choose an OpenGL ES 2.0 config, make a context current, tear it all down. Each backend
 // gets its EGLDisplay from its own native display (none, X11, GBM) and makes its own
 // surface (pbuffer or window); the rest is here, once.

@@ -9,7 +9,7 @@
 // would hold liquid back in a container) and does not pay for walking a larger pool than it
 // uses (every pass over the particles walks the pool's slots; the default pool, 40 mL in the
 // air per emitter, is two to three times what these scenes need).
-#include "bench_models.h"
+#include "platform/bench/bench_models.h"
 
 #include <algorithm>
 #include <cmath>

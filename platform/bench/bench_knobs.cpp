@@ -27,9 +27,9 @@
 #include <cmath>
 #include <cstring>
 
-#include "bench_measure.h"
-#include "bench_models.h"
-#include "bench_svg.h"
+#include "platform/bench/bench_measure.h"
+#include "platform/bench/bench_models.h"
+#include "platform/bench/bench_svg.h"
 #include "shizuku/container.h"
 
 namespace shizuku {
