@@ -546,17 +546,23 @@ void DrawHud(Renderer* r, const char* text, int width, int height) {
 
 }  // namespace
 
-Renderer* Renderer_Create(const SceneDesc& scene, char* error, size_t error_size) {
+Renderer* Renderer_Create(const SceneDesc& scene, const RenderConfig& config, char* error,
+                          size_t error_size) {
+  if (config.falling_vertices == 0 || config.falling_vertices > kRenderEnvelopeMaxVertices ||
+      config.falling_indices == 0) {
+    snprintf(error, error_size,
+             "render: a falling-liquid buffer of %u vertices and %u indices (1..%u vertices)",
+             config.falling_vertices, config.falling_indices, kRenderEnvelopeMaxVertices);
+    return nullptr;
+  }
   Renderer* r = new (std::nothrow) Renderer;
   if (r == nullptr) {
     snprintf(error, error_size, "render: out of memory");
     return nullptr;
   }
   memset(static_cast<void*>(r), 0, sizeof *r);
-  r->envelope_vertices = Render_EnvelopeVertices(scene);
-  r->envelope_indices = r->envelope_vertices / 4 * 6;  // quads: 6 indices per 4 vertices
-  if (r->envelope_indices < 6 * kRenderEnvelopeVertices)
-    r->envelope_indices = 6 * kRenderEnvelopeVertices;
+  r->envelope_vertices = config.falling_vertices;
+  r->envelope_indices = config.falling_indices;
   r->envelope_cpu = new (std::nothrow) MeshVertex[r->envelope_vertices];
   r->envelope_cpu_indices = new (std::nothrow) uint16_t[r->envelope_indices];
   if (r->envelope_cpu == nullptr || r->envelope_cpu_indices == nullptr) {
@@ -612,15 +618,32 @@ void Renderer_Destroy(Renderer* r) {
   delete r;
 }
 
-uint32_t Render_EnvelopeVertices(const SceneDesc& scene) {
-  static SceneDesc conventional;  // a SceneDesc is large; this runs once per renderer
-  conventional = scene;
-  conventional.model = ModelKind::kConventional;
-  const uint64_t quads = World_DefaultCapacity(conventional).grains;
+RenderConfig RenderConfig_ForRun(const SceneDesc& scene, const RenderRun& run) {
+  uint64_t quads = 0;
+  if (run.conventional_pools != nullptr) {
+    quads = run.conventional_pools->grains;
+  } else if (!run.key_only) {
+    // The conventional model's default pool at the run's N. A SceneDesc is large (tens of
+    // KiB): the copy goes on the heap, once per renderer, not on a small stack.
+    SceneDesc* conventional = new (std::nothrow) SceneDesc(scene);
+    if (conventional != nullptr) {
+      conventional->model = ModelKind::kConventional;
+      if (run.particles_per_ml > 0) conventional->particles_per_ml = run.particles_per_ml;
+      quads = World_DefaultCapacity(*conventional).grains;
+      delete conventional;
+    } else {
+      quads = kRenderEnvelopeMaxVertices / 4;  // out of memory: the largest buffer
+    }
+  }
   uint64_t v = 4 * quads;
   if (v < kRenderEnvelopeVertices) v = kRenderEnvelopeVertices;
   if (v > kRenderEnvelopeMaxVertices) v = kRenderEnvelopeMaxVertices;
-  return static_cast<uint32_t>(v);
+  RenderConfig c{};
+  c.falling_vertices = static_cast<uint32_t>(v);
+  c.falling_indices = c.falling_vertices / 4 * 6;  // quads: 6 indices per 4 vertices
+  if (c.falling_indices < 6 * kRenderEnvelopeVertices)
+    c.falling_indices = 6 * kRenderEnvelopeVertices;
+  return c;
 }
 
 MeshBuffer Renderer_EnvelopeBuffer(Renderer* r) {

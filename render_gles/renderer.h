@@ -21,11 +21,12 @@
 #include "render_gles/render_math.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
+#include "shizuku/world.h"
 
 namespace shizuku {
 
 /// The falling liquid's mesh: at least this many vertices (key-particle envelopes and
-/// droplets), more for a scene whose conventional model needs them (Render_EnvelopeVertices).
+/// droplets), more for a run whose conventional model needs them (RenderConfig_ForRun).
 constexpr uint32_t kRenderEnvelopeVertices = 16384;
 /// 16-bit indices: one draw call addresses at most this many vertices.
 constexpr uint32_t kRenderEnvelopeMaxVertices = 65536;
@@ -98,22 +99,39 @@ Camera Render_DefaultCamera(const SceneDesc& scene, int width, int height);
 
 struct Renderer;
 
-/// Vertices the falling liquid's buffer holds for `scene`: kRenderEnvelopeVertices, or a quad
-/// for every particle the scene's conventional model can have in the air at its
-/// `particles_per_ml` (its World_DefaultCapacity; the demo switches models at run time), at
-/// most kRenderEnvelopeMaxVertices (16384 quads; beyond that quads are dropped and counted).
-uint32_t Render_EnvelopeVertices(const SceneDesc& scene);
+/// The run a renderer is drawn for: what decides how big its per-frame buffers must be.
+/// Zero-initialised means "the scene as it is": both models may run (the demo's `m` switches
+/// at run time), the scene's N, the world's default pools.
+struct RenderRun {
+  bool key_only;         ///< only the key-particle model runs (no particle quads)
+  int particles_per_ml;  ///< the conventional model's N; 0: the scene's
+  /// The conventional world's pools (World::Init's capacity profile): one quad a grain;
+  /// null: World_DefaultCapacity at the run's N.
+  const WorldCapacity* conventional_pools;
+};
 
-/// Needs a current GLES 2.0 context. Builds the scene's fixed geometry and every buffer.
-/// Null on failure, with a one-line reason in `error`.
-Renderer* Renderer_Create(const SceneDesc& scene, char* error, size_t error_size);
+/// Sizes of the renderer's buffers, fixed at Renderer_Create (RenderConfig_ForRun fills it).
+struct RenderConfig {
+  /// The falling liquid's mesh, vertices: kRenderEnvelopeVertices (the key-particle model's
+  /// envelopes and droplets), or a quad for every particle the conventional model's pool
+  /// holds, at most kRenderEnvelopeMaxVertices (16384 quads; beyond that quads are dropped
+  /// and counted).
+  uint32_t falling_vertices;
+  uint32_t falling_indices;  ///< 16-bit; at least 6 per quad
+};
+RenderConfig RenderConfig_ForRun(const SceneDesc& scene, const RenderRun& run);
+
+/// Needs a current GLES 2.0 context. Builds the scene's fixed geometry and every buffer, the
+/// per-frame ones as `config` says. Null on failure, with a one-line reason in `error`.
+Renderer* Renderer_Create(const SceneDesc& scene, const RenderConfig& config, char* error,
+                          size_t error_size);
 void Renderer_Destroy(Renderer* r);
 
 /// Draws one frame into the current framebuffer (width x height pixels).
 void Renderer_Draw(Renderer* r, const RenderFrame& frame, int width, int height);
 
-/// An empty mesh over the renderer's own CPU buffer for the falling liquid (sized by
-/// Render_EnvelopeVertices at Renderer_Create): build into it, then pass it in the frame.
+/// An empty mesh over the renderer's own CPU buffer for the falling liquid (sized by the
+/// RenderConfig at Renderer_Create): build into it, then pass it in the frame.
 MeshBuffer Renderer_EnvelopeBuffer(Renderer* r);
 
 Camera* Renderer_Camera(Renderer* r);

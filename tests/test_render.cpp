@@ -98,7 +98,8 @@ struct Scene {
   Shot Render(int w, int h, const RenderLayers& layers, const Camera* camera = nullptr,
               bool time_falling_pass = false) {
     char error[256];
-    Renderer* r = Renderer_Create(desc, error, sizeof error);
+    Renderer* r =
+        Renderer_Create(desc, RenderConfig_ForRun(desc, RenderRun{}), error, sizeof error);
     EXPECT_NE(r, nullptr) << error;
     Shot s{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 3), RenderStats{}};
     if (r == nullptr) return s;

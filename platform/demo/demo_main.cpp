@@ -1164,12 +1164,11 @@ int main(int argc, char** argv) {
     platform.close(&platform);
     return 2;
   }
-  // The renderer sizes its falling-liquid buffer for the conventional model at the N the
-  // run will use.
-  const int scene_per_ml = desc.particles_per_ml;
-  if (o.compare_per_ml > 0) desc.particles_per_ml = o.compare_per_ml;
-  s.renderer = Renderer_Create(desc, error, sizeof error);
-  desc.particles_per_ml = scene_per_ml;
+  // The renderer sizes its falling-liquid buffer for the conventional model (m switches to
+  // it) at the N the run will use.
+  RenderRun run{};
+  run.particles_per_ml = o.compare_per_ml;
+  s.renderer = Renderer_Create(desc, RenderConfig_ForRun(desc, run), error, sizeof error);
   if (s.renderer == nullptr) {
     fprintf(stderr, "shizuku-demo: %s\n", error);
     platform.close(&platform);
