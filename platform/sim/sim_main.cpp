@@ -5,9 +5,10 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "platform/common/cli.h"
 #include "platform/common/scene_load.h"
+#include "platform/common/stats.h"
 #include "platform/sim/report_json.h"
-#include "platform/sim/step_stats.h"
 #include "shizuku/envelope.h"
 #include "shizuku/world.h"
 
@@ -41,78 +42,75 @@ struct Options {
   exit(2);
 }
 
-double ParseSeconds(const char* s) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = strtod(s, &end);
-  if (end == s || *end != 0 || errno != 0 || !(v >= 0 && v <= 86400)) {
-    Fail("--seconds: '%s' is not a number of seconds in 0..86400", s);
-  }
-  return v;
-}
+enum : int { kList = 256, kSeconds, kModel, kReal, kJson, kPerMl, kLoop, kTrace, kInput, kRecord };
+const option kOptions[] = {{"list", no_argument, nullptr, kList},
+                           {"help", no_argument, nullptr, 'h'},
+                           {"seconds", required_argument, nullptr, kSeconds},
+                           {"model", required_argument, nullptr, kModel},
+                           {"real", required_argument, nullptr, kReal},
+                           {"json", no_argument, nullptr, kJson},
+                           {"particles-per-ml", required_argument, nullptr, kPerMl},
+                           {"loop", no_argument, nullptr, kLoop},
+                           {"trace", required_argument, nullptr, kTrace},
+                           {"input", required_argument, nullptr, kInput},
+                           {"record", required_argument, nullptr, kRecord},
+                           {nullptr, 0, nullptr, 0}};
+const char* const kModels[] = {"key", "conventional", nullptr};
+const char* const kReals[] = {"fixed", "float", "double", nullptr};
 
 Options ParseArgs(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const char* a = argv[i];
-    auto value = [&](const char* flag) -> const char* {
-      if (i + 1 >= argc) Fail("%s needs a value", flag);
-      return argv[++i];
-    };
-    if (strcmp(a, "--list") == 0) {
-      for (int k = 0; k < Scene_BuiltinCount(); ++k) printf("%s\n", Scene_BuiltinName(k));
-      exit(0);
-    } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      fputs(kUsage, stdout);
-      exit(0);
-    } else if (strcmp(a, "--seconds") == 0) {
-      o.seconds = ParseSeconds(value(a));
-    } else if (strcmp(a, "--model") == 0) {
-      o.model = value(a);
-      if (strcmp(o.model, "key") != 0 && strcmp(o.model, "conventional") != 0) {
-        Fail("--model: '%s' is not key or conventional", o.model);
-      }
-    } else if (strcmp(a, "--real") == 0) {
-      o.real = value(a);
-      if (strcmp(o.real, "fixed") != 0 && strcmp(o.real, "float") != 0 &&
-          strcmp(o.real, "double") != 0) {
-        Fail("--real: '%s' is not fixed, float or double", o.real);
-      }
-    } else if (strcmp(a, "--json") == 0) {
-      o.json = true;
-    } else if (strcmp(a, "--particles-per-ml") == 0) {
-      const char* v = value(a);
-      char* end = nullptr;
-      const long n = strtol(v, &end, 10);
-      if (end == v || *end != 0 || n < 1 || n > 1000) {
-        Fail("--particles-per-ml: '%s' is not a whole number in 1..1000", v);
-      }
-      o.per_ml = static_cast<int>(n);
-    } else if (strcmp(a, "--loop") == 0) {
-      o.loop = true;
-    } else if (strcmp(a, "--trace") == 0) {
-      o.trace = value(a);
-    } else if (strcmp(a, "--input") == 0 || strcmp(a, "--record") == 0) {
-      Fail("%s: input logs are not available in this build yet", a);
-    } else if (a[0] == '-' && a[1] != 0) {
-      Fail("unknown option '%s' (--help lists them)", a);
-    } else if (o.scene != nullptr) {
-      Fail("more than one scene given ('%s' and '%s')", o.scene, a);
-    } else {
-      o.scene = a;
+  CommandLine cl("shizuku-sim", argc, argv, kOptions);
+  for (int c; (c = cl.Next()) != -1;) {
+    switch (c) {
+      case kList:
+        for (int k = 0; k < Scene_BuiltinCount(); ++k) printf("%s\n", Scene_BuiltinName(k));
+        exit(0);
+      case 'h':
+        fputs(kUsage, stdout);
+        exit(0);
+      case kSeconds:
+        o.seconds = cl.Double(0, 86400);
+        break;
+      case kModel:
+        o.model = kModels[cl.Word(kModels)];
+        break;
+      case kReal:
+        o.real = kReals[cl.Word(kReals)];
+        break;
+      case kJson:
+        o.json = true;
+        break;
+      case kPerMl:
+        o.per_ml = static_cast<int>(cl.Long(1, 1000));
+        break;
+      case kLoop:
+        o.loop = true;
+        break;
+      case kTrace:
+        o.trace = cl.value();
+        break;
+      default:  // kInput, kRecord
+        cl.Fail("%s: input logs are not available in this build yet", cl.flag());
     }
   }
-  if (o.scene == nullptr) {
+  if (cl.operand_count() > 1) {
+    cl.Fail("more than one scene given ('%s' and '%s')", cl.operand(0), cl.operand(1));
+  }
+  if (cl.operand_count() == 0) {
     fputs(kUsage, stderr);
     exit(2);
   }
+  o.scene = cl.operand(0);
   return o;
 }
 
 // One world buffer for any scene this build accepts: a key-particle world needs a few tens of
 // KiB; the conventional model at 40 particles per mL can take a few MiB.
 alignas(16) unsigned char g_world_buffer[8 << 20];
-StepStats g_stats;
+// Step times in ns: every step of a run up to 2^18 steps (an hour at 60 Hz), a fair sample
+// of them beyond.
+SampleSet g_step_ns(1 << 18);
 
 // The envelope mesh, built after each step (outside the timed part) to measure how much
 // of the falling volume its surface encloses.
@@ -174,8 +172,8 @@ void FillReport(const World<R>& w, RunReport* r) {
   r->droplet_pool_full = d.droplet_pool_full;
   r->memory_world_bytes = w.memory_bytes();
   r->state_hash = w.StateHash();
-  r->step_us_median = g_stats.QuantileUs(0.5);
-  r->step_us_p99 = g_stats.QuantileUs(0.99);
+  r->step_us_median = g_step_ns.median() / 1000.0;
+  r->step_us_p99 = g_step_ns.p99() / 1000.0;
   r->envelope_steps = g_envelope.steps;
   r->envelope_ratio_mean =
       g_envelope.steps > 0 ? g_envelope.sum / static_cast<double>(g_envelope.steps) : 0.0;
@@ -224,9 +222,9 @@ int Run(const SceneDesc& desc, const Options& o, RunReport* report) {
   const double seconds = o.seconds >= 0 ? o.seconds : static_cast<double>(desc.duration.e6) / 1e6;
   const int64_t steps = static_cast<int64_t>(seconds * desc.step_hz + 0.5);
   for (int64_t s = 0; s < steps; ++s) {
-    const int64_t t0 = StepStats::NowNs();
+    const int64_t t0 = MonotonicNs();
     world.Step();
-    g_stats.Add(StepStats::NowNs() - t0);
+    g_step_ns.Add(static_cast<double>(MonotonicNs() - t0));
     MeasureEnvelope(world);
     if (trace != nullptr) WriteTraceRow(trace, world);
   }
