@@ -73,3 +73,11 @@ shizuku_program_test(sim_trace PROGRAM shizuku-sim
   STDOUT "error 0 uL")
 shizuku_program_test(sim_loop_hour PROGRAM shizuku-sim ARGS lab --loop --seconds 3600 --json
   JSON_EQUALS "volume_ul.error=0" "volume_ul.emitted=90000000" "steps=216000")
+shizuku_program_test(bench_memory PROGRAM shizuku-bench ARGS memory
+  STDOUT "tap-cup world \\(fixed\\): [0-9]+ bytes")
+shizuku_program_test(bench_unknown_command PROGRAM shizuku-bench ARGS frobnicate RC 2
+  STDERR "unknown command 'frobnicate'" STDERR_LINES 1)
+shizuku_program_test(bench_unknown_option PROGRAM shizuku-bench ARGS knobs --frobnicate RC 2
+  STDERR "shizuku-bench knobs: unknown option '--frobnicate'" STDERR_LINES 1)
+shizuku_program_test(bench_bad_rounds PROGRAM shizuku-bench ARGS models --rounds 0 RC 2
+  STDERR "--rounds: '0' is not a whole number in 1..99" STDERR_LINES 1)

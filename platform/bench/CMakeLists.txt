@@ -2,5 +2,4 @@
 # cost of the scalar math (docs/accuracy.md). Subcommands are rows of bench_main.cpp's table.
 add_executable(shizuku-bench bench_main.cpp bench_math.cpp bench_common.cpp bench_models.cpp
   bench_scalars.cpp bench_knobs.cpp bench_svg.cpp)
-target_include_directories(shizuku-bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(shizuku-bench PRIVATE shizuku_core)
+target_link_libraries(shizuku-bench PRIVATE shizuku_common shizuku_core)

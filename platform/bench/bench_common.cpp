@@ -11,31 +11,10 @@
 #include <cstring>
 #include <ctime>
 
+#include "platform/common/cli.h"
+
 namespace shizuku {
 namespace bench {
-
-int64_t NowNs() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
-}
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  if (i + 1 >= v.size()) return v.back();
-  const double f = pos - static_cast<double>(i);
-  return v[i] + (v[i + 1] - v[i]) * f;
-}
-
-double Mean(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
 
 std::vector<double> StepwiseMedian(const std::vector<std::vector<double>>& rounds) {
   std::vector<double> out;
@@ -126,44 +105,51 @@ int64_t SceneSteps(const SceneDesc& desc) {
   return (desc.duration.e6 * desc.step_hz + 500000) / 1000000;
 }
 
-bool ParseOptions(int argc, char** argv, const char* allowed, const char* command,
+void ParseOptions(int argc, char** argv, const char* allowed, const char* command,
                   const char* usage, Options* o) {
-  auto is_allowed = [allowed](const char* flag) {
-    const size_t n = std::strlen(flag);
-    for (const char* p = std::strstr(allowed, flag); p != nullptr; p = std::strstr(p + 1, flag)) {
-      if ((p == allowed || p[-1] == ' ') && (p[n] == 0 || p[n] == ' ')) return true;
-    }
-    return false;
-  };
-  auto bad = [&](const char* what, const char* arg) {
-    std::fprintf(stderr, "shizuku-bench %s: %s '%s'\nusage: shizuku-bench %s\n", command, what, arg,
-                 usage);
-    return false;
-  };
-  for (int i = 0; i < argc; ++i) {
-    const char* a = argv[i];
-    if (!is_allowed(a)) return bad("bad option", a);
-    const bool takes_value = std::strcmp(a, "--quick") != 0;
-    if (takes_value && i + 1 >= argc) return bad("missing value for", a);
-    const char* v = takes_value ? argv[++i] : nullptr;
-    if (std::strcmp(a, "--csv") == 0) {
-      o->csv = v;
-    } else if (std::strcmp(a, "--svg") == 0) {
-      o->svg = v;
-    } else if (std::strcmp(a, "--out") == 0) {
-      o->out = v;
-    } else if (std::strcmp(a, "--real") == 0) {
-      if (!ParseReal(v, &o->real)) return bad("--real is fixed, float or double, not", v);
-    } else if (std::strcmp(a, "--rounds") == 0) {
-      char* end = nullptr;
-      const long n = std::strtol(v, &end, 10);
-      if (end == v || *end != 0 || n < 1 || n > 99) return bad("--rounds is 1..99, not", v);
-      o->rounds = static_cast<int>(n);
-    } else if (std::strcmp(a, "--quick") == 0) {
-      o->quick = true;
+  enum : int { kCsv = 256, kSvg, kOut, kReal, kRounds, kQuick };
+  static const option kAll[] = {
+      {"csv", required_argument, nullptr, kCsv},       {"svg", required_argument, nullptr, kSvg},
+      {"out", required_argument, nullptr, kOut},       {"real", required_argument, nullptr, kReal},
+      {"rounds", required_argument, nullptr, kRounds}, {"quick", no_argument, nullptr, kQuick}};
+  // The rows `allowed` names, --help, and the zero row.
+  std::vector<option> options;
+  for (const option& row : kAll) {
+    const std::string flag = std::string("--") + row.name;
+    const std::string list = std::string(" ") + allowed + " ";
+    if (list.find(" " + flag + " ") != std::string::npos) options.push_back(row);
+  }
+  options.push_back({"help", no_argument, nullptr, 'h'});
+  options.push_back({nullptr, 0, nullptr, 0});
+  const std::string program = std::string("shizuku-bench ") + command;
+  static const char* const kReals[] = {"fixed", "float", "double", nullptr};
+  CommandLine cl(program.c_str(), argc, argv, options.data());
+  for (int c; (c = cl.Next()) != -1;) {
+    switch (c) {
+      case kCsv:
+        o->csv = cl.value();
+        break;
+      case kSvg:
+        o->svg = cl.value();
+        break;
+      case kOut:
+        o->out = cl.value();
+        break;
+      case kReal:
+        ParseReal(kReals[cl.Word(kReals)], &o->real);
+        break;
+      case kRounds:
+        o->rounds = static_cast<int>(cl.Long(1, 99));
+        break;
+      case kQuick:
+        o->quick = true;
+        break;
+      default:  // 'h'
+        std::printf("usage: shizuku-bench %s\n", usage);
+        std::exit(0);
     }
   }
-  return true;
+  if (cl.operand_count() > 0) cl.Fail("unexpected argument '%s'", cl.operand(0));
 }
 
 std::string Fmt(const char* fmt, ...) {

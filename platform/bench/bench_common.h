@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/common/stats.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
@@ -20,15 +21,8 @@ namespace bench {
 
 // ---- Clocks and statistics ----------------------------------------------------------------
 
-/// CLOCK_MONOTONIC in nanoseconds.
-int64_t NowNs();
+// The clock (MonotonicNs) and Quantile, Median and Mean are common/stats.h's.
 
-/// The q-quantile (0..1) of `v` by linear interpolation between order statistics; 0 if empty.
-double Quantile(std::vector<double> v, double q);
-inline double Median(const std::vector<double>& v) {
-  return Quantile(v, 0.5);
-}
-double Mean(const std::vector<double>& v);
 /// Rounds of the same deterministic run (each a vector of per-step times): the median of each
 /// step over the rounds. A step does the same work in every round, so this keeps the work's
 /// cost and drops what the machine did to one round (a preemption lands on different steps).
@@ -135,8 +129,9 @@ struct Options {
 
 /// Parses argv (the options after the subcommand) for the flags in `allowed` (a string of
 /// flag names separated by spaces, such as "--csv --real --quick --rounds"). Prints
-/// `usage` and returns false on a bad option.
-bool ParseOptions(int argc, char** argv, const char* allowed, const char* command,
+/// `usage` and exits with status 0 on --help; anything else is a one-line error and exit
+/// status 2 (common/cli.h).
+void ParseOptions(int argc, char** argv, const char* allowed, const char* command,
                   const char* usage, Options* o);
 
 // ---- Output -------------------------------------------------------------------------------

@@ -453,13 +453,13 @@ volatile double g_sink;  // keeps the timed results alive
 template <class R>
 double TimeBatch(const LevelBatch<R>& b, int repeats) {
   double sink = 0;
-  const int64_t t0 = NowNs();
+  const int64_t t0 = MonotonicNs();
   for (int r = 0; r < repeats; ++r) {
     for (size_t i = 0; i < b.up.size(); ++i) {
       sink += ToDouble(Container_Level(b.shapes[b.shape[i]], b.up[i], b.volume[i]));
     }
   }
-  const int64_t t1 = NowNs();
+  const int64_t t1 = MonotonicNs();
   g_sink = sink;
   return static_cast<double>(t1 - t0) /
          (static_cast<double>(repeats) * static_cast<double>(b.up.size()));

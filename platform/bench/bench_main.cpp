@@ -14,7 +14,7 @@ namespace {
 
 struct Command {
   const char* name;
-  int (*run)(int argc, char** argv);  ///< argv holds the arguments after the name
+  int (*run)(int argc, char** argv);  ///< argv[0] is the name, then its arguments
   const char* usage;
 };
 
@@ -54,9 +54,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   for (const Command& c : kCommands) {
-    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc - 2, argv + 2);
+    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc - 1, argv + 1);
   }
-  std::fprintf(stderr, "shizuku-bench: unknown command '%s'\n", argv[1]);
-  Usage(stderr);
+  std::fprintf(stderr, "shizuku-bench: unknown command '%s' (--help lists them)\n", argv[1]);
   return 2;
 }

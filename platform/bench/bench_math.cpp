@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cfloat>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -23,6 +22,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "platform/common/cli.h"
+#include "platform/common/stats.h"
 #include "shizuku/angle.h"
 #include "shizuku/fixed.h"
 #include "shizuku/real.h"
@@ -532,7 +533,6 @@ void SweepTilt(const Options& o, Table& t) {
 // ---- Cost ---------------------------------------------------------------------------------
 
 constexpr int kTimingInputs = 4096;
-using Clock = std::chrono::steady_clock;
 
 /// Hides a value from the optimiser (forces it through memory), so that every call is made
 /// in a scalar loop for all three types alike: no vectorisation, no hoisting.
@@ -566,10 +566,10 @@ class Kernel {
   bool valid() const { return static_cast<bool>(run_); }
   /// Nanoseconds per call over one pass of `reps` repetitions.
   double Time(int reps) const {
-    const auto t0 = Clock::now();
+    const int64_t t0 = MonotonicNs();
     run_(reps);
-    const std::chrono::duration<double, std::nano> dt = Clock::now() - t0;
-    return dt.count() / (static_cast<double>(reps) * kTimingInputs);
+    const double dt = static_cast<double>(MonotonicNs() - t0);
+    return dt / (static_cast<double>(reps) * kTimingInputs);
   }
 
  private:
@@ -600,8 +600,7 @@ void TimeRow(CostRow& row) {
   }
   for (int t = 0; t < 3; ++t) {
     if (samples[t].empty()) continue;
-    std::sort(samples[t].begin(), samples[t].end());
-    row.ns[t] = samples[t][samples[t].size() / 2];
+    row.ns[t] = Median(samples[t]);
   }
 }
 
@@ -826,27 +825,31 @@ bool WriteFile(const char* path, const std::string& text) {
 
 int RunMath(int argc, char** argv) {
   Options o;
-  for (int i = 0; i < argc; ++i) {
-    const bool has_value = i + 1 < argc;
-    if (std::strcmp(argv[i], "--full") == 0) {
+  enum : int { kFull = 256, kCsv, kMd };
+  static const option kOptions[] = {{"full", no_argument, nullptr, kFull},
+                                    {"csv", required_argument, nullptr, kCsv},
+                                    {"md", required_argument, nullptr, kMd},
+                                    {"help", no_argument, nullptr, 'h'},
+                                    {nullptr, 0, nullptr, 0}};
+  std::string cmd = "shizuku-bench math";
+  for (int i = 1; i < argc; ++i) cmd += std::string(" ") + argv[i];
+  CommandLine cl("shizuku-bench math", argc, argv, kOptions);
+  for (int c; (c = cl.Next()) != -1;) {
+    if (c == kFull) {
       o.full = true;
       o.stride = 1;
       o.samples = UINT64_C(1) << 28;
-    } else if (std::strcmp(argv[i], "--csv") == 0 && has_value) {
-      o.csv = argv[++i];
-    } else if (std::strcmp(argv[i], "--md") == 0 && has_value) {
-      o.md = argv[++i];
-    } else {
-      std::fprintf(stderr,
-                   "shizuku-bench math: bad option '%s'\n"
-                   "usage: shizuku-bench math [--csv FILE] [--md FILE] [--full]\n",
-                   argv[i]);
-      return 2;
+    } else if (c == kCsv) {
+      o.csv = cl.value();
+    } else if (c == kMd) {
+      o.md = cl.value();
+    } else {  // 'h'
+      std::printf("usage: shizuku-bench math [--csv FILE] [--md FILE] [--full]\n");
+      return 0;
     }
   }
-  std::string cmd = "shizuku-bench math";
-  for (int i = 0; i < argc; ++i) cmd += std::string(" ") + argv[i];
-  const auto t0 = Clock::now();
+  if (cl.operand_count() > 0) cl.Fail("unexpected argument '%s'", cl.operand(0));
+  const int64_t t0 = MonotonicNs();
 
   Table table;
   SweepMulDiv(o, table);
@@ -856,14 +859,14 @@ int RunMath(int argc, char** argv) {
   SweepAcos(o, table);
   SweepVec(o, table);
   SweepTilt(o, table);
-  const std::chrono::duration<double> t_sweep = Clock::now() - t0;
+  const double t_sweep = static_cast<double>(MonotonicNs() - t0) / 1e9;
 
   std::vector<CostRow> cost;
   AddKernels<Fixed>(cost, 0);
   AddKernels<float>(cost, 1);
   AddKernels<double>(cost, 2);
   for (CostRow& r : cost) TimeRow(r);
-  const std::chrono::duration<double> t_all = Clock::now() - t0;
+  const double t_all = static_cast<double>(MonotonicNs() - t0) / 1e9;
 
   std::string md =
       "Command: `" + cmd + "` (" +
@@ -873,7 +876,7 @@ int RunMath(int argc, char** argv) {
                     static_cast<double>(o.samples))) +
       ")\n\nMachine: " + Machine() + " (" + Arch() + "), " + Compiler() +
       Fmt(", reference long double with %.0f-bit mantissa. Sweep %.0f s, total %.0f s.\n\n",
-          LDBL_MANT_DIG, t_sweep.count(), t_all.count());
+          LDBL_MANT_DIG, t_sweep, t_all);
   md += "### Accuracy\n\n" + MarkdownAccuracy(table.rows()) + "\n### Cost (ns per call)\n\n" +
         MarkdownCost(cost);
   std::fputs(md.c_str(), stdout);

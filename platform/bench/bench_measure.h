@@ -121,11 +121,11 @@ Timing TimeScene(const SceneDesc& desc, const Tweak& t) {
   tm.core_us.reserve(static_cast<size_t>(steps));
   tm.total_us.reserve(static_cast<size_t>(steps));
   for (int64_t s = 0; s < steps; ++s) {
-    const int64_t t0 = NowNs();
+    const int64_t t0 = MonotonicNs();
     w.Step();
-    const int64_t t1 = NowNs();
+    const int64_t t1 = MonotonicNs();
     BuildDrawMesh(w, &mesh);
-    const int64_t t2 = NowNs();
+    const int64_t t2 = MonotonicNs();
     tm.core_us.push_back(static_cast<double>(t1 - t0) / 1000.0);
     tm.total_us.push_back(static_cast<double>(t2 - t0) / 1000.0);
     tm.sum_us += static_cast<double>(t2 - t0) / 1000.0;

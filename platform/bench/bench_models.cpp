@@ -69,11 +69,11 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
   }
   double elements_sum = 0;
   for (int64_t s = 0; s < steps; ++s) {
-    const int64_t t0 = NowNs();
+    const int64_t t0 = MonotonicNs();
     w.Step();
-    const int64_t t1 = NowNs();
+    const int64_t t1 = MonotonicNs();
     BuildDrawMesh(w, &mesh);
-    const int64_t t2 = NowNs();
+    const int64_t t2 = MonotonicNs();
     if (timed) {
       r.core_us.push_back(static_cast<double>(t1 - t0) / 1000.0);
       r.mesh_us.push_back(static_cast<double>(t2 - t1) / 1000.0);
@@ -449,16 +449,16 @@ int RunOne(int argc, char** argv, const char* command, const char* allowed, cons
            void (*bench)(const Options&, Report*), const char* default_csv = nullptr,
            const char* default_svg = nullptr) {
   Options o;
-  if (!ParseOptions(argc, argv, allowed, command, usage, &o)) return 2;
+  ParseOptions(argc, argv, allowed, command, usage, &o);
   if (o.csv == nullptr) o.csv = default_csv;
   if (o.svg == nullptr) o.svg = default_svg;
   std::printf("shizuku-bench %s", command);
-  for (int i = 0; i < argc; ++i) std::printf(" %s", argv[i]);
+  for (int i = 1; i < argc; ++i) std::printf(" %s", argv[i]);
   std::printf("\nmachine: %s\n", MachineLine().c_str());
-  const int64_t t0 = NowNs();
+  const int64_t t0 = MonotonicNs();
   Report r;
   bench(o, &r);
-  std::printf("\n(%.1f s)\n", static_cast<double>(NowNs() - t0) / 1e9);
+  std::printf("\n(%.1f s)\n", static_cast<double>(MonotonicNs() - t0) / 1e9);
   bool ok = true;
   if (o.csv != nullptr) ok = WriteFile(o.csv, r.csv) && ok;
   if (o.svg != nullptr) ok = WriteFile(o.svg, r.svg) && ok;
@@ -493,15 +493,13 @@ int RunKnobs(int argc, char** argv) {
 
 int RunAll(int argc, char** argv) {
   Options o;
-  if (!ParseOptions(argc, argv, "--out --quick --rounds", "all",
-                    "all [--out DIR] [--quick] [--rounds N]", &o)) {
-    return 2;
-  }
+  ParseOptions(argc, argv, "--out --quick --rounds", "all",
+               "all [--out DIR] [--quick] [--rounds N]", &o);
   const std::string dir = o.out != nullptr ? o.out : "docs/data";
   std::printf("shizuku-bench all");
-  for (int i = 0; i < argc; ++i) std::printf(" %s", argv[i]);
+  for (int i = 1; i < argc; ++i) std::printf(" %s", argv[i]);
   std::printf("\nmachine: %s\n", MachineLine().c_str());
-  const int64_t t0 = NowNs();
+  const int64_t t0 = MonotonicNs();
   struct Step {
     const char* name;
     void (*bench)(const Options&, Report*);
@@ -511,11 +509,11 @@ int RunAll(int argc, char** argv) {
   std::vector<Target> targets;
   bool ok = true;
   for (const Step& s : steps) {
-    const int64_t ts = NowNs();
+    const int64_t ts = MonotonicNs();
     std::printf("\n## %s\n", s.name);
     Report r;
     s.bench(o, &r);
-    std::printf("\n(%s: %.1f s)\n", s.name, static_cast<double>(NowNs() - ts) / 1e9);
+    std::printf("\n(%s: %.1f s)\n", s.name, static_cast<double>(MonotonicNs() - ts) / 1e9);
     ok = WriteFile((dir + "/" + s.name + ".csv").c_str(), r.csv) && ok;
     if (!r.svg.empty()) ok = WriteFile((dir + "/" + s.name + ".svg").c_str(), r.svg) && ok;
     targets.insert(targets.end(), r.targets.begin(), r.targets.end());
@@ -526,7 +524,7 @@ int RunAll(int argc, char** argv) {
     t.Add({x.what, x.goal, x.measured, x.pass ? "PASS" : "MISS", x.note});
   std::fputs(t.Markdown().c_str(), stdout);
   std::printf("\nfiles: %s/{models,scalars,knobs,memory}.csv, %s/knobs.svg\n(all: %.1f s%s)\n",
-              dir.c_str(), dir.c_str(), static_cast<double>(NowNs() - t0) / 1e9,
+              dir.c_str(), dir.c_str(), static_cast<double>(MonotonicNs() - t0) / 1e9,
               o.quick ? ", --quick" : "");
   return ok ? 0 : 1;
 }

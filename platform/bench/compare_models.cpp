@@ -1,0 +1,98 @@
+#include "platform/bench/compare_models.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace shizuku {
+namespace {
+
+constexpr const char* kNames[kCompareVariants] = {"key, no splashes", "key, splashes",
+                                                  "conventional"};
+// Per round: every variant untimed (full frames), then every variant with the pass timed.
+constexpr int kRunsPerRound = 2 * kCompareVariants;
+
+double MedianOfRounds(double* v) {
+  std::sort(v, v + kCompareRounds);
+  return v[kCompareRounds / 2];
+}
+
+}  // namespace
+
+void CompareModels_Begin(CompareModels* c, int per_ml, const SceneDesc& scene) {
+  *c = CompareModels{};
+  c->per_ml = per_ml;
+  c->features = scene.features;
+  c->model = scene.model;
+  c->scene_per_ml = scene.particles_per_ml;
+}
+
+bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) {
+  if (c->next == kCompareRounds * kRunsPerRound) {
+    Renderer_TimeFallingPass(renderer, false);
+    scene->features = c->features;
+    scene->model = c->model;
+    scene->particles_per_ml = c->scene_per_ml;
+    return false;
+  }
+  const int i = c->next++;
+  c->round = i / kRunsPerRound;
+  c->timed = i % kRunsPerRound >= kCompareVariants;
+  c->variant = (i % kCompareVariants + c->round) % kCompareVariants;
+  Renderer_TimeFallingPass(renderer, c->timed);
+  const uint32_t no_splash = c->features & ~static_cast<uint32_t>(kFeatureSplash);
+  scene->features = c->variant == 1 ? c->features | kFeatureSplash : no_splash;
+  scene->model = c->variant == 2 ? ModelKind::kConventional : ModelKind::kKey;
+  scene->particles_per_ml = c->per_ml;
+  return true;
+}
+
+bool CompareModels_Record(CompareModels* c, const CompareRun& run, uint32_t quads) {
+  const int v = c->variant, r = c->round;
+  if (run.volume_error_ul != 0) {
+    fprintf(stderr, "shizuku-demo: %s: volume error %lld uL\n", kNames[v],
+            static_cast<long long>(run.volume_error_ul));
+    return false;
+  }
+  if (run.frames_dropping > 0) {
+    fprintf(stderr,
+            "shizuku-demo: %s: falling liquid not all drawn in %lld frames (more than %u quads "
+            "in the air at once): the comparison needs a smaller N\n",
+            kNames[v], static_cast<long long>(run.frames_dropping), quads);
+    return false;
+  }
+  const double frames = static_cast<double>(run.frames > 0 ? run.frames : 1);
+  if (c->timed) {
+    for (int k = 0; k < 3; ++k)
+      c->falling[v][k + 1][r] = static_cast<double>(run.falling_ns[k]) / 1e3 / frames;
+    c->falling[v][0][r] = c->falling[v][1][r] + c->falling[v][2][r] + c->falling[v][3][r];
+  } else {
+    c->frame_median[v][r] = run.frame_median_ms;
+    c->frame_mean[v][r] = run.frame_mean_ms;
+  }
+  return true;
+}
+
+void CompareModels_Print(CompareModels* c, const SceneDesc& scene, const Platform& display) {
+  double med[kCompareVariants], mean[kCompareVariants], fall[kCompareVariants][4];
+  for (int v = 0; v < kCompareVariants; ++v) {
+    med[v] = MedianOfRounds(c->frame_median[v]);
+    mean[v] = MedianOfRounds(c->frame_mean[v]);
+    for (int k = 0; k < 4; ++k) fall[v][k] = MedianOfRounds(c->falling[v][k]);
+  }
+  printf("compare-models %s %dx%d (%s), conventional at N = %d/mL: %d rounds, in turn\n",
+         scene.name, display.width, display.height, display.name, c->per_ml, kCompareRounds);
+  printf("  %-17s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
+         "falling liquid, us per frame = steps + geometry + pass");
+  for (int v = 0; v < kCompareVariants; ++v) {
+    printf("  %-17s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
+           mean[v], mean[v] > 0 ? 1000.0 / mean[v] : 0.0, fall[v][0], fall[v][1], fall[v][2],
+           fall[v][3]);
+  }
+  for (int v = 0; v < 2; ++v) {
+    printf("  conventional / %-16s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
+           kNames[v], med[v] > 0 ? med[2] / med[v] : 0.0, mean[v] > 0 ? mean[2] / mean[v] : 0.0,
+           fall[v][0] > 0 ? fall[2][0] / fall[v][0] : 0.0);
+  }
+}
+
+}  // namespace shizuku
