@@ -1,0 +1,5 @@
+# shizuku_app: the app loop (init / frame / event / cleanup callbacks) over a display backend
+# chosen by name.
+add_library(shizuku_app STATIC app.cpp display_open.cpp)
+target_include_directories(shizuku_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shizuku_app PUBLIC shizuku_display)
