@@ -1,0 +1,70 @@
+// The demo as an app (platform/app/app.h): its whole state in one struct, and the callbacks
+// that run it. init builds the renderer and the first run; each frame either steps a window
+// frame's real time or, headless, steps to the next of the frames spread over the run and
+// writes it; event turns input into commands; cleanup prints the report and closes.
+// --compare-models runs the scene many times, one run after another, frame by frame.
+#pragma once
+
+#include <cstdint>
+
+#include "platform/app/app.h"
+#include "platform/bench/compare_models.h"
+#include "platform/demo/demo_commands.h"
+#include "platform/demo/demo_frames.h"
+#include "platform/demo/demo_hud.h"
+#include "platform/demo/demo_input.h"
+#include "platform/demo/demo_options.h"
+#include "platform/demo/demo_stats.h"
+#include "render_gles/render_frame.h"
+#include "render_gles/renderer.h"
+#include "shizuku/step_clock.h"
+#include "shizuku/world.h"
+
+namespace shizuku {
+
+/// A window frame's real time is covered by whole steps, at most this many (the rest is
+/// carried to the next frame, the time beyond the cap dropped and counted).
+constexpr int kMaxStepsPerFrame = 8;
+/// The world's memory: the conventional model at N = 40 is the biggest.
+constexpr size_t kDemoWorldBytes = 8 << 20;
+
+struct DemoApp {
+  DemoOptions options;
+  /// The scene the world is built from: as loaded, with --model; `m`, `s` and
+  /// --compare-models change its model and splashes (the renderer is sized apart from it).
+  SceneDesc scene;
+  Platform* display;
+  Renderer* renderer;
+  bool headless;
+  DemoInput input;
+  CommandQueue commands;
+  DemoStats stats;
+  FrameFiles files;  ///< --out (headless: shizuku-frames by default)
+  ContactSheet contact;
+  HudText hud;
+  bool comparing;
+  CompareModels compare;
+
+  // The run: one world (of the scalar type --real chose) in the app's own memory.
+  World<Fixed> world_fixed;
+  World<float> world_float;
+  World<double> world_double;
+  alignas(16) unsigned char world_buffer[kDemoWorldBytes];
+  PuddleState puddle;
+  MeshBuffer mesh;  ///< over the renderer's buffer for the falling liquid
+  RenderFrame frame;
+  bool running;         ///< a run has begun and not yet been reported
+  int64_t step;         ///< steps since the run began (input logs count them)
+  int64_t total_steps;  ///< -1: until quit
+  int planned_frames;   ///< headless: frames spread over the run
+  int frame_index;      ///< frames made in this run
+  StepClock clock{60, kMaxStepsPerFrame};
+  int64_t start_ns, frame_start_ns;
+  bool told_not_movable;
+  int status;  ///< the exit status so far
+};
+
+/// The app's callbacks, for the scalar type `app->options.real` (--compare-models: fixed).
+App DemoApp_Callbacks(DemoApp* app);
+
+}  // namespace shizuku

@@ -1,0 +1,46 @@
+#include "platform/demo/demo_hud.h"
+
+#include <cstdio>
+
+#include "shizuku/real.h"
+
+namespace shizuku {
+
+template <class R>
+const char* Hud_Build(HudText* hud, const HudFacts& f, const World<R>& w) {
+  char* t = hud->text;
+  const size_t cap = sizeof hud->text;
+  int n =
+      snprintf(t, cap, "%s  t %.2f s  %s  %s\n", f.scene, static_cast<double>(w.time_us()) / 1e6,
+               RealName<R>(), w.model() == ModelKind::kConventional ? "conventional" : "key");
+  if (f.headless) {
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "headless  step %lld of %d Hz\n",
+                  static_cast<long long>(f.step), f.step_hz);
+  } else {
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "fps %.0f  frame %.1f ms  step %.0f us\n",
+                  f.fps, f.frame_ms, f.step_us);
+  }
+  for (int i = 0; i < w.container_count() && n > 0 && static_cast<size_t>(n) < cap; ++i) {
+    const ContainerState<R>& c = w.container(i);
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "%-10.10s %7.1f mL%s\n", c.name,
+                  static_cast<double>(c.volume_ul) / 1000.0,
+                  !f.headless && i == f.selected ? "  <" : "");
+  }
+  const VolumeLedger l = w.Ledger();
+  if (n > 0 && static_cast<size_t>(n) < cap) {
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "falling %.1f mL  table %.1f mL",
+                  static_cast<double>(l.falling_ul) / 1000.0,
+                  static_cast<double>(l.ground_ul) / 1000.0);
+  }
+  if (!f.headless && n > 0 && static_cast<size_t>(n) < cap) {
+    snprintf(t + n, cap - static_cast<size_t>(n), "\n%s[Tab] select  drag move  wheel tilt  [q]uit",
+             f.replay ? "replay  " : "");
+  }
+  return t;
+}
+
+template const char* Hud_Build(HudText*, const HudFacts&, const World<Fixed>&);
+template const char* Hud_Build(HudText*, const HudFacts&, const World<float>&);
+template const char* Hud_Build(HudText*, const HudFacts&, const World<double>&);
+
+}  // namespace shizuku

@@ -1,0 +1,36 @@
+// shizuku-demo's command line (getopt_long through platform/common/cli.h): every option, its
+// default and its check. Bad input is one line on standard error and exit status 2.
+#pragma once
+
+#include "platform/input/input_tracker.h"
+#include "render_gles/renderer.h"
+
+namespace shizuku {
+
+struct DemoOptions {
+  const char* scene = "lab";
+  const char* platform = "auto";  ///< a display backend's name (Display_Open)
+  int frames = -1;                ///< headless: frames over the run; window: quit after
+  const char* out = nullptr;
+  int width = 640, height = 480;
+  double seconds = -1;
+  const char* model = nullptr;
+  const char* real = "fixed";
+  const char* record = nullptr;
+  const char* input = nullptr;
+  bool loop = false;
+  bool bench = false;
+  int compare_per_ml = 0;  ///< --compare-models N: key-particle vs conventional at N per mL
+  bool hud = true;
+  RenderLayers layers;  ///< --layers
+  int msaa = 0;
+  const char* touch = nullptr;
+  const char* tracker = nullptr;
+  TrackerConfig tracker_config;
+  TrackerCalibration calibration;
+};
+
+/// --help and --list print and exit 0; anything wrong exits 2 with one line.
+DemoOptions DemoOptions_Parse(int argc, char** argv);
+
+}  // namespace shizuku
