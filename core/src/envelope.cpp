@@ -206,4 +206,104 @@ template void Conventional_BuildQuads<float>(const World<float>&, const float*, 
 template void Conventional_BuildQuads<double>(const World<double>&, const float*, const float*,
                                               float, MeshBuffer*);
 
+// ---- Tube radii and the segment's end points (MODEL.md §7) ------------------------------
+
+template <class R>
+R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length, R min_radius) {
+  if (volume_ul <= 0) return min_radius;
+  const R pi = Lit<R>(3.14159265358979323846);
+  const R v = FromRatio<R>(volume_ul, 1000);  // cm^3
+  // The particle stands for a tube of `length` plus, at a segment's end, a cone to the
+  // end point: of height r for a round cap (m_f = P + r u), or `cone_length` to the spout.
+  // A cone holds a third of its cylinder, so V = pi r^2 (length + caps r / 3 + cone / 3).
+  // Without any length the piece is one or two cones of height r: r^3 = 3 V / (caps pi).
+  // The one-cone radius bounds r for very short pieces (and keeps r^2 = V / (pi l) from
+  // overflowing).
+  const R bound = Cbrt(v * FromInt<R>(3) / pi);
+  const R base = length + cone_length / FromInt<R>(3);
+  R r = bound;
+  if (SatMul(pi * base, bound * bound) > v) r = Sqrt(v / (pi * base));
+  if (round_caps > 0) {
+    // Two fixed-point steps of r = sqrt(V / (pi (base + caps r / 3))) from the bound.
+    for (int i = 0; i < 2; ++i) {
+      const R l = base + r * FromInt<R>(round_caps) / FromInt<R>(3);
+      if (SatMul(pi * l, bound * bound) > v) r = Sqrt(v / (pi * l));
+    }
+  }
+  return r < min_radius ? min_radius : r;
+}
+template Fixed Envelope_TubeRadius<Fixed>(int32_t, Fixed, int, Fixed, Fixed);
+template float Envelope_TubeRadius<float>(int32_t, float, int, float, float);
+template double Envelope_TubeRadius<double>(int32_t, double, int, double, double);
+
+template <class R>
+R World<R>::TubeRadius(uint16_t slot) const {
+  const KeyParticle<R>& p = particles_.At(slot);
+  R length{}, cone{};
+  int caps = 0;
+  if (p.older != kNoSlot) {
+    length += Length(p.position - particles_.At(p.older).position) / 2;
+  } else {
+    ++caps;  // the front's round cap
+  }
+  if (p.newer != kNoSlot) {
+    length += Length(p.position - particles_.At(p.newer).position) / 2;
+  } else {
+    const uint8_t emitter = segments_.At(p.segment).emitter;
+    if (emitter != kSegmentDetached) {
+      cone = Length(p.position - EmitterPoint(Segment_Emitter(emitter)));  // joined to the spout
+    } else {
+      ++caps;  // the rear's round cap
+    }
+  }
+  return Envelope_TubeRadius(p.volume_ul, length, caps, cone, params_.min_radius);
+}
+
+template <class R>
+R World<R>::DropletRadius(uint16_t slot) const {
+  return Envelope_TubeRadius(droplets_.At(slot).volume_ul, R(), 2, R(), params_.min_radius);
+}
+
+template <class R>
+Vec3<R> World<R>::EmitterPoint(int e) const {
+  if (e < source_count_) return sources_[e].position;
+  return containers_[e - source_count_].outflow_world;
+}
+
+#define SHIZUKU_X(R)                                  \
+  template R World<R>::TubeRadius(uint16_t) const;    \
+  template R World<R>::DropletRadius(uint16_t) const; \
+  template Vec3<R> World<R>::EmitterPoint(int) const;
+SHIZUKU_X(Fixed)
+SHIZUKU_X(float)
+SHIZUKU_X(double)
+#undef SHIZUKU_X
+
+template <class R>
+EnvelopeEnds<R> Envelope_Ends(const World<R>& w, const Segment<R>& s, bool hold_front) {
+  const Pool<KeyParticle<R>>& pool = w.particles();
+  const KeyParticle<R>& f = pool.At(s.front);
+  const KeyParticle<R>& r = pool.At(s.rear);
+  const Vec3<R> down{R(), FromInt<R>(-1), R()};
+  Vec3<R> uf = Normalize(f.position - f.previous);
+  if (uf == Vec3_Zero<R>()) uf = down;
+  Vec3<R> ur = Normalize(r.position - r.previous);
+  if (ur == Vec3_Zero<R>()) ur = down;
+  EnvelopeEnds<R> e;
+  const R rf = w.TubeRadius(s.front);
+  e.front = f.position + uf * rf;  // m_f = P(i,0) + a u(i,0), a = the front's radius
+  if (hold_front && (s.flags & kSegmentFrontLanded) != 0 && uf.y < R()) {
+    // The front entered a surface: m_f stays on it while the inflow lasts.
+    R t = (s.land_y - f.position.y) / uf.y;
+    t = Clamp(t, R(), FromInt<R>(50));
+    e.front = f.position + uf * t;
+  }
+  e.rear = s.emitter != kSegmentDetached ? w.EmitterPoint(Segment_Emitter(s.emitter))
+                                         : r.position - ur * w.TubeRadius(s.rear);  // m_r = P - b u
+  return e;
+}
+template EnvelopeEnds<Fixed> Envelope_Ends(const World<Fixed>&, const Segment<Fixed>&, bool);
+template EnvelopeEnds<float> Envelope_Ends(const World<float>&, const Segment<float>&, bool);
+template EnvelopeEnds<double> Envelope_Ends(const World<double>&, const Segment<double>&, bool);
+
 }  // namespace shizuku

@@ -286,4 +286,23 @@ Vec3<Fixed> Normalize(Vec3<Fixed> a) {
   return {c(a.x), c(a.y), c(a.z)};
 }
 
+// Cube root (real.h).
+template <class R>
+R Cbrt(R x) {
+  if (!(x > R())) return R();
+  // Scale into [1/8, 1) by powers of 8, then Newton from 0.8: four steps reach the
+  // type's precision on that interval.
+  const R eight = FromInt<R>(8), one = FromInt<R>(1), eighth = Lit<R>(0.125);
+  R scale = one;
+  int guard = 0;
+  while (!(x < one) && guard++ < 32) x = x / eight, scale = scale * FromInt<R>(2);
+  while (x < eighth && guard++ < 64) x = x * eight, scale = scale / FromInt<R>(2);
+  R y = Lit<R>(0.8);
+  for (int i = 0; i < 5; ++i) y = (y * FromInt<R>(2) + x / (y * y)) / FromInt<R>(3);
+  return y * scale;
+}
+template Fixed Cbrt<Fixed>(Fixed);
+template float Cbrt<float>(float);
+template double Cbrt<double>(double);
+
 }  // namespace shizuku

@@ -32,6 +32,12 @@ struct EnvelopeEnds {
 template <class R>
 EnvelopeEnds<R> Envelope_Ends(const World<R>& w, const Segment<R>& s, bool hold_front = true);
 
+/// Tube radius (cm) of a particle of `volume_ul` that stands for `length` cm of tube plus
+/// `round_caps` (0..2) end cones of height r and a cone of `cone_length` to the spout, so that
+/// the envelope holds the particle's volume; never below `min_radius`.
+template <class R>
+R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length, R min_radius);
+
 /// A unit vector perpendicular to the unit vector n (deterministic choice).
 template <class R>
 Vec3<R> Envelope_Perpendicular(Vec3<R> n) {
@@ -50,7 +56,7 @@ void Envelope_ForEachRing(const World<R>& w, const Segment<R>& s, F&& f) {
   Vec3<R> last = ends.front;
   Vec3<R> normal{R(), FromInt<R>(-1), R()};
   bool first = true;
-  for (uint16_t slot = s.front; slot != 0; slot = pool.At(slot).newer) {
+  for (uint16_t slot = s.front; slot != kNoSlot; slot = pool.At(slot).newer) {
     const KeyParticle<R>& p = pool.At(slot);
     const Vec3<R> n = Normalize(p.position - last);
     if (n != Vec3_Zero<R>()) normal = n;

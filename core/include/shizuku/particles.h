@@ -11,6 +11,32 @@ namespace shizuku {
 /// Most polygon corners per envelope ring (the absorbed-corner mask has one bit a corner).
 constexpr int kMaxRingCorners = 16;
 
+/// Slot 0 of every pool is null: a particle's `older` / `newer` and a segment's `front` /
+/// `rear` hold it for "none".
+constexpr uint16_t kNoSlot = 0;
+
+/// A particle's or grain's `origin`: liquid from a tap ...
+constexpr uint8_t kOriginTap = 0;
+/// ... or from container i (stored as 1 + i).
+constexpr uint8_t Origin_OfContainer(int i) {
+  return static_cast<uint8_t>(i + 1);
+}
+/// The container an origin names (origin != kOriginTap).
+constexpr int Origin_Container(uint8_t origin) {
+  return origin - 1;
+}
+
+/// A segment's `emitter` once it no longer leaves any emitter ...
+constexpr uint8_t kSegmentDetached = 0;
+/// ... or while it still leaves emitter e (stored as 1 + e; taps first, then containers).
+constexpr uint8_t Segment_EmitterCode(int e) {
+  return static_cast<uint8_t>(e + 1);
+}
+/// The emitter a segment still leaves (emitter != kSegmentDetached).
+constexpr int Segment_Emitter(uint8_t code) {
+  return code - 1;
+}
+
 enum KeyParticleFlags : uint8_t {
   kParticleLeftOrigin = 1u << 0,  ///< its whole ring has been outside the container it left
   kParticleDroplet = 1u << 1,     ///< a splash droplet: never splashes again
@@ -23,13 +49,13 @@ struct KeyParticle {
   Vec3<R> previous;         ///< cm, P(t - dt) (Verlet)
   int32_t volume_ul;        ///< µL it manages now
   int32_t entry_volume_ul;  ///< µL when its first corner was absorbed (exact a/A rule)
-  uint16_t older;           ///< slot of the neighbour towards the front (created earlier), 0: none
-  uint16_t newer;           ///< slot of the neighbour towards the rear (created later), 0: none
-  uint16_t absorbed;        ///< bit k: corner k has entered a liquid or the ground
-  uint16_t segment;         ///< slot of its segment
-  uint8_t origin;           ///< 1 + index of the container it poured from; 0: a tap
-  uint8_t flags;            ///< KeyParticleFlags
-  uint16_t age;             ///< steps since it left its emitter (saturates at 65535)
+  uint16_t older;     ///< slot of the neighbour towards the front (created earlier) or kNoSlot
+  uint16_t newer;     ///< slot of the neighbour towards the rear (created later) or kNoSlot
+  uint16_t absorbed;  ///< bit k: corner k has entered a liquid or the ground
+  uint16_t segment;   ///< slot of its segment
+  uint8_t origin;     ///< kOriginTap, or Origin_OfContainer(the container it poured from)
+  uint8_t flags;      ///< KeyParticleFlags
+  uint16_t age;       ///< steps since it left its emitter (saturates at 65535)
 };
 
 /// A particle of the conventional model (MODEL.md §9): one of N equal parts of a mL.
@@ -38,7 +64,7 @@ struct Grain {
   Vec3<R> position;   ///< cm, P(t)
   Vec3<R> previous;   ///< cm, P(t - dt)
   int32_t volume_ul;  ///< µL (1000 / N, shared out exactly)
-  uint8_t origin;     ///< 1 + index of the container it poured from; 0: a tap
+  uint8_t origin;     ///< kOriginTap, or Origin_OfContainer(the container it poured from)
   uint8_t flags;      ///< KeyParticleFlags (kParticleLeftOrigin)
   uint16_t pad;
 };
@@ -54,7 +80,7 @@ struct Segment {
   uint16_t front;   ///< slot of p(i,0), the oldest particle
   uint16_t rear;    ///< slot of p(i,k), the newest particle
   uint16_t count;   ///< particles in it
-  uint8_t emitter;  ///< 1 + index of the emitter it is still leaving; 0: detached
+  uint8_t emitter;  ///< Segment_EmitterCode(the emitter it still leaves), or kSegmentDetached
   uint8_t flags;    ///< SegmentFlags
   R land_y;         ///< cm, height where the front entered (m_f is held there while landing)
 };

@@ -129,4 +129,9 @@ constexpr R Clamp(R v, R lo, R hi) {
   return v < lo ? lo : hi < v ? hi : v;
 }
 
+/// Cube root for the scalar types (x >= 0; 0 for x <= 0). Defined in math.cpp for Fixed,
+/// float and double.
+template <class R>
+R Cbrt(R x);
+
 }  // namespace shizuku

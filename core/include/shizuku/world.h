@@ -35,6 +35,9 @@ enum class WorldError : uint8_t {
 };
 const char* WorldError_Text(WorldError e);
 
+/// ContainerState::dipped_into of a container not dipped into another.
+constexpr int8_t kNotDipped = -1;
+
 /// One pose of a container: centre C and orientation (CONTRACT.md angles).
 template <class R>
 struct Pose {
@@ -70,7 +73,7 @@ struct ContainerState {
   Vec3<R> up_local;            ///< world up in container coordinates
   Vec3<R> outflow_local;       ///< F relative to C, container coordinates
   Vec3<R> outflow_world;       ///< F in the world, cm
-  int8_t dipped_into;          ///< index of the container it is dipped into, -1: none
+  int8_t dipped_into;          ///< index of the container it is dipped into, or kNotDipped
   bool input_driven;           ///< its pose comes from input (SetContainerPose), not the track
   bool pose_pending;           ///< a pose from input waits for the next step
   Pose<R> pending;             ///< that pose
@@ -144,6 +147,8 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc);
 
 template <class R>
 struct EnvelopeRing;
+template <class R>
+struct WorldPhases;
 
 template <class R>
 class World {
@@ -230,27 +235,8 @@ class World {
     bool flowed;         ///< liquid left it at the previous step
   };
 
-  int64_t ScriptTime() const;
-  void UpdateTrack(ContainerState<R>* c) const;
-  void UpdateContainers();
-  void Scoop();
-  void MoveParticles();
-  void MovePool(Pool<KeyParticle<R>>* pool);
-  void EmitGrains(int emitter, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, uint8_t origin);
-  void MoveGrains();
-  void AbsorbGrains();
-  R RandomSigned();
-  int AbsorbCorners(KeyParticle<R>& p, const EnvelopeRing<R>& ring, bool first_of_segment);
-  R SurfaceHeight(int target) const;
-  void Splash(KeyParticle<R>& p, int target, bool first_of_segment);
-  uint32_t NextRandom();
-  R RandomUnit();
-  void Emit(int emitter, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, uint8_t origin);
-  void Absorb();
-  void SplitStretched();
-  void RemoveParticle(uint16_t slot);
-  bool CutAfter(uint16_t seg_slot, uint16_t older_slot);
-  int TargetAt(Vec3<R> corner, Vec3<R> previous_corner, const KeyParticle<R>& p) const;
+  // The step's phases (core/src/world_phases.h) work on the state below.
+  friend struct WorldPhases<R>;
 
   ModelParams<R> params_{};
   Pool<KeyParticle<R>> particles_;
@@ -287,15 +273,6 @@ class World {
   int64_t ground_ul_ = 0;
   DegradeCounters degrade_{};
 };
-
-/// Tube radius (cm) of a particle of `volume_ul` that stands for `length` cm of tube plus
-/// `round_caps` (0..2) end cones of height r and a cone of `cone_length` to the spout, so that
-/// the envelope holds the particle's volume; never below `min_radius`.
-template <class R>
-R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length, R min_radius);
-/// Cube root for the scalar types (x >= 0).
-template <class R>
-R Cbrt(R x);
 
 extern template class World<Fixed>;
 extern template class World<float>;

@@ -1,0 +1,145 @@
+// Phase "converting" (MODEL.md §8): each key particle's envelope ring is a polygon of A
+// corners; a corner that has reached a container's liquid or the ground converts a/A of the
+// particle's volume into that place (eq. 3.3), exactly to the µL, and a particle whose
+// corners have all converted is removed. A particle's first contact may splash first
+// (phase_splash.cpp).
+#include "world_phases.h"
+
+namespace shizuku {
+
+// A corner enters a container's liquid when it is inside the inner shape and below the
+// surface, or when it left the inner shape through a wall or the bottom during this step
+// (a fast corner must not pass through an empty container's bottom).
+template <class R>
+Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uint8_t origin,
+                               uint8_t flags) {
+  for (int k = 0; k < w.container_count_; ++k) {
+    const ContainerState<R>& c = w.containers_[k];
+    const bool from_here = origin == Origin_OfContainer(k);
+    if (from_here && (flags & kParticleLeftOrigin) == 0) continue;
+    // Broad phase: the corner's box this step against the container's sphere.
+    const Vec3<R> d = corner - c.pose.position;
+    const Vec3<R> e = previous - c.pose.position;
+    const R reach = c.sphere_radius;
+    if (Min(d.x, e.x) > reach || Max(d.x, e.x) < -reach || Min(d.y, e.y) > reach ||
+        Max(d.y, e.y) < -reach || Min(d.z, e.z) > reach || Max(d.z, e.z) < -reach) {
+      continue;
+    }
+    const Vec3<R> q = c.rotation.TransposeMul(d);
+    if (Container_Contains(c.geometry, q)) {
+      if (!(corner.y > c.pose.position.y + c.level)) return Place::Container(k);
+      continue;
+    }
+    // The wall rule is not for liquid leaving the container it poured from: its ring
+    // straddles that container's rim when it is made.
+    if (!from_here && q.y < c.half_height &&
+        Container_Contains(c.geometry, c.rotation.TransposeMul(e))) {
+      return Place::Container(k);
+    }
+  }
+  if (!(corner.y > w.ground_y_)) return Place::Ground();
+  // Far outside any scene (a flung container): the liquid counts as spilled.
+  const R far = FromInt<R>(30000);
+  if (Abs(corner.x) > far || Abs(corner.z) > far || corner.y > far) return Place::Ground();
+  return Place::Nowhere();
+}
+
+template <class R>
+R WorldPhases<R>::SurfaceHeight(const W& w, Place target) {
+  if (!target.IsContainer()) return w.ground_y_;
+  const ContainerState<R>& c = w.containers_[target.index];
+  return c.pose.position.y + c.level;
+}
+
+// `self` is the particle's place (a key particle or a droplet).
+template <class R>
+Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring,
+                                    bool first_of_segment) {
+  KeyParticle<R>& p =
+      self.kind == PlaceKind::kDroplet ? w.droplets_.At(self.index) : w.particles_.At(self.index);
+  const int corners = w.params_.corners;
+  const Vec3<R> motion = p.position - p.previous;
+  if (p.origin != kOriginTap && (p.flags & kParticleLeftOrigin) == 0) {
+    // Liquid poured from a container may enter it again only once its whole ring has been
+    // outside the container's sphere: new outflow sits on the rim at the surface's height,
+    // and its ring reaches back inside and below that surface.
+    const ContainerState<R>& o = w.containers_[Origin_Container(p.origin)];
+    if (Length(p.position - o.pose.position) > o.sphere_radius + ring.radius) {
+      p.flags |= kParticleLeftOrigin;
+    }
+  }
+  // Broad phase: a particle whose ring, over this step's motion, is clear of the ground and
+  // of every container's sphere has no corner to test.
+  const R reach = ring.radius + Max(Abs(motion.x), Max(Abs(motion.y), Abs(motion.z)));
+  bool near = !(p.position.y - reach > w.ground_y_);
+  for (int k = 0; k < w.container_count_ && !near; ++k) {
+    const ContainerState<R>& c = w.containers_[k];
+    const R r = c.sphere_radius + reach;
+    near =
+        !(Abs(p.position.x - c.pose.position.x) > r || Abs(p.position.y - c.pose.position.y) > r ||
+          Abs(p.position.z - c.pose.position.z) > r);
+  }
+  if (!near) return Place::Nowhere();
+  Place first_contact = Place::Nowhere();
+  for (int k = 0; k < corners; ++k) {
+    if ((p.absorbed >> k) & 1u) continue;
+    const Vec3<R> corner =
+        ring.center + (ring.ref * w.ring_cos_[k] + ring.side * w.ring_sin_[k]) * ring.radius;
+    const Place target = TargetAt(w, corner, corner - motion, p.origin, p.flags);
+    if (target.IsNowhere()) continue;
+    if (p.absorbed == 0) {
+      first_contact = target;
+      if ((p.flags & kParticleDroplet) == 0 && w.droplets_.capacity() > 0) {
+        Splash(w, self.index, target, first_of_segment);
+      }
+      p.entry_volume_ul = p.volume_ul;
+    }
+    const int before = __builtin_popcount(p.absorbed);
+    p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
+    // Exact a/A rule (eq. 3.3): after a of A corners, a/A of the entry volume has gone
+    // (floor), so the last corner takes exactly what is left.
+    const int64_t v0 = p.entry_volume_ul;
+    const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
+    Transfer(w, self, target, moved);
+  }
+  return first_contact;
+}
+
+template <class R>
+void WorldPhases<R>::Convert(W& w) {
+  const int corners = w.params_.corners;
+  for (uint16_t ss = 1; ss <= w.segments_.capacity(); ++ss) {
+    if (!w.segments_.AliveAt(ss)) continue;
+    Segment<R>* seg = &w.segments_.At(ss);
+    // Collect this step's absorptions first, then apply them: removing particles while
+    // walking the rings would change the rings.
+    uint16_t emptied[kMaxRingCorners * 4];
+    int emptied_count = 0;
+    Envelope_ForEachRing(w, *seg, [&](const EnvelopeRing<R>& ring) {
+      const KeyParticle<R>& p = w.particles_.At(ring.slot);
+      const bool first = (seg->flags & kSegmentFirstSplashDone) == 0;
+      const Place contact = AbsorbCorners(w, Place::Particle(ring.slot), ring, first);
+      if (!contact.IsNowhere()) {
+        seg->flags |= kSegmentFirstSplashDone;  // the segment's first landing is past
+        if (ring.slot == seg->front) {
+          seg->flags |= kSegmentFrontLanded;
+          seg->land_y = SurfaceHeight(w, contact);
+        }
+      }
+      if (__builtin_popcount(p.absorbed) >= corners && emptied_count < kMaxRingCorners * 4) {
+        emptied[emptied_count++] = ring.slot;
+      }
+    });
+    for (int i = 0; i < emptied_count; ++i) RemoveParticle(w, emptied[i]);
+  }
+}
+
+#define SHIZUKU_X(R)                                                                            \
+  template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \
+  template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                             \
+  template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool); \
+  template void WorldPhases<R>::Convert(World<R>&);
+SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
+#undef SHIZUKU_X
+
+}  // namespace shizuku

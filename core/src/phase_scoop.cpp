@@ -1,0 +1,42 @@
+// Phase "scooping": a container dipped into another fills through its rim while the outer
+// surface stands above its rim (or above its own surface): Torricelli's outflow through a
+// fraction of the rim's area (MODEL.md §5).
+#include "world_phases.h"
+
+namespace shizuku {
+
+template <class R>
+void WorldPhases<R>::Scoop(W& w) {
+  const R zero{};
+  for (int i = 0; i < w.container_count_; ++i) {
+    ContainerState<R>& ci = w.containers_[i];
+    if (ci.dipped_into == kNotDipped) continue;
+    ContainerState<R>& cj = w.containers_[ci.dipped_into];
+    const R outer_surface = cj.pose.position.y + cj.level;
+    const R inner_surface = ci.pose.position.y + ci.level;
+    const R threshold =
+        ci.volume_ul > 0 ? Max(ci.outflow_world.y, inner_surface) : ci.outflow_world.y;
+    const R head = outer_surface - threshold;
+    if (!(head > zero)) continue;
+    const int64_t room = ci.max_volume_ul - ci.volume_ul;
+    if (room <= 0 || cj.volume_ul <= 0) continue;
+    // Torricelli through a fraction of the rim's area: q = c pi r^2 sqrt(2 g h).
+    const R g = Abs(w.gravity_.y);
+    const R speed = Sqrt(FromInt<R>(2) * g * head);
+    const R area =
+        SatMul(w.params_.inflow_coefficient * Lit<R>(kPi) * ci.opening_radius, ci.opening_radius);
+    int64_t amount = ToMicrolitres(SatMul(area, speed * w.dt_));
+    if (amount < 1) amount = 1;
+    if (amount > room) amount = room;
+    if (amount > cj.volume_ul) amount = cj.volume_ul;
+    Transfer(w, Place::Container(ci.dipped_into), Place::Container(i), amount);
+    ci.level = Container_LevelFrom(ci.geometry, ci.up_local, FromMicrolitres<R>(ci.volume_ul),
+                                   ci.max_volume, ci.level);
+  }
+}
+
+#define SHIZUKU_X(R) template void WorldPhases<R>::Scoop(World<R>&);
+SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
+#undef SHIZUKU_X
+
+}  // namespace shizuku

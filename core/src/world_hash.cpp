@@ -1,0 +1,90 @@
+// The state hash: FNV-1a over every state value of a world, in a fixed byte order, so that
+// determinism is tested (tests/test_world.cpp pins it on every architecture), not claimed.
+#include "shizuku/hash.h"
+#include "shizuku/world.h"
+
+namespace shizuku {
+
+template <class R>
+uint64_t World<R>::StateHash() const {
+  Hasher h;
+  h.AddI64(steps_);
+  h.AddU32(rng_state_);
+  h.AddI64(emitted_ul_);
+  h.AddI64(ground_ul_);
+  h.AddI64(falling_ul_);
+  h.AddI64(droplets_ul_);
+  h.AddI64(droplets_created_);
+  for (int i = 0; i < container_count_; ++i) {
+    const ContainerState<R>& c = containers_[i];
+    h.Add(c.pose.position.x);
+    h.Add(c.pose.position.y);
+    h.Add(c.pose.position.z);
+    h.AddU32(c.pose.theta.turn);
+    h.AddU32(c.pose.phi.turn);
+    h.AddU32(c.pose.psi.turn);
+    h.Add(c.velocity.x);
+    h.Add(c.velocity.y);
+    h.Add(c.velocity.z);
+    h.AddI64(c.volume_ul);
+    h.AddI64(c.displaced_ul);
+    h.Add(c.level);
+    h.AddU8(static_cast<uint8_t>((c.input_driven ? 1 : 0) | (c.pose_pending ? 2 : 0)));
+  }
+  for (int i = 0; i < source_count_; ++i) {
+    h.AddU8(sources_[i].is_open ? 1 : 0);
+    h.AddU8(sources_[i].input_open ? 1 : 0);
+  }
+  for (int i = 0; i < source_count_ + container_count_; ++i) {
+    h.AddU32(emitters_[i].segment.bits);
+    h.AddI64(emitters_[i].backlog_ul);
+    h.AddI64(emitters_[i].accum);
+    h.AddU8(emitters_[i].flowed ? 1 : 0);
+  }
+  auto add_particle = [&h](uint16_t slot, const KeyParticle<R>& p) {
+    h.AddU32(slot);
+    h.Add(p.position.x);
+    h.Add(p.position.y);
+    h.Add(p.position.z);
+    h.Add(p.previous.x);
+    h.Add(p.previous.y);
+    h.Add(p.previous.z);
+    h.AddU32(static_cast<uint32_t>(p.volume_ul));
+    h.AddU32(p.absorbed);
+  };
+  for (uint16_t s = 1; s <= particles_.capacity(); ++s) {
+    if (!particles_.AliveAt(s)) continue;
+    const KeyParticle<R>& p = particles_.At(s);
+    add_particle(s, p);
+    h.AddU32(p.age);
+    h.AddU32(static_cast<uint32_t>(p.older) << 16 | p.newer);
+  }
+  for (uint16_t s = 1; s <= droplets_.capacity(); ++s) {
+    if (droplets_.AliveAt(s)) add_particle(s, droplets_.At(s));
+  }
+  for (uint16_t s = 1; s <= grains_.capacity(); ++s) {
+    if (!grains_.AliveAt(s)) continue;
+    const Grain<R>& g = grains_.At(s);
+    h.AddU32(s);
+    h.Add(g.position.x);
+    h.Add(g.position.y);
+    h.Add(g.position.z);
+    h.AddU32(static_cast<uint32_t>(g.volume_ul));
+  }
+  for (uint16_t s = 1; s <= segments_.capacity(); ++s) {
+    if (!segments_.AliveAt(s)) continue;
+    const Segment<R>& g = segments_.At(s);
+    h.AddU32(s);
+    h.AddU32(static_cast<uint32_t>(g.front) << 16 | g.rear);
+    h.AddU32(static_cast<uint32_t>(g.count) << 16 | static_cast<uint32_t>(g.emitter) << 8 |
+             g.flags);
+    h.Add(g.land_y);
+  }
+  return h.value();
+}
+
+template uint64_t World<Fixed>::StateHash() const;
+template uint64_t World<float>::StateHash() const;
+template uint64_t World<double>::StateHash() const;
+
+}  // namespace shizuku

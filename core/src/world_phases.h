@@ -1,0 +1,185 @@
+// The step's phases and what they share (private to core/src). World<R>::Step() lists the
+// phases in the model's order of rules; each phase lives in a file of its own:
+//
+//   phase_tracks.cpp      tracks and input poses move the containers
+//   phase_containers.cpp  up vector, outflow point F, V_m and the level; dipping
+//   phase_scoop.cpp       a dipped container fills through its rim
+//   phase_move.cpp        key particles and droplets fly (Verlet)
+//   phase_emit.cpp        taps and over-full containers emit key particles
+//   phase_convert.cpp     ring corners that reach a liquid or the ground convert (a/A rule)
+//   phase_splash.cpp      first contacts splash; droplets land
+//   phase_split.cpp       stretched segments break up; the segments' topology
+//   conventional.cpp      the conventional model's own phases (emit, move, convert grains)
+//
+// Every change of a volume between two places (a tap, a container, a particle, a droplet,
+// a grain, the ground) goes through Transfer(), so the ledger balances by construction.
+#pragma once
+
+#include <cstdint>
+
+#include "shizuku/envelope.h"
+#include "shizuku/world.h"
+
+namespace shizuku {
+
+/// Where liquid is, as the ledger sees it.
+enum class PlaceKind : uint8_t {
+  kNowhere,    ///< no place (a corner still in the air)
+  kSupply,     ///< a tap's supply, outside the world: taking from it emits (index: emitter)
+  kContainer,  ///< index: container
+  kParticle,   ///< a key particle in flight (index: its slot in particles_)
+  kDroplet,    ///< a splash droplet (index: its slot in droplets_)
+  kGrain,      ///< a conventional particle (index: its slot in grains_)
+  kGround,     ///< spilled: the ground, or far outside the scene
+};
+
+struct Place {
+  PlaceKind kind;
+  uint16_t index;
+
+  static constexpr Place Nowhere() { return {PlaceKind::kNowhere, 0}; }
+  static constexpr Place Ground() { return {PlaceKind::kGround, 0}; }
+  static constexpr Place Supply(int emitter) {
+    return {PlaceKind::kSupply, static_cast<uint16_t>(emitter)};
+  }
+  static constexpr Place Container(int i) {
+    return {PlaceKind::kContainer, static_cast<uint16_t>(i)};
+  }
+  static constexpr Place Particle(uint16_t slot) { return {PlaceKind::kParticle, slot}; }
+  static constexpr Place Droplet(uint16_t slot) { return {PlaceKind::kDroplet, slot}; }
+  static constexpr Place Grain(uint16_t slot) { return {PlaceKind::kGrain, slot}; }
+  /// Where liquid from an emitter comes from: a tap's supply, or the container it pours from.
+  static constexpr Place OfOrigin(int emitter, uint8_t origin) {
+    return origin == kOriginTap ? Supply(emitter) : Container(Origin_Container(origin));
+  }
+
+  constexpr bool IsNowhere() const { return kind == PlaceKind::kNowhere; }
+  constexpr bool IsContainer() const { return kind == PlaceKind::kContainer; }
+};
+
+template <class R>
+struct WorldPhases {
+  using W = World<R>;
+
+  // ---- The phases, in the order Step() calls them ----------------------------------------
+  /// Containers take their pose for this step: a pending input pose, or their track.
+  static void Tracks(W& w);  // phase_tracks.cpp
+  /// Pose-dependent figures (up, F, V_m) and the levels, with dipping (eq. 2.8-2.11).
+  static void Containers(W& w);  // phase_containers.cpp
+  /// A dipped container below the outer surface fills through its rim.
+  static void Scoop(W& w);  // phase_scoop.cpp
+  /// Key particles and droplets fly one step (eq. 2.1).
+  static void Move(W& w);  // phase_move.cpp
+  /// Taps open for the step [t, t + dt) emit an exact share of their rate.
+  static void EmitSources(W& w, int64_t script_time_us);  // phase_emit.cpp
+  /// Over-full containers (V + U > V_m, eq. 2.12-2.14) pour the excess at F.
+  static void EmitOverflow(W& w);  // phase_emit.cpp
+  /// Ring corners of every segment that reached a liquid or the ground convert.
+  static void Convert(W& w);  // phase_convert.cpp
+  /// Splash droplets land by the same corner rule, never splashing again.
+  static void LandDroplets(W& w);  // phase_splash.cpp
+  /// Segments stretched past their capillary breakup time are cut.
+  static void Split(W& w);  // phase_split.cpp
+  /// The conventional model: its particles fly with a random spread ...
+  static void MoveGrains(W& w);  // conventional.cpp
+  /// ... and convert whole when they reach a surface.
+  static void ConvertGrains(W& w);  // conventional.cpp
+
+  // ---- What the phases share -------------------------------------------------------------
+  /// The one primitive that moves liquid: `ul` µL from one place to another.
+  static void Transfer(W& w, Place from, Place to, int64_t ul);  // transfer.cpp
+  /// Transfer's half: adds `ul` (negative: takes) to a place and its kind's ledger total.
+  static void Credit(W& w, Place at, int64_t ul);  // transfer.cpp
+
+  /// The script's time: steps so far, wrapped by the loop period (phase_tracks.cpp).
+  static int64_t ScriptTime(const W& w);
+  /// A container's pose from its track at the script's time (phase_tracks.cpp).
+  static void UpdateTrack(const W& w, ContainerState<R>* c);
+
+  /// Emits `volume_ul` from emitter `e` at `point` as key particles (phase_emit.cpp).
+  static void Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, uint8_t origin);
+  /// The same for the conventional model: equal grains of 1000 / N µL (conventional.cpp).
+  static void EmitGrains(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity,
+                         uint8_t origin);
+
+  /// Where a corner is absorbed: a container, the ground, or nowhere (phase_convert.cpp).
+  static Place TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uint8_t origin,
+                        uint8_t flags);
+  /// Converts the corners of one ring; returns the place of its first contact if that
+  /// happened now, else nowhere (phase_convert.cpp).
+  static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment);
+  /// The height of the surface of a place a particle landed in, cm.
+  static R SurfaceHeight(const W& w, Place target);
+
+  /// A particle landing with enough volume throws droplets (phase_splash.cpp).
+  static void Splash(W& w, uint16_t slot, Place target, bool first_of_segment);
+
+  /// Removes a particle whose volume is all gone (phase_split.cpp).
+  static void RemoveParticle(W& w, uint16_t slot);
+  /// Cuts a segment after particle `slot`; false when it could not (phase_split.cpp).
+  static bool CutAfter(W& w, uint16_t seg_slot, uint16_t slot);
+
+  // ---- The random generator (xorshift32: small, fast, the same on every machine) ---------
+  static uint32_t NextRandom(W& w) {
+    uint32_t x = w.rng_state_;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    w.rng_state_ = x;
+    return x;
+  }
+  /// [0, 1) in 2^-24 steps.
+  static R RandomUnit(W& w) { return FromRatio<R>(NextRandom(w) >> 8, 1 << 24); }
+  /// [-1, 1) in 2^-23 steps.
+  static R RandomSigned(W& w) {
+    return FromRatio<R>(static_cast<int64_t>(NextRandom(w) >> 8) - (1 << 23), 1 << 23);
+  }
+};
+
+// ---- Conversions shared by the phases ----------------------------------------------------
+
+/// mL (cm^3) as R to whole µL, rounded to nearest; negative gives 0.
+template <class R>
+int64_t ToMicrolitres(R ml) {
+  const double v = ToDouble(ml) * 1000.0;
+  return v <= 0 ? 0 : static_cast<int64_t>(v + 0.5);
+}
+template <>
+inline int64_t ToMicrolitres<Fixed>(Fixed ml) {
+  const int64_t raw = ml.raw();
+  return raw <= 0 ? 0 : (raw * 1000 + 32768) >> 16;  // exact integer rounding
+}
+
+/// µL as mL (cm^3) in R.
+template <class R>
+R FromMicrolitres(int64_t ul) {
+  return FromRatio<R>(ul, 1000);
+}
+
+/// A scene vector of exact integers (x 10^6) in R.
+template <class R>
+Vec3<R> Vec3FromE6(const int64_t e6[3]) {
+  return {FromE6<R>(e6[0]), FromE6<R>(e6[1]), FromE6<R>(e6[2])};
+}
+
+/// Sets a container's pose (and rotation) from exact integers: cm and degrees x 10^6.
+template <class R>
+void SetPose(ContainerState<R>* c, const int64_t pos_e6[3], const int64_t deg_e6[3]) {
+  c->pose.position = Vec3FromE6<R>(pos_e6);
+  c->pose.theta = Angle_FromDegreesE6(deg_e6[0]);
+  c->pose.phi = Angle_FromDegreesE6(deg_e6[1]);
+  c->pose.psi = Angle_FromDegreesE6(deg_e6[2]);
+  c->rotation = Mat3_FromTilt<R>(c->pose.theta, c->pose.phi, c->pose.psi);
+}
+
+/// Microseconds of a scene time (seconds x 10^6 is already microseconds).
+constexpr int64_t ToMicros(Dec seconds) {
+  return seconds.e6;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Explicit instantiation of a WorldPhases member for the three scalar types.
+#define SHIZUKU_FOR_EACH_REAL(X) X(Fixed) X(float) X(double)
+
+}  // namespace shizuku
