@@ -33,3 +33,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(arm|ARM)" AND NOT CMAKE_SYSTEM_PROCESSOR MA
                         "arm-linux-gnueabihf (toolchains/arm-linux-gnueabihf.cmake)")
   endif()
 endif()
+
+# core_transfers_only: every change of a volume in the core goes through the one Transfer
+# primitive (tests/transfers_only.cmake says how it is checked).
+add_test(NAME core_transfers_only
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/core/src
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/transfers_only.cmake)
+set_tests_properties(core_transfers_only PROPERTIES LABELS static TIMEOUT 60)
