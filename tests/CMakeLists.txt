@@ -35,6 +35,23 @@ gtest_discover_tests(shizuku_noalloc_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIME
 # The programs' options, exit statuses and reports.
 include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake)
 
+# PNG files checked by a second decoder: a test case writes them (Png_WriteRgb) with the
+# pixels they must hold, then tests/png_check.py (Python's struct, zlib and crc32) decodes them.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(_png_dir ${CMAKE_CURRENT_BINARY_DIR}/png-check)
+  file(MAKE_DIRECTORY ${_png_dir})
+  add_test(NAME png_files_written COMMAND shizuku_tests
+    --gtest_filter=Png.WritesTheFilesThePythonDecoderChecks)
+  set_tests_properties(png_files_written PROPERTIES FIXTURES_SETUP png_files
+    ENVIRONMENT "SHIZUKU_PNG_CHECK_DIR=${_png_dir}")
+  add_test(NAME png_files_decoded_by_python
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/png_check.py ${_png_dir})
+  set_tests_properties(png_files_decoded_by_python PROPERTIES FIXTURES_REQUIRED png_files)
+else()
+  message(STATUS "shizuku: no python3: the PNG files are not checked by a second decoder")
+endif()
+
 # Checks that are not GoogleTest cases (object-code symbol check of the core, etc.).
 include(${CMAKE_CURRENT_SOURCE_DIR}/checks.cmake OPTIONAL)
 

@@ -1,10 +1,16 @@
-// platform/common: the command-line helpers (cli.h) and the statistics (stats.h).
+// platform/common: the command-line helpers (cli.h), the statistics (stats.h) and PNG files
+// (png_write.h; tests/png_check.py decodes what these tests write with Python's zlib).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "platform/common/cli.h"
+#include "platform/common/png_write.h"
 #include "platform/common/stats.h"
 
 namespace shizuku {
@@ -148,6 +154,105 @@ TEST(Stats, TheClockIsMonotonic) {
   const int64_t b = MonotonicNs();
   EXPECT_GT(a, 0);
   EXPECT_GE(b, a);
+}
+
+// ---- PNG ----------------------------------------------------------------------------------
+
+// Flat areas, a gradient and noise: every row filter has something to do.
+std::vector<uint8_t> Pattern(int w, int h) {
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) {
+    const size_t y = i / (static_cast<size_t>(w) * 3), x = i % (static_cast<size_t>(w) * 3);
+    rgb[i] = static_cast<uint8_t>(y < 60 ? 40 : y < 120 ? x / 2 + y : (i * 2654435761u) >> 13);
+  }
+  return rgb;
+}
+
+std::string TempPng(const char* name) {
+  const char* dir = getenv("TMPDIR");
+  return std::string(dir != nullptr && dir[0] != 0 ? dir : "/tmp") + "/shizuku_test_" +
+         std::to_string(getpid()) + "_" + name;
+}
+
+struct Size {
+  int w, h;
+};
+
+long FileSize(const std::string& path) {
+  FILE* f = fopen(path.c_str(), "rb");
+  if (f == nullptr) return -1;
+  fseek(f, 0, SEEK_END);
+  const long n = ftell(f);
+  fclose(f);
+  return n;
+}
+
+TEST(Png, WritesWhatStbImageReadsBackPixelForPixel) {
+  char error[256];
+  for (const Size size : {Size{150, 200}, Size{1, 1}, Size{7, 3}}) {
+    const int w = size.w, h = size.h;
+    const std::vector<uint8_t> rgb = Pattern(w, h);
+    const std::string path = TempPng("img.png");
+    ASSERT_TRUE(Png_WriteRgb(path.c_str(), rgb.data(), w, h, error, sizeof error)) << error;
+    std::vector<uint8_t> back(rgb.size());
+    int bw = 0, bh = 0;
+    ASSERT_TRUE(Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error))
+        << error;
+    EXPECT_EQ(bw, w);
+    EXPECT_EQ(bh, h);
+    EXPECT_EQ(back, rgb) << w << "x" << h;
+    if (w == 150) {
+      EXPECT_LT(FileSize(path), static_cast<long>(rgb.size() / 2));  // compressed
+    }
+    unlink(path.c_str());
+  }
+}
+
+TEST(Png, RefusesWhatIsNotAWholePngOrDoesNotFit) {
+  const int w = 150, h = 200;
+  const std::vector<uint8_t> rgb = Pattern(w, h);
+  const std::string path = TempPng("bad.png");
+  char error[256];
+  std::vector<uint8_t> back(rgb.size());
+  int bw = 0, bh = 0;
+  ASSERT_TRUE(Png_WriteRgb(path.c_str(), rgb.data(), w, h, error, sizeof error)) << error;
+  EXPECT_FALSE(
+      Png_ReadRgb(path.c_str(), back.data(), back.size() - 1, &bw, &bh, error, sizeof error));
+  EXPECT_NE(strstr(error, "do not fit"), nullptr) << error;
+  ASSERT_EQ(truncate(path.c_str(), 300), 0);  // the end of the image data is gone
+  EXPECT_FALSE(Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error));
+  FILE* f = fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  fputs("[scene]\nname = not-a-png\n", f);
+  fclose(f);
+  EXPECT_FALSE(Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error));
+  EXPECT_NE(strstr(error, "not a PNG"), nullptr) << error;
+  unlink(path.c_str());
+  EXPECT_FALSE(Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error));
+  EXPECT_NE(strstr(error, "cannot open"), nullptr) << error;
+  EXPECT_FALSE(Png_WriteRgb("/nonexistent/dir/x.png", rgb.data(), w, h, error, sizeof error));
+  EXPECT_NE(strstr(error, "/nonexistent/dir/x.png"), nullptr) << error;
+  EXPECT_FALSE(Png_WriteRgb(path.c_str(), rgb.data(), 0, h, error, sizeof error));
+}
+
+// The files tests/png_check.py decodes on its own (CTest runs this first, with
+// SHIZUKU_PNG_CHECK_DIR set: tests/CMakeLists.txt): NAME.png and the pixels it must hold,
+// NAME.rgb.
+TEST(Png, WritesTheFilesThePythonDecoderChecks) {
+  const char* dir = getenv("SHIZUKU_PNG_CHECK_DIR");
+  if (dir == nullptr || dir[0] == 0) GTEST_SKIP() << "SHIZUKU_PNG_CHECK_DIR is not set";
+  char error[256];
+  for (const Size size : {Size{150, 200}, Size{7, 3}, Size{1, 1}}) {
+    const int w = size.w, h = size.h;
+    const std::vector<uint8_t> rgb = Pattern(w, h);
+    const std::string base = std::string(dir) + "/" + std::to_string(w) + "x" + std::to_string(h);
+    ASSERT_TRUE(Png_WriteRgb((base + ".png").c_str(), rgb.data(), w, h, error, sizeof error))
+        << error;
+    FILE* f = fopen((base + ".rgb").c_str(), "wb");
+    ASSERT_NE(f, nullptr) << base << ".rgb";
+    ASSERT_EQ(fwrite(rgb.data(), 1, rgb.size(), f), rgb.size());
+    ASSERT_EQ(fclose(f), 0);
+  }
 }
 
 }  // namespace

@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "platform/common/png_write.h"
 #include "platform/input/input_control.h"
 #include "platform/input/input_log.h"
 #include "platform/input/input_touch.h"
@@ -902,60 +901,6 @@ TEST(InputLog, AReplayGivesTheLiveRunsStateHash) {
   EXPECT_EQ(replay.StateHash(), live.StateHash());
   unlink(path.c_str());
 #endif
-}
-
-// ---- PNG ---------------------------------------------------------------------------------------
-
-TEST(Png, ChecksumsMatchTheirSpecifications) {
-  const uint8_t iend[4] = {'I', 'E', 'N', 'D'};
-  EXPECT_EQ(Png_Crc32(0, iend, 4), 0xAE426082u);  // every PNG's last four bytes
-  const char* wiki = "Wikipedia";
-  EXPECT_EQ(Png_Adler32(1, reinterpret_cast<const uint8_t*>(wiki), 9), 0x11E60398u);
-  // Adler-32 over more than one 5552-byte block.
-  std::vector<uint8_t> big(100000, 0xff);
-  uint32_t a = 1, b = 0;
-  for (uint8_t x : big) a = (a + x) % 65521, b = (b + a) % 65521;
-  EXPECT_EQ(Png_Adler32(1, big.data(), big.size()), b << 16 | a);
-}
-
-TEST(Png, WritesAndReadsBackStoredAndCompressedImages) {
-  const int w = 150, h = 200;  // 90 KB of rows: more than one stored block and one IDAT
-  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
-  for (size_t i = 0; i < rgb.size(); ++i) {
-    // Flat areas (runs), a gradient (Sub wins) and noise (literals).
-    const size_t y = i / (w * 3), x = i % (w * 3);
-    rgb[i] = static_cast<uint8_t>(y < 60 ? 40 : y < 120 ? x / 2 + y : (i * 2654435761u) >> 13);
-  }
-  const std::string path = TempPath("img.png");
-  char error[256];
-  for (PngMode mode : {PngMode::kStored, PngMode::kCompressed}) {
-    ASSERT_TRUE(Png_WriteRgb(path.c_str(), rgb.data(), w, h, error, sizeof error, mode)) << error;
-    std::vector<uint8_t> back(rgb.size());
-    int bw = 0, bh = 0;
-    ASSERT_TRUE(Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error))
-        << error;
-    EXPECT_EQ(bw, w);
-    EXPECT_EQ(bh, h);
-    EXPECT_EQ(back, rgb);
-    FILE* f = fopen(path.c_str(), "r+b");
-    ASSERT_NE(f, nullptr);
-    fseek(f, 0, SEEK_END);
-    const long size = ftell(f);
-    if (mode == PngMode::kCompressed) {
-      EXPECT_LT(size, static_cast<long>(rgb.size() / 2));
-    }
-    // A flipped byte is caught.
-    fseek(f, 1000, SEEK_SET);
-    const int c = fgetc(f);
-    fseek(f, 1000, SEEK_SET);
-    fputc(c ^ 1, f);
-    fclose(f);
-    EXPECT_FALSE(
-        Png_ReadRgb(path.c_str(), back.data(), back.size(), &bw, &bh, error, sizeof error));
-  }
-  EXPECT_FALSE(Png_WriteRgb("/nonexistent/dir/x.png", rgb.data(), w, h, error, sizeof error));
-  EXPECT_NE(strstr(error, "/nonexistent/dir/x.png"), nullptr);
-  unlink(path.c_str());
 }
 
 }  // namespace
