@@ -628,7 +628,16 @@ TEST(InputLog, LinesRoundTripWithExactNumbers) {
   ASSERT_EQ(InputLog_Parse("9 splash off", &back, error, sizeof error), 1);
   EXPECT_FALSE(back.on);
   EXPECT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5", &back, error, sizeof error), -1);
-  EXPECT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5 6.1234567", &back, error, sizeof error), -1);
+  // A seventh fraction digit is rounded, as a scene's numbers are (Decimal_Parse).
+  ASSERT_EQ(InputLog_Parse("8 pose 0 1 2 3 4 5 6.1234567", &back, error, sizeof error), 1);
+  EXPECT_EQ(back.deg_e6[2], 6123457);
+  // A word too long to hold is refused, not read cut (here its exponent would be lost).
+  EXPECT_EQ(
+      InputLog_Parse("8 pose 0 0.0000000000000000000000000000000000000000000000000000000000001e64 "
+                     "0 0 0 0 0",
+                     &back, error, sizeof error),
+      -1);
+  EXPECT_NE(strstr(error, "...' is not a number"), nullptr) << error;
   EXPECT_EQ(InputLog_Parse("8 pose 0 99999999999 0 0 0 0 0", &back, error, sizeof error), -1);
   EXPECT_NE(strstr(error, "out of range"), nullptr) << error;
   EXPECT_EQ(InputLog_Parse("8 pose 0 10000 -10000 0 3600 -3600 0", &back, error, sizeof error), 1);
@@ -641,7 +650,12 @@ TEST(InputLog, LinesRoundTripWithExactNumbers) {
   EXPECT_EQ(v, -500000);
   EXPECT_TRUE(InputLog_ParseE6("12", &v));
   EXPECT_EQ(v, 12000000);
-  EXPECT_FALSE(InputLog_ParseE6("1e3", &v));
+  EXPECT_TRUE(InputLog_ParseE6("1e3", &v));  // the scene reader's numbers, exponents too
+  EXPECT_EQ(v, 1000000000);
+  EXPECT_TRUE(InputLog_ParseE6("-0.0000005", &v));  // half away from zero
+  EXPECT_EQ(v, -1);
+  EXPECT_FALSE(InputLog_ParseE6("99999999999999999999", &v));  // beyond int64 x 10^6
+  EXPECT_FALSE(InputLog_ParseE6("1.5x", &v));
   EXPECT_FALSE(InputLog_ParseE6("", &v));
   EXPECT_FALSE(InputLog_ParseE6(".", &v));
 }

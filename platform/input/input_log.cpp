@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "shizuku/decimal.h"
+
 namespace shizuku {
 namespace {
 
@@ -15,15 +17,23 @@ const char* SkipSpace(const char* s) {
   return s;
 }
 
-// The next word of `s` into `word` (at most n - 1 characters); returns the rest.
+// The next word of `s` into `word` (n >= 8 bytes); returns the rest. A word too long for
+// `word` is cut and ends in "...", so that it is no number or keyword (a cut number could
+// read as another one: its exponent cut off).
 const char* Word(const char* s, char* word, size_t n) {
   s = SkipSpace(s);
   size_t k = 0;
+  bool cut = false;
   while (*s != 0 && *s != ' ' && *s != '\t' && *s != '\r') {
-    if (k + 1 < n) word[k++] = *s;
+    if (k + 1 < n) {
+      word[k++] = *s;
+    } else {
+      cut = true;
+    }
     ++s;
   }
   word[k] = 0;
+  if (cut) memcpy(word + n - 4, "...", 4);
   return s;
 }
 
@@ -40,29 +50,7 @@ bool ParseInt(const char* w, int64_t lo, int64_t hi, int64_t* out) {
 }  // namespace
 
 bool InputLog_ParseE6(const char* text, int64_t* e6) {
-  const char* s = text;
-  bool negative = false;
-  if (*s == '-' || *s == '+') negative = *s++ == '-';
-  int64_t whole = 0, frac = 0;
-  int digits = 0, frac_digits = 0;
-  while (*s >= '0' && *s <= '9') {
-    if (whole > INT64_C(100000000000)) return false;  // far beyond any scene length
-    whole = whole * 10 + (*s++ - '0');
-    ++digits;
-  }
-  if (*s == '.') {
-    ++s;
-    while (*s >= '0' && *s <= '9') {
-      if (++frac_digits > 6) return false;  // more precision than a log carries
-      frac = frac * 10 + (*s++ - '0');
-      ++digits;
-    }
-  }
-  if (digits == 0 || *s != 0) return false;
-  for (int k = frac_digits; k < 6; ++k) frac *= 10;
-  const int64_t v = whole * 1000000 + frac;
-  *e6 = negative ? -v : v;
-  return true;
+  return Decimal_Parse(text, strlen(text), e6) == DecimalResult::kOk;
 }
 
 void InputLog_FormatE6(int64_t e6, char* out, size_t n) {
@@ -129,7 +117,7 @@ int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
       s = Word(s, w, sizeof w);
       int64_t* dst = k < 3 ? &r.pos_e6[k] : &r.deg_e6[k - 3];
       if (!InputLog_ParseE6(w, dst)) {
-        snprintf(error, n, "pose: '%s' is not a number with at most 6 decimals", w);
+        snprintf(error, n, "pose: '%s' is not a number", w);
         return -1;
       }
       // As a scene's own numbers: positions within 10000 cm, angles within 3600 degrees.

@@ -45,7 +45,8 @@ bool InputLog_Format(const InputRecord& r, char* line, size_t n);
 /// (reason in `error`).
 int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n);
 
-/// A decimal number with at most 6 fraction digits, exactly: "-12.5" -> -12500000.
+/// A decimal number as value x 10^6 ("-12.5" -> -12500000, "1e-7" -> 0), rounded half away
+/// from zero: the scene reader's Decimal_Parse (shizuku/decimal.h). The caller checks ranges.
 bool InputLog_ParseE6(const char* text, int64_t* e6);
 /// Formats an e6 number as "-12.500000".
 void InputLog_FormatE6(int64_t e6, char* out, size_t n);
