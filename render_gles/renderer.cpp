@@ -415,7 +415,8 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
                r->static_indices, GL_STATIC_DRAW);
 }
 
-void BuildDynamic(Renderer* r) {
+// The per-frame buffers, the text's index list and the font. False: out of memory.
+bool BuildDynamic(Renderer* r) {
   glGenBuffers(1, &r->envelope_vbo);
   glBindBuffer(GL_ARRAY_BUFFER, r->envelope_vbo);
   glBufferData(GL_ARRAY_BUFFER, r->envelope_vertices * sizeof(MeshVertex), nullptr,
@@ -432,7 +433,13 @@ void BuildDynamic(Renderer* r) {
   glBindBuffer(GL_ARRAY_BUFFER, r->text_vbo);
   glBufferData(GL_ARRAY_BUFFER, sizeof r->text_vertices, nullptr, GL_DYNAMIC_DRAW);
   // Text quads share one static index list: 0 1 2, 0 2 3 for every quad.
-  static uint16_t quad_indices[kRenderHudChars * 6];
+  uint16_t* quad_indices = new (std::nothrow) uint16_t[kRenderHudChars * 6];
+  uint8_t* atlas = new (std::nothrow) uint8_t[kFontAtlasWidth * kFontAtlasHeight];
+  if (quad_indices == nullptr || atlas == nullptr) {
+    delete[] quad_indices;
+    delete[] atlas;
+    return false;
+  }
   for (int q = 0; q < kRenderHudChars; ++q) {
     const uint16_t b = static_cast<uint16_t>(q * 4);
     const uint16_t list[6] = {b, static_cast<uint16_t>(b + 1), static_cast<uint16_t>(b + 2),
@@ -441,19 +448,22 @@ void BuildDynamic(Renderer* r) {
   }
   glGenBuffers(1, &r->text_ibo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->text_ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof quad_indices, quad_indices, GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, kRenderHudChars * 6 * sizeof(uint16_t), quad_indices,
+               GL_STATIC_DRAW);
+  delete[] quad_indices;
 
-  static uint8_t atlas[kFontAtlasWidth * kFontAtlasHeight];
   Font_BuildAtlas(atlas);
   glGenTextures(1, &r->font_texture);
   glBindTexture(GL_TEXTURE_2D, r->font_texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, kFontAtlasWidth, kFontAtlasHeight, 0, GL_LUMINANCE,
                GL_UNSIGNED_BYTE, atlas);
+  delete[] atlas;
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return true;
 }
 
 // Per-layer opacity of a glass drawn as two surfaces (its far and its near side) whose
@@ -592,7 +602,11 @@ Renderer* Renderer_Create(const SceneDesc& scene, const RenderConfig& config, ch
   r->text_font = glGetUniformLocation(r->text, "u_font");
   r->text_color = glGetUniformLocation(r->text, "u_color");
   BuildStatic(r, scene);
-  BuildDynamic(r);
+  if (!BuildDynamic(r)) {
+    snprintf(error, error_size, "render: out of memory");
+    Renderer_Destroy(r);
+    return nullptr;
+  }
   const GLenum e = glGetError();
   if (e != GL_NO_ERROR) {
     snprintf(error, error_size, "render: GL error 0x%04x while creating buffers", e);
