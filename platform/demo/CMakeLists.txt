@@ -2,7 +2,7 @@
 # platform's loop (platform/app). The model comparison lives with the bench
 # (platform/bench/compare_models.cpp) but times the renderer, so it is built in here.
 add_executable(shizuku-demo
-  demo_main.cpp demo_app.cpp demo_options.cpp demo_stats.cpp demo_frames.cpp
+  demo_main.cpp demo_app.cpp demo_run.cpp demo_options.cpp demo_stats.cpp demo_frames.cpp
   demo_commands.cpp demo_input.cpp demo_hud.cpp
   ${PROJECT_SOURCE_DIR}/platform/bench/compare_models.cpp)
 target_link_libraries(shizuku-demo PRIVATE shizuku_app shizuku_display shizuku_input

@@ -1,8 +1,9 @@
 // The demo as an app (platform/app/app.h): its whole state in one struct, and the callbacks
-// that run it. init builds the renderer and the first run; each frame either steps a window
-// frame's real time or, headless, steps to the next of the frames spread over the run and
-// writes it; event turns input into commands; cleanup prints the report and closes.
-// --compare-models runs the scene many times, one run after another, frame by frame.
+// that run it. init builds the renderer and the first run; each frame is a frame of the run
+// (demo_run.h: a window frame steps its real time, a headless one steps to the next of the
+// frames spread over the run and writes it); event turns input into commands (demo_input.h);
+// cleanup prints the report and closes. --compare-models runs the scene many times, one run
+// after another, frame by frame.
 #pragma once
 
 #include <cstdint>
