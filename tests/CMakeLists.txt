@@ -60,7 +60,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/checks.cmake OPTIONAL)
 # test_render.cpp renders headless with EGL and is compiled in only with SHIZUKU_WITH_GLES.
 target_link_libraries(shizuku_tests PRIVATE shizuku_input shizuku_common)
 if(SHIZUKU_WITH_GLES)
-  target_link_libraries(shizuku_tests PRIVATE shizuku_display shizuku_render)
+  target_link_libraries(shizuku_tests PRIVATE shizuku_app shizuku_display shizuku_render)
   target_compile_definitions(shizuku_tests PRIVATE SHIZUKU_TEST_RENDER=1
     SHIZUKU_DEMO_PATH="$<TARGET_FILE:shizuku-demo>")
   add_dependencies(shizuku_tests shizuku-demo)
