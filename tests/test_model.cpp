@@ -288,7 +288,7 @@ TYPED_TEST(Model, DunkedCupFillsToItsBrimAndCarriesItAway) {
   EXPECT_NEAR(static_cast<double>(cup.volume_ul), M_PI * 9 * 6 * 1000, 1000);
   EXPECT_EQ(at_4s, cup.max_volume_ul);  // a fraction of a second after going under
   EXPECT_EQ(w.container(0).volume_ul + cup.volume_ul, 6000000);
-  EXPECT_EQ(cup.dipped_into, -1);
+  EXPECT_EQ(cup.dipped_into, kNotDipped);
 }
 
 // ---- envelope -----------------------------------------------------------------------------
