@@ -19,7 +19,8 @@ void WorldPhases<R>::Containers(W& w) {
     c.dipped_into = kNotDipped;
   }
   // Dipping (eq. 2.8-2.11): a movable container i inside the opening of a larger container
-  // j, whose sphere reaches below j's surface, displaces j's liquid. The surface and the
+  // j (under its opening, its centre above j's inner bottom), whose sphere reaches below j's
+  // surface, displaces j's liquid. The surface and the
   // displacement depend on each other; each pass of surface -> displacement -> level shrinks
   // the error by the ratio of i's waterline area to j's (a few per cent), and every step
   // starts from the last step's level, so the pair stays converged while things move.
@@ -35,6 +36,11 @@ void WorldPhases<R>::Containers(W& w) {
         if (!(ci.pose.position.y - ci.sphere_radius < surface)) continue;
         const R dx = ci.pose.position.x - rim.x, dz = ci.pose.position.z - rim.z;
         if (!(Length(Vec3<R>{dx, zero, dz}) < cj.opening_radius)) continue;
+        // And inside j, not under it: i's centre above j's inner bottom, along j's axis (a
+        // cup below a tank must not scoop it through the bottom).
+        if (!(Dot(ci.pose.position - cj.pose.position, cj.rotation.c1) > -cj.half_height)) {
+          continue;
+        }
         ci.dipped_into = static_cast<int8_t>(j);
         const R depth = surface - ci.pose.position.y;  // j's surface relative to C_i
         // Displacement: i's outer volume below j's surface, less the part of it filled by

@@ -1,0 +1,103 @@
+// The defects a hostile user found (issue "Hardening"), each a test that failed before its
+// fix, with variants at other sizes, heights and places: the rule must hold in general, not
+// for the example that found it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "real_names.h"
+#include "shizuku/scene.h"
+#include "shizuku/world.h"
+
+namespace shizuku {
+namespace {
+
+alignas(16) unsigned char g_buffer[1 << 20];
+
+SceneDesc ParseOk(const std::string& text) {
+  SceneDesc desc{};
+  SceneStatus status{};
+  EXPECT_TRUE(Scene_Parse(text.data(), text.size(), "defect.scene", &desc, &status))
+      << status.message << "\n"
+      << text;
+  return desc;
+}
+
+template <class R>
+World<R>& Make(const SceneDesc& desc) {
+  static World<R> w;
+  EXPECT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
+  return w;
+}
+
+// Steps `n` times, checking the ledger at every step.
+template <class R>
+void Run(World<R>& w, int n) {
+  for (int i = 0; i < n; ++i) {
+    w.Step();
+    const VolumeLedger l = w.Ledger();
+    ASSERT_EQ(l.error_ul, 0) << "step " << w.steps();
+  }
+}
+
+template <class R>
+class Defect : public ::testing::Test {};
+using Reals = ::testing::Types<Fixed, float, double>;
+TYPED_TEST_SUITE(Defect, Reals, RealNames);
+
+std::string Fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+
+// ---- A cup below a tank is not dipped into it ---------------------------------------------
+
+// Before: the dipping test asked only whether the cup's sphere reached below the tank's
+// surface (and whether the cup stood under the tank's opening), so a cup far below a tank
+// scooped it empty through the tank's bottom, with nothing falling.
+TYPED_TEST(Defect, CupBelowATankStaysEmpty) {
+  using R = TypeParam;
+  struct Case {
+    double tank_y, cup_y, dx, tank_ml;
+  } const cases[] = {
+      {50, 3.2, 0, 3000},   // the example: a 30x10x30 tank at y = 50, a cup under it
+      {20, 3.2, 4, 8000},   // closer, off-centre, fuller
+      {12, 3.2, -6, 500},   // the tank's bottom 3.5 cm above the cup's rim
+      {9.5, 3.2, 2, 9000},  // the tank's outer bottom just above the cup's rim
+  };
+  for (const Case& k : cases) {
+    const SceneDesc d = ParseOk(
+        Fmt("[scene]\nstep_hz = 60\n[container tank]\nshape = box\nsize = 30 10 30\n"
+            "wall = 0.5\nposition = 0 %g 0\nvolume = %g\n",
+            k.tank_y, k.tank_ml) +
+        Fmt("[container cup]\nshape = cylinder\nradius = 3\nheight = 6\nwall = 0.2\n"
+            "position = %g %g 0\nmovable = yes\n",
+            k.dx, k.cup_y));
+    World<R>& w = Make<R>(d);
+    Run(w, 120);
+    EXPECT_EQ(w.container(1).volume_ul, 0) << "tank at y = " << k.tank_y;
+    EXPECT_EQ(w.container(1).dipped_into, kNotDipped) << "tank at y = " << k.tank_y;
+    EXPECT_EQ(w.container(0).volume_ul, static_cast<int64_t>(k.tank_ml * 1000));
+  }
+}
+
+// The same cup inside the tank still dips and scoops (the rule above must not stop that).
+TYPED_TEST(Defect, CupInsideATankStillScoops) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(
+      "[scene]\nstep_hz = 60\n[container tank]\nshape = box\nsize = 30 10 30\nwall = 0.5\n"
+      "position = 0 5.5 0\nvolume = 8000\n"
+      "[container cup]\nshape = cylinder\nradius = 3\nheight = 6\nwall = 0.2\n"
+      "position = 4 4.2 0\nmovable = yes\n");
+  World<R>& w = Make<R>(d);
+  Run(w, 240);
+  EXPECT_EQ(w.container(1).dipped_into, 0);
+  EXPECT_GT(w.container(1).volume_ul, 100000);  // its rim 1.4 cm under the surface
+}
+
+}  // namespace
+}  // namespace shizuku
