@@ -99,5 +99,39 @@ TYPED_TEST(Defect, CupInsideATankStillScoops) {
   EXPECT_GT(w.container(1).volume_ul, 100000);  // its rim 1.4 cm under the surface
 }
 
+
+// ---- Scooping from deep under a surface ----------------------------------------------------
+
+// Before: Torricelli's speed was sqrt(2 g h), and in Q16.16 the product 2 g h wraps from
+// h = 16.7 cm: an empty cup 20 cm under the surface of a 20 L tank got 30 µL in fixed point
+// and 170 mL in double. Fixed and double must scoop the same, within 1 %, at any depth.
+template <class R>
+int64_t ScoopedAfter(double rim_depth_cm, int steps) {
+  // A 20 L tank (25 x 45 x 20, level at 40 cm above its inner bottom, y = 40.5) and an
+  // empty cup (rim at C.y + 3) held with its rim `rim_depth_cm` under the surface.
+  const double cup_y = 40.5 - rim_depth_cm - 3;
+  const SceneDesc d = ParseOk(
+      "[scene]\nstep_hz = 60\n[container tank]\nshape = box\nsize = 25 45 20\nwall = 0.5\n"
+      "position = 0 23 0\nvolume = 20000\n" +
+      Fmt("[container cup]\nshape = cylinder\nradius = 3\nheight = 6\nwall = 0.2\n"
+          "position = 0 %g 0\nmovable = yes\n",
+          cup_y));
+  World<R>& w = Make<R>(d);
+  Run(w, steps);
+  return w.container(1).volume_ul;
+}
+
+TEST(DefectScoop, FixedAndDoubleScoopTheSameAtAnyDepth) {
+  for (double depth : {0.5, 2.0, 10.0, 16.0, 17.5, 20.0, 25.0, 30.0, 34.0}) {
+    // Two steps: the cup (170 mL) is still far from full at every depth.
+    const double fixed = static_cast<double>(ScoopedAfter<Fixed>(depth, 2));
+    const double dbl = static_cast<double>(ScoopedAfter<double>(depth, 2));
+    ASSERT_GT(dbl, 1000) << "depth " << depth;
+    ASSERT_LT(dbl, 150000) << "depth " << depth << ": full already, nothing compared";
+    EXPECT_NEAR(fixed / dbl, 1.0, 0.01) << "depth " << depth << " cm: fixed " << fixed
+                                        << " uL, double " << dbl << " uL";
+  }
+}
+
 }  // namespace
 }  // namespace shizuku
