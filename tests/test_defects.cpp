@@ -133,5 +133,40 @@ TEST(DefectScoop, FixedAndDoubleScoopTheSameAtAnyDepth) {
   }
 }
 
+
+// ---- A fast stream does not pass through a shallow tray ----------------------------------
+
+// Before: a corner was tested where it was at the end of a step (inside and below the
+// surface), or for leaving through a wall; one that went from above the rim to below the
+// bottom within one step was never tested, so a 50 mL/s tap 70 cm above a 60 x 3 x 60 tray
+// put everything on the ground (from 30, 50, 100 or 150 cm it landed in the tray). The
+// swept rule: a corner that crossed the rim's plane inside the opening went in.
+TYPED_TEST(Defect, NoStreamFromAnyHeightPassesThroughATray) {
+  using R = TypeParam;
+  int cases = 0;
+  for (int hz : {30, 60, 240}) {
+    for (double depth : {1.0, 3.0, 6.0}) {
+      for (double height : {12.0, 30.0, 70.0, 133.0, 300.0, 700.0, 1500.0}) {
+        const SceneDesc d = ParseOk(
+            Fmt("[scene]\nstep_hz = %g\nduration = 30\n[container tray]\nshape = box\n"
+                "size = 60 %g 60\nwall = 0.5\nposition = 7 %g -3\n",
+                hz, depth, depth / 2 + 0.5) +
+            Fmt("[source tap]\nposition = 0 %g 0\nrate = 50\nopen = 0-1\n", height));
+        World<R>& w = Make<R>(d);
+        // Long enough for the last of it to fall 1500 cm (1.75 s), at every rate.
+        Run(w, hz * 4);
+        const VolumeLedger l = w.Ledger();
+        EXPECT_EQ(l.falling_ul, 0);
+        // A splash may throw a few droplets over the rim of a shallow tray; the stream
+        // itself must land in it.
+        EXPECT_GE(w.container(0).volume_ul, 49000)
+            << hz << " Hz, tray " << depth << " cm deep, tap " << height << " cm above";
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases, 63);
+}
+
 }  // namespace
 }  // namespace shizuku

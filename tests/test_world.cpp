@@ -165,7 +165,7 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
     uint64_t hash;
   };
   static constexpr Pin kPins[] = {
-      {"lab", UINT64_C(0x021c7e94f50d91e5)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
+      {"lab", UINT64_C(0x16b9cdd52eeb4985)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
       {"spill-tilt", UINT64_C(0xad3e783b864ae1f9)}, {"dunk-scoop", UINT64_C(0x9ab8a4685d878433)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
   };

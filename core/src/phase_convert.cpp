@@ -30,11 +30,19 @@ Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uin
       if (!(corner.y > c.pose.position.y + c.level)) return Place::Container(k);
       continue;
     }
+    if (!(q.y < c.half_height)) continue;  // above the rim's plane: not in or through it
+    const Vec3<R> q0 = c.rotation.TransposeMul(e);
     // The wall rule is not for liquid leaving the container it poured from: its ring
     // straddles that container's rim when it is made.
-    if (!from_here && q.y < c.half_height &&
-        Container_Contains(c.geometry, c.rotation.TransposeMul(e))) {
-      return Place::Container(k);
+    if (!from_here && Container_Contains(c.geometry, q0)) return Place::Container(k);
+    // The swept rule: a corner that crossed the rim's plane downwards inside the opening
+    // this step and is outside now went through the container (its liquid, or its bottom)
+    // within the step; a fast stream must not pass through a shallow tray.
+    if (q0.y > c.half_height) {
+      const R t = (q0.y - c.half_height) / (q0.y - q.y);
+      Vec3<R> at = q0 + (q - q0) * t;
+      at.y = c.half_height;
+      if (Container_Contains(c.geometry, at)) return Place::Container(k);
     }
   }
   if (!(corner.y > w.ground_y_)) return Place::Ground();
