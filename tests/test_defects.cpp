@@ -9,6 +9,7 @@
 #include <string>
 
 #include "real_names.h"
+#include "shizuku/envelope.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 
@@ -70,13 +71,13 @@ TYPED_TEST(Defect, CupBelowATankStaysEmpty) {
       {9.5, 3.2, 2, 9000},  // the tank's outer bottom just above the cup's rim
   };
   for (const Case& k : cases) {
-    const SceneDesc d = ParseOk(
-        Fmt("[scene]\nstep_hz = 60\n[container tank]\nshape = box\nsize = 30 10 30\n"
-            "wall = 0.5\nposition = 0 %g 0\nvolume = %g\n",
-            k.tank_y, k.tank_ml) +
-        Fmt("[container cup]\nshape = cylinder\nradius = 3\nheight = 6\nwall = 0.2\n"
-            "position = %g %g 0\nmovable = yes\n",
-            k.dx, k.cup_y));
+    const SceneDesc d =
+        ParseOk(Fmt("[scene]\nstep_hz = 60\n[container tank]\nshape = box\nsize = 30 10 30\n"
+                    "wall = 0.5\nposition = 0 %g 0\nvolume = %g\n",
+                    k.tank_y, k.tank_ml) +
+                Fmt("[container cup]\nshape = cylinder\nradius = 3\nheight = 6\nwall = 0.2\n"
+                    "position = %g %g 0\nmovable = yes\n",
+                    k.dx, k.cup_y));
     World<R>& w = Make<R>(d);
     Run(w, 120);
     EXPECT_EQ(w.container(1).volume_ul, 0) << "tank at y = " << k.tank_y;
@@ -98,7 +99,6 @@ TYPED_TEST(Defect, CupInsideATankStillScoops) {
   EXPECT_EQ(w.container(1).dipped_into, 0);
   EXPECT_GT(w.container(1).volume_ul, 100000);  // its rim 1.4 cm under the surface
 }
-
 
 // ---- Scooping from deep under a surface ----------------------------------------------------
 
@@ -128,11 +128,10 @@ TEST(DefectScoop, FixedAndDoubleScoopTheSameAtAnyDepth) {
     const double dbl = static_cast<double>(ScoopedAfter<double>(depth, 2));
     ASSERT_GT(dbl, 1000) << "depth " << depth;
     ASSERT_LT(dbl, 150000) << "depth " << depth << ": full already, nothing compared";
-    EXPECT_NEAR(fixed / dbl, 1.0, 0.01) << "depth " << depth << " cm: fixed " << fixed
-                                        << " uL, double " << dbl << " uL";
+    EXPECT_NEAR(fixed / dbl, 1.0, 0.01)
+        << "depth " << depth << " cm: fixed " << fixed << " uL, double " << dbl << " uL";
   }
 }
-
 
 // ---- A fast stream does not pass through a shallow tray ----------------------------------
 
@@ -147,11 +146,11 @@ TYPED_TEST(Defect, NoStreamFromAnyHeightPassesThroughATray) {
   for (int hz : {30, 60, 240}) {
     for (double depth : {1.0, 3.0, 6.0}) {
       for (double height : {12.0, 30.0, 70.0, 133.0, 300.0, 700.0, 1500.0}) {
-        const SceneDesc d = ParseOk(
-            Fmt("[scene]\nstep_hz = %g\nduration = 30\n[container tray]\nshape = box\n"
-                "size = 60 %g 60\nwall = 0.5\nposition = 7 %g -3\n",
-                hz, depth, depth / 2 + 0.5) +
-            Fmt("[source tap]\nposition = 0 %g 0\nrate = 50\nopen = 0-1\n", height));
+        const SceneDesc d =
+            ParseOk(Fmt("[scene]\nstep_hz = %g\nduration = 30\n[container tray]\nshape = box\n"
+                        "size = 60 %g 60\nwall = 0.5\nposition = 7 %g -3\n",
+                        hz, depth, depth / 2 + 0.5) +
+                    Fmt("[source tap]\nposition = 0 %g 0\nrate = 50\nopen = 0-1\n", height));
         World<R>& w = Make<R>(d);
         // Long enough for the last of it to fall 1500 cm (1.75 s), at every rate.
         Run(w, hz * 4);
@@ -166,6 +165,139 @@ TYPED_TEST(Defect, NoStreamFromAnyHeightPassesThroughATray) {
     }
   }
   EXPECT_EQ(cases, 63);
+}
+
+// ---- Runaway liquid is spilled, the same in every scalar type --------------------------
+
+// Before: liquid that flew away from everything was never counted. In Q16.16 its position
+// wrapped round the world (a stream shot towards +x arrived in a tank at -x); in float and
+// double it stayed "falling" for ever. Now the world has bounds (the scene's box plus a
+// margin), and liquid leaving them is spilled on the ground.
+TYPED_TEST(Defect, RunawayLiquidIsSpilledInEveryScalarType) {
+  using R = TypeParam;
+  struct Case {
+    const char* velocity;
+    const char* gravity;
+  } const cases[] = {
+      {"9000 0 0", "0 0 0"},     // the example: shot towards +x, a tank waiting at -x
+      {"-9000 0 0", "0 0 0"},    // towards -x, over the tank
+      {"0 0 9000", "0 0 0"},     // towards +z
+      {"0 0 -700", "0 0 0"},     // slowly towards -z
+      {"0 9000 0", "0 -980 0"},  // straight up, faster than fixed point could hold its rise
+      {"300 50 0", "0 980 0"},   // gravity upwards: it falls into the sky
+      {"0 0 0", "5 0 -3"},       // a sideways gravity, from rest
+  };
+  for (const Case& k : cases) {
+    const SceneDesc d = ParseOk(
+        std::string("[scene]\nstep_hz = 60\ngravity = ") + k.gravity +
+        "\nground_y = -1000\n"
+        "[container tank]\nshape = box\nsize = 30 10 30\nwall = 0.5\nposition = -3000 5.5 0\n"
+        "[source tap]\nposition = 0 20 0\nrate = 30\nopen = 0-1\nvelocity = " +
+        k.velocity + "\n");
+    World<R>& w = Make<R>(d);
+    Run(w, 60 * 120);  // two minutes: at 7 m/s it is 840 m away
+    const VolumeLedger l = w.Ledger();
+    EXPECT_EQ(l.falling_ul, 0) << k.velocity << " / " << k.gravity;
+    EXPECT_EQ(l.ground_ul, 30000) << k.velocity << " / " << k.gravity;
+    EXPECT_EQ(w.container(0).volume_ul, 0) << k.velocity << " / " << k.gravity;
+  }
+}
+
+// Bounds come from the scene, the same integers for every scalar type, and hold what the
+// scene holds: liquid inside them is not spilled.
+TYPED_TEST(Defect, BoundsHoldTheScene) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(
+      "[scene]\nstep_hz = 60\n[container far]\nshape = cylinder\nradius = 4\nheight = 10\n"
+      "position = 9000 5 -9000\n[source tap]\nposition = -9000 8000 9000\nrate = 1\n");
+  World<R>& w = Make<R>(d);
+  const Vec3<R> lo = w.bounds_min(), hi = w.bounds_max();
+  EXPECT_LE(ToDouble(lo.x), -9000.0);
+  EXPECT_GE(ToDouble(hi.x), 9004.0);
+  EXPECT_GE(ToDouble(hi.y), 8000.0);
+  EXPECT_LE(ToDouble(lo.y), 0.0);
+  EXPECT_LE(ToDouble(lo.z), -9004.0);
+  EXPECT_GE(ToDouble(hi.z), 9000.0);
+  // Fixed point must never wrap before a particle is found outside: within +-16000 cm.
+  for (double v : {ToDouble(lo.x), ToDouble(lo.y), ToDouble(lo.z), ToDouble(hi.x), ToDouble(hi.y),
+                   ToDouble(hi.z)}) {
+    EXPECT_LE(std::fabs(v), 16000.0);
+  }
+}
+
+// ---- Tube radii of very large particles -------------------------------------------------
+
+// Before: in Q16.16, 3 V / pi wrapped for a particle over about 10.9 L, so the envelope of a
+// large pour enclosed nothing. Now every scalar type gives the same radius at every volume,
+// and the radius scales as it must: a piece s times as long holding s^3 times the volume is
+// s times as wide.
+TEST(DefectTubeRadius, LargeParticlesInEveryScalarType) {
+  const double one_litre_r[2] = {Envelope_TubeRadius<double>(1000000, 0.0, 2, 0.0, 0.02),
+                                 Envelope_TubeRadius<double>(1000000, 3.0, 1, 0.0, 0.02)};
+  for (int32_t litres : {1, 3, 5, 10, 11, 20, 32, 100, 1000, 2000}) {
+    const int32_t ul = litres * 1000000;
+    const double s = std::cbrt(static_cast<double>(litres));
+    for (int shape = 0; shape < 2; ++shape) {
+      const double length = shape == 0 ? 0.0 : 3.0 * s;
+      const int caps = shape == 0 ? 2 : 1;
+      const double d = Envelope_TubeRadius<double>(ul, length, caps, 0.0, 0.02);
+      const double f = ToDouble(
+          Envelope_TubeRadius<Fixed>(ul, Lit<Fixed>(length), caps, Fixed(), Lit<Fixed>(0.02)));
+      const double fl =
+          Envelope_TubeRadius<float>(ul, static_cast<float>(length), caps, 0.0f, 0.02f);
+      EXPECT_NEAR(d / s, one_litre_r[shape], 1e-3 * one_litre_r[shape])
+          << litres << " L, shape " << shape;
+      EXPECT_NEAR(f / d, 1.0, 0.005) << litres << " L, shape " << shape;
+      EXPECT_NEAR(fl / d, 1.0, 1e-5) << litres << " L, shape " << shape;
+    }
+  }
+}
+
+// ---- Very fast container motion ---------------------------------------------------------
+
+// Before: a partly filled container moved 168 cm in 1/240 s while tilting wrapped the rim
+// velocity in Q16.16 (40320 cm/s and more). Speeds are now limited to kMaxSpeedCmS in
+// every scalar type, so the liquid it throws goes the same way in all three.
+template <class R>
+void FastTrack(int64_t out[3], double max_speed[1]) {
+  const SceneDesc d = ParseOk(
+      "[scene]\nstep_hz = 240\n[container cup]\nshape = cylinder\nradius = 4\nheight = 10\n"
+      "wall = 0.3\nposition = 0 20 0\nvolume = 300\nmovable = yes\n"
+      "[track cup]\n0 0 20 0 0 0 0\n0.004166 168 20 0 60 0 0\n0.008333 336 20 0 120 0 0\n"
+      "0.1 336 20 0 0 0 0\n"
+      "[container catch]\nshape = box\nsize = 100 5 50\nwall = 0.5\nposition = 320 3 0\n");
+  World<R>& w = Make<R>(d);
+  max_speed[0] = 0;
+  for (int step = 0; step < 240 * 10; ++step) {
+    Run(w, 1);
+    for (uint16_t s = 1; s <= w.particles().capacity(); ++s) {
+      if (!w.particles().AliveAt(s)) continue;
+      const KeyParticle<R>& p = w.particles().At(s);
+      for (R c : {p.position.x - p.previous.x, p.position.y - p.previous.y,
+                  p.position.z - p.previous.z}) {
+        max_speed[0] = std::fmax(max_speed[0], std::fabs(ToDouble(c)) * 240);
+      }
+    }
+  }
+  EXPECT_EQ(w.Ledger().falling_ul, 0);
+  out[0] = w.container(0).volume_ul;
+  out[1] = w.container(1).volume_ul;
+  out[2] = w.Ledger().ground_ul;
+}
+
+TEST(DefectFastTrack, LiquidThrownTheSameWayInFixedAndDouble) {
+  int64_t f[3], d[3];
+  double fs[1], ds[1];
+  FastTrack<Fixed>(f, fs);
+  FastTrack<double>(d, ds);
+  // The speed limit holds (a step's gravity on top of it at most).
+  EXPECT_LE(fs[0], kMaxSpeedCmS + 10);
+  EXPECT_LE(ds[0], kMaxSpeedCmS + 10);
+  EXPECT_GT(d[1], 10000) << "what pours once it stops lands in the catch";
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(static_cast<double>(f[k]), static_cast<double>(d[k]), 3000.0)
+        << "place " << k << ": fixed " << f[k] << " uL, double " << d[k] << " uL";
+  }
 }
 
 }  // namespace

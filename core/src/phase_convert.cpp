@@ -45,11 +45,15 @@ Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uin
       if (Container_Contains(c.geometry, at)) return Place::Container(k);
     }
   }
-  if (!(corner.y > w.ground_y_)) return Place::Ground();
-  // Far outside any scene (a flung container): the liquid counts as spilled.
-  const R far = FromInt<R>(30000);
-  if (Abs(corner.x) > far || Abs(corner.z) > far || corner.y > far) return Place::Ground();
+  if (!(corner.y > w.ground_y_) || !InBounds(w, corner)) return Place::Ground();
   return Place::Nowhere();
+}
+
+template <class R>
+bool WorldPhases<R>::InBounds(const W& w, Vec3<R> p) {
+  const Vec3<R>& lo = w.bounds_min_;
+  const Vec3<R>& hi = w.bounds_max_;
+  return !(p.x < lo.x || p.y < lo.y || p.z < lo.z || p.x > hi.x || p.y > hi.y || p.z > hi.z);
 }
 
 template <class R>
@@ -66,6 +70,14 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   KeyParticle<R>& p =
       self.kind == PlaceKind::kDroplet ? w.droplets_.At(self.index) : w.particles_.At(self.index);
   const int corners = w.params_.corners;
+  if (!InBounds(w, p.position)) {
+    // Runaway: it left the world's bounds, away from everything. All of it is spilled, in
+    // every scalar type alike (in Q16.16 it would soon wrap round the world).
+    if (p.absorbed == 0) p.entry_volume_ul = p.volume_ul;
+    p.absorbed = static_cast<uint16_t>((1u << corners) - 1u);
+    Transfer(w, self, Place::Ground(), p.volume_ul);
+    return Place::Ground();
+  }
   const Vec3<R> motion = p.position - p.previous;
   if (p.origin != kOriginTap && (p.flags & kParticleLeftOrigin) == 0) {
     // Liquid poured from a container may enter it again only once its whole ring has been
@@ -145,6 +157,7 @@ void WorldPhases<R>::Convert(W& w) {
 #define SHIZUKU_X(R)                                                                            \
   template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \
   template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                             \
+  template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                             \
   template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool); \
   template void WorldPhases<R>::Convert(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)

@@ -46,12 +46,13 @@ void WorldPhases<R>::EmitOverflow(W& w) {
     if (excess > 0) {
       // Initial velocity (MODEL.md §4): the rim point's own motion plus a small spill
       // speed along the rim's downhill direction.
+      // Within the speed limit: a container tilted fast while moving fast must not wrap.
       const Vec3<R> moved = c.rotation * c.outflow_local - c.previous_rotation * c.outflow_local;
-      velocity = velocity + moved / w.dt_;
+      velocity = SatAdd(velocity, SatDiv(moved, w.dt_));
       const Vec3<R> rim_centre = c.pose.position + c.rotation * Vec3<R>{R(), c.half_height, R()};
       Vec3<R> out = c.outflow_world - rim_centre;
       out.y = R();
-      velocity = velocity + Normalize(out) * w.params_.spill_speed;
+      velocity = LimitSpeed(SatAdd(velocity, Normalize(out) * w.params_.spill_speed));
     } else {
       excess = 0;
     }

@@ -25,7 +25,10 @@ void WorldPhases<R>::Tracks(W& w) {
     ContainerState<R>& c = w.containers_[i];
     c.previous_rotation = c.rotation;
     if (c.pose_pending) {
-      c.velocity = (c.pending.position - c.pose.position) * FromInt<R>(w.step_hz_);
+      // The move over the step, within the speed limit (a pose far from the last one,
+      // a tracker's jump, must not wrap in Q16.16).
+      c.velocity =
+          LimitSpeed(SatScale(SatSub(c.pending.position, c.pose.position), FromInt<R>(w.step_hz_)));
       c.pose = c.pending;
       c.rotation = Mat3_FromTilt<R>(c.pose.theta, c.pose.phi, c.pose.psi);
       c.pose_pending = false;
@@ -69,6 +72,8 @@ void WorldPhases<R>::UpdateTrack(const W& w, ContainerState<R>* c) {
     deg[j] = LerpTime(a.deg_e6[j], b.deg_e6[j], dt, span);
     // cm/s x 10^6 = (cm x 10^6 per µs) x 10^6; |delta| < 2^35, so scale in two steps.
     vel[j] = (b.pos_e6[j] - a.pos_e6[j]) * 1000 / (b.t_us - a.t_us) * 1000;
+    const int64_t limit = int64_t{kMaxSpeedCmS} * 1000000;
+    vel[j] = vel[j] > limit ? limit : vel[j] < -limit ? -limit : vel[j];
   }
   SetPose(c, pos, deg);
   c->velocity = Vec3FromE6<R>(vel);

@@ -268,7 +268,7 @@ enum SourceKey { kSoPosition, kSoRate, kSoVelocity, kSoColor, kSoOpen, kSoCount 
 inline constexpr KeyInfo kSourceKeys[kSoCount] = {
     {"position", 3, false, -10000 * kE6, 10000 * kE6, "x y z"},
     {"rate", 1, false, 0, 5000 * kE6, nullptr},
-    {"velocity", 3, false, -100000 * kE6, 100000 * kE6, "x y z"},
+    {"velocity", 3, false, -kMaxSpeedCmS* kE6, kMaxSpeedCmS* kE6, "x y z"},
     {"color", 4, false, 0, kE6, "r g b a"},
     {"open", 0, false, 0, 0, nullptr},
 };

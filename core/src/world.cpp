@@ -58,6 +58,44 @@ void Dimensions(const ContainerDesc& d, R* sphere, R* opening, R* half_height) {
   *sphere = Length(Vec3<R>{rmax + wall, hh + wall, R()});
 }
 
+// The box liquid may fly in, from the scene's exact numbers (the same integers for every
+// scalar type): its containers (each as a cube of its largest dimension about C), sources,
+// track keys and the ground, grown by kBoundsMarginCm and kept inside +-kWorldLimitCm so
+// that a Q16.16 position never wraps before a particle is found outside.
+void SceneBoundsE6(const SceneDesc& d, int64_t lo[3], int64_t hi[3]) {
+  constexpr int64_t kE6 = 1000000;
+  for (int k = 0; k < 3; ++k) lo[k] = INT64_MAX, hi[k] = INT64_MIN;
+  auto add = [&](const Dec3& p, int64_t reach) {
+    const int64_t v[3] = {p.x.e6, p.y.e6, p.z.e6};
+    for (int k = 0; k < 3; ++k) {
+      if (v[k] - reach < lo[k]) lo[k] = v[k] - reach;
+      if (v[k] + reach > hi[k]) hi[k] = v[k] + reach;
+    }
+  };
+  for (int i = 0; i < d.container_count; ++i) {
+    const ContainerDesc& c = d.containers[i];
+    int64_t reach = c.radius.e6;
+    const int64_t dims[] = {c.radius_bottom.e6, c.radius_top.e6, c.height.e6,
+                            c.size.x.e6,        c.size.y.e6,     c.size.z.e6};
+    for (int64_t v : dims) reach = v > reach ? v : reach;
+    for (int k = 0; k < c.profile_count; ++k) {
+      reach = c.profile_z[k].e6 > reach ? c.profile_z[k].e6 : reach;
+      reach = c.profile_r[k].e6 > reach ? c.profile_r[k].e6 : reach;
+    }
+    reach += c.wall.e6;
+    add(c.position, reach);
+    for (int k = 0; k < c.track_count; ++k) add(d.track_keys[c.track_first + k].position, reach);
+  }
+  for (int i = 0; i < d.source_count; ++i) add(d.sources[i].position, 0);
+  add(Dec3{Dec{0}, d.ground_y, Dec{0}}, 0);  // the ground below (and the origin, if empty)
+  for (int k = 0; k < 3; ++k) {
+    lo[k] -= kBoundsMarginCm * kE6;
+    hi[k] += kBoundsMarginCm * kE6;
+    if (lo[k] < -kWorldLimitCm * kE6) lo[k] = -kWorldLimitCm * kE6;
+    if (hi[k] > kWorldLimitCm * kE6) hi[k] = kWorldLimitCm * kE6;
+  }
+}
+
 }  // namespace
 
 template <class R>
@@ -102,6 +140,10 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
            FromRatio<R>(desc.gravity.y.e6, hz2 * 1000000),
            FromRatio<R>(desc.gravity.z.e6, hz2 * 1000000)};
   ground_y_ = FromE6<R>(desc.ground_y.e6);
+  int64_t lo[3], hi[3];
+  SceneBoundsE6(desc, lo, hi);
+  bounds_min_ = Vec3FromE6<R>(lo);
+  bounds_max_ = Vec3FromE6<R>(hi);
   rng_state_ = desc.seed != 0 ? desc.seed : 0x9e3779b9u;
   features_ = desc.features;
   capacity_ = capacity != nullptr ? *capacity : World_DefaultCapacity(desc);

@@ -108,6 +108,8 @@ struct WorldPhases {
   /// Converts the corners of one ring; returns the place of its first contact if that
   /// happened now, else nowhere (phase_convert.cpp).
   static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment);
+  /// Whether a point lies inside the world's bounds (liquid outside them is spilled).
+  static bool InBounds(const W& w, Vec3<R> p);
   /// The height of the surface of a place a particle landed in, cm.
   static R SurfaceHeight(const W& w, Place target);
 
@@ -178,6 +180,43 @@ constexpr int64_t ToMicros(Dec seconds) {
 }
 
 constexpr double kPi = 3.14159265358979323846;
+
+/// a - b, a * k, a / k and a + b for vectors, saturating in Q16.16 (plain for float and
+/// double).
+template <class R>
+Vec3<R> SatSub(Vec3<R> a, Vec3<R> b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <>
+inline Vec3<Fixed> SatSub<Fixed>(Vec3<Fixed> a, Vec3<Fixed> b) {
+  return {Fixed_SatSub(a.x, b.x), Fixed_SatSub(a.y, b.y), Fixed_SatSub(a.z, b.z)};
+}
+template <class R>
+Vec3<R> SatScale(Vec3<R> a, R k) {
+  return {SatMul(a.x, k), SatMul(a.y, k), SatMul(a.z, k)};
+}
+template <class R>
+Vec3<R> SatDiv(Vec3<R> a, R k) {
+  return {a.x / k, a.y / k, a.z / k};
+}
+template <>
+inline Vec3<Fixed> SatDiv<Fixed>(Vec3<Fixed> a, Fixed k) {
+  return {Fixed_SatDiv(a.x, k), Fixed_SatDiv(a.y, k), Fixed_SatDiv(a.z, k)};
+}
+template <class R>
+Vec3<R> SatAdd(Vec3<R> a, Vec3<R> b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <>
+inline Vec3<Fixed> SatAdd<Fixed>(Vec3<Fixed> a, Vec3<Fixed> b) {
+  return {Fixed_SatAdd(a.x, b.x), Fixed_SatAdd(a.y, b.y), Fixed_SatAdd(a.z, b.z)};
+}
+/// A velocity within the world's speed limit, each component within +-kMaxSpeedCmS.
+template <class R>
+Vec3<R> LimitSpeed(Vec3<R> v) {
+  const R m = FromInt<R>(kMaxSpeedCmS);
+  return {Clamp(v.x, -m, m), Clamp(v.y, -m, m), Clamp(v.z, -m, m)};
+}
 
 /// Explicit instantiation of a WorldPhases member for the three scalar types.
 #define SHIZUKU_FOR_EACH_REAL(X) X(Fixed) X(float) X(double)

@@ -11,6 +11,11 @@
 
 namespace shizuku {
 
+/// The world's speed limit, cm/s per component (100 m/s): a source's velocity may not
+/// exceed it, and the velocities of containers and of the liquid they pour are limited to
+/// it, in every scalar type alike (Q16.16 holds up to 32767).
+constexpr int kMaxSpeedCmS = 10000;
+
 /// Build capacities of a scene description (compile-time; a scene above them is an error).
 constexpr int kMaxContainers = 16;
 constexpr int kMaxSources = 8;

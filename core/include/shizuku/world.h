@@ -35,6 +35,11 @@ enum class WorldError : uint8_t {
 };
 const char* WorldError_Text(WorldError e);
 
+/// How far beyond the scene's box (its containers, sources, tracks and ground) liquid may
+/// fly before it counts as spilled, cm; the bounds never reach past +-kWorldLimitCm.
+constexpr int kBoundsMarginCm = 1000;
+constexpr int kWorldLimitCm = 16000;
+
 /// ContainerState::dipped_into of a container not dipped into another.
 constexpr int8_t kNotDipped = -1;
 
@@ -214,6 +219,9 @@ class World {
   R ring_sin(int k) const { return ring_sin_[k]; }
   /// Ring corner distance over tube radius (the A-gon holds pi r^2).
   R ring_scale() const { return ring_scale_; }
+  /// The box liquid may fly in (cm, world); what leaves it is spilled on the ground.
+  Vec3<R> bounds_min() const { return bounds_min_; }
+  Vec3<R> bounds_max() const { return bounds_max_; }
   /// µL that left the world's sources so far.
   int64_t emitted_ul() const { return emitted_ul_; }
   int64_t ground_ul() const { return ground_ul_; }
@@ -265,6 +273,7 @@ class World {
   Vec3<R> gravity_{};
   Vec3<R> gdt2_{};  ///< g dt^2, cm
   R ground_y_{};
+  Vec3<R> bounds_min_{}, bounds_max_{};  ///< cm: see bounds_min()
   uint32_t rng_state_ = 1;
   uint32_t features_ = 0;
   WorldCapacity capacity_{};
