@@ -17,6 +17,25 @@ bool StartsWithDigitOrSign(const char* s) {
   return isdigit(static_cast<unsigned char>(s[0])) != 0 || s[0] == '-' || s[0] == '+';
 }
 
+// All of `s` is a decimal number: [+-] digits [. digits] [e [+-] digits], with a digit
+// before or after the point. No space, no hex (strtod reads "0x10"), no nan or inf.
+bool IsDecimal(const char* s) {
+  if (*s == '+' || *s == '-') ++s;
+  int digits = 0;
+  for (; isdigit(static_cast<unsigned char>(*s)) != 0; ++s) ++digits;
+  if (*s == '.') {
+    for (++s; isdigit(static_cast<unsigned char>(*s)) != 0; ++s) ++digits;
+  }
+  if (digits == 0) return false;
+  if (*s == 'e' || *s == 'E') {
+    ++s;
+    if (*s == '+' || *s == '-') ++s;
+    if (isdigit(static_cast<unsigned char>(*s)) == 0) return false;
+    while (isdigit(static_cast<unsigned char>(*s)) != 0) ++s;
+  }
+  return *s == 0;
+}
+
 // Whole decimal digits at `s` (at least one) up to `*end`, in lo..hi.
 bool ParseDigits(const char* s, const char** end, long lo, long hi, long* out) {
   if (isdigit(static_cast<unsigned char>(s[0])) == 0) return false;
@@ -57,9 +76,7 @@ bool Cli_ParseLong(const char* text, long lo, long hi, long* out) {
 }
 
 bool Cli_ParseDouble(const char* text, double lo, double hi, double* out) {
-  if (text == nullptr || text[0] == 0 || isspace(static_cast<unsigned char>(text[0])) != 0) {
-    return false;
-  }
+  if (text == nullptr || !IsDecimal(text)) return false;
   char* end = nullptr;
   errno = 0;
   const double v = strtod(text, &end);

@@ -75,7 +75,8 @@ class CommandLine {
 // The checks behind CommandLine's, without messages or exit: true and the value, or false.
 /// All of `text` is a whole number (decimal, optional sign) in lo..hi.
 bool Cli_ParseLong(const char* text, long lo, long hi, long* out);
-/// All of `text` is a finite number (strtod's decimal forms, no leading space) in lo..hi.
+/// All of `text` is a finite decimal number ([+-] digits [. digits] [e [+-] digits]; no
+/// space, hex, nan or inf; not beyond a double's range) in lo..hi.
 bool Cli_ParseDouble(const char* text, double lo, double hi, double* out);
 /// All of `text` is WxH (decimal digits only), each in lo..hi.
 bool Cli_ParseSize(const char* text, int lo, int hi, int* width, int* height);

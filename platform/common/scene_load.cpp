@@ -9,7 +9,8 @@
 namespace shizuku {
 
 bool Scene_LoadArg(const char* arg, SceneDesc* out, char* message, int message_size) {
-  static char text[1 << 20];  // scene files above 1 MiB are refused
+  constexpr size_t kMaxBytes = size_t{1} << 20;  // scene files above 1 MiB are refused
+  static char text[kMaxBytes + 1];               // one byte more tells a larger file
   struct stat st;
   SceneStatus status{};
   if (stat(arg, &st) != 0) {
@@ -25,7 +26,7 @@ bool Scene_LoadArg(const char* arg, SceneDesc* out, char* message, int message_s
     return false;
   }
   const size_t n = fread(text, 1, sizeof text, f);
-  const bool too_big = n == sizeof text;
+  const bool too_big = n > kMaxBytes;
   const bool failed = ferror(f) != 0;
   fclose(f);
   if (failed || too_big || S_ISDIR(st.st_mode)) {

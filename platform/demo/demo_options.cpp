@@ -33,6 +33,7 @@ constexpr const char* kUsage =
     "  --compare-models N    timing runs, in turn (5 rounds): key particles without and with\n"
     "                        splashes, the conventional model at N particles per mL; full\n"
     "                        frames and the falling liquid's own cost, and their ratios\n"
+    "                        (a larger N than the scene takes is refused, naming the largest)\n"
     "  --no-hud              no heads-up text\n"
     "  --layers LIST         draw only these (timing a layer's cost): comma-separated from\n"
     "                        table,taps,puddle,falling,glass,liquid,hud, or none (default: all)\n"
@@ -144,11 +145,22 @@ RenderLayers ParseLayers(const CommandLine& cl) {
   return chosen;
 }
 
+// X,Y,Z: three numbers as --seconds takes them (Cli_ParseDouble: no space, hex, nan or inf).
 void ParseOrigin(const CommandLine& cl, double p[3]) {
-  char tail = 0;
-  if (sscanf(cl.value(), "%lf,%lf,%lf%c", &p[0], &p[1], &p[2], &tail) != 3 ||
-      !(std::fabs(p[0]) <= 10000 && std::fabs(p[1]) <= 10000 && std::fabs(p[2]) <= 10000)) {
-    cl.FailValue("X,Y,Z (cm, each within +-10000)");
+  const char* s = cl.value();
+  for (int k = 0; k < 3; ++k) {
+    char part[64];
+    const size_t len = strcspn(s, ",");
+    const bool last = k == 2;
+    if (len >= sizeof part || (s[len] == ',') == last) {
+      cl.FailValue("X,Y,Z (cm, each within +-10000)");
+    }
+    memcpy(part, s, len);
+    part[len] = 0;
+    if (!Cli_ParseDouble(part, -10000, 10000, &p[k])) {
+      cl.FailValue("X,Y,Z (cm, each within +-10000)");
+    }
+    s += len + (last ? 0 : 1);
   }
 }
 
