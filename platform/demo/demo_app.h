@@ -61,7 +61,9 @@ struct DemoApp {
   int frame_index;      ///< frames made in this run
   StepClock clock{60, kMaxStepsPerFrame};
   int64_t start_ns, frame_start_ns;
-  bool told_not_movable;
+  /// Pose and tap commands the world refused (no such container or tap, not movable): each
+  /// kind noted once when it first happens, and counted for the end of the run.
+  uint64_t skipped_poses, skipped_taps;
   int status;  ///< the exit status so far
 };
 

@@ -43,15 +43,18 @@ template <class R>
 bool Apply(DemoApp* a, World<R>* w, const InputRecord& r) {
   switch (r.kind) {
     case InputKind::kPose:
-    case InputKind::kTap:
-      if (!Input_Apply(w, r) && r.kind == InputKind::kPose && !a->told_not_movable) {
-        fprintf(stderr,
-                "shizuku-demo: container %d cannot be moved by input (not movable, or the core "
-                "has no World::SetContainerPose)\n",
-                r.index);
-        a->told_not_movable = true;
+    case InputKind::kTap: {
+      if (Input_Apply(w, r)) return true;
+      const bool pose = r.kind == InputKind::kPose;
+      uint64_t* skipped = pose ? &a->skipped_poses : &a->skipped_taps;
+      if ((*skipped)++ == 0) {
+        fprintf(stderr, "shizuku-demo: %s %d %s (such commands are skipped and counted)\n",
+                pose ? "container" : "tap", r.index,
+                pose ? "cannot be moved by input (no such container, or not movable)"
+                     : "cannot be opened or closed by input (no such tap)");
       }
       return true;
+    }
     case InputKind::kReset:
       return InitWorld(a, w);
     case InputKind::kModel:
@@ -149,6 +152,13 @@ void PrintRun(DemoApp* a, const World<R>& w) {
         Renderer_EnvelopeBuffer(a->renderer).vertex_capacity);
   }
   printf("state_hash %016llx\n", static_cast<unsigned long long>(w.StateHash()));
+  if (a->skipped_poses > 0 || a->skipped_taps > 0) {
+    printf(
+        "input: %llu pose and %llu tap commands skipped (no such container or tap, or not "
+        "movable)\n",
+        static_cast<unsigned long long>(a->skipped_poses),
+        static_cast<unsigned long long>(a->skipped_taps));
+  }
   if (a->commands.dropped > 0) {
     printf("input: %llu commands dropped (queue full)\n",
            static_cast<unsigned long long>(a->commands.dropped));

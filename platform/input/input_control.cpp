@@ -43,17 +43,25 @@ bool Emit(Control* c, int i, InputRecord* out) {
   for (int k = 0; k < 3; ++k) {
     c->pos[i][k] = std::fmax(-kInputLogMaxCm, std::fmin(kInputLogMaxCm, c->pos[i][k]));
   }
-  const double lowest = Control_LowestPoint(c, i, c->pos[i], c->ang[i]);
-  if (lowest < c->ground_y) c->pos[i][1] += c->ground_y - lowest;
-  if (c->pos[i][1] > kInputLogMaxCm) c->pos[i][1] = kInputLogMaxCm;
   InputRecord r{};
   r.kind = InputKind::kPose;
   r.index = i;
+  // The angles as sent first, then the height for them; then the position as sent, a
+  // millionth of a cm up if its rounding took the lowest point under the table.
+  for (int k = 0; k < 3; ++k) {
+    r.deg_e6[k] = ToE6(c->ang[i][k]);
+    c->ang[i][k] = static_cast<double>(r.deg_e6[k]) / 1e6;
+  }
+  const double lowest = Control_LowestPoint(c, i, c->pos[i], c->ang[i]);
+  if (lowest < c->ground_y) c->pos[i][1] += c->ground_y - lowest;
+  if (c->pos[i][1] > kInputLogMaxCm) c->pos[i][1] = kInputLogMaxCm;
   for (int k = 0; k < 3; ++k) {
     r.pos_e6[k] = ToE6(c->pos[i][k]);
-    r.deg_e6[k] = ToE6(c->ang[i][k]);
     c->pos[i][k] = static_cast<double>(r.pos_e6[k]) / 1e6;
-    c->ang[i][k] = static_cast<double>(r.deg_e6[k]) / 1e6;
+  }
+  if (Control_LowestPoint(c, i, c->pos[i], c->ang[i]) < c->ground_y - 1e-9 &&
+      r.pos_e6[1] < ToE6(kInputLogMaxCm)) {
+    c->pos[i][1] = static_cast<double>(++r.pos_e6[1]) / 1e6;
   }
   c->held[i] = true;
   *out = r;
@@ -71,40 +79,46 @@ void Control_Init(Control* c, const SceneDesc& scene) {
     const ContainerDesc& d = scene.containers[i];
     c->movable[i] = d.movable;
     c->shape[i] = d.shape;
-    c->wall[i] = E6(d.wall);
-    double rmax = 0;
+    const double w = c->wall[i] = E6(d.wall);
+    // The inner profile as (z from the inner bottom, radius) points.
+    double z[kMaxProfilePoints], r[kMaxProfilePoints];
+    int n = 0;
     switch (d.shape) {
       case Shape::kCylinder:
-        c->half_height[i] = E6(d.height) / 2;
-        c->r_bottom[i] = c->r_top[i] = rmax = E6(d.radius);
-        break;
-      case Shape::kFrustum:
-        c->half_height[i] = E6(d.height) / 2;
-        c->r_bottom[i] = E6(d.radius_bottom);
-        c->r_top[i] = E6(d.radius_top);
-        rmax = std::fmax(c->r_bottom[i], c->r_top[i]);
-        break;
-      case Shape::kProfile: {
-        const int n = d.profile_count;
-        c->half_height[i] = n > 0 ? E6(d.profile_z[n - 1]) / 2 : 0;
-        c->r_bottom[i] = n > 0 ? E6(d.profile_r[0]) : 0;
-        c->r_top[i] = n > 0 ? E6(d.profile_r[n - 1]) : 0;
-        for (int k = 0; k < n; ++k) rmax = std::fmax(rmax, E6(d.profile_r[k]));
+      case Shape::kFrustum: {
+        const bool cyl = d.shape == Shape::kCylinder;
+        n = 2;
+        z[0] = 0, z[1] = E6(d.height);
+        r[0] = E6(cyl ? d.radius : d.radius_bottom);
+        r[1] = E6(cyl ? d.radius : d.radius_top);
         break;
       }
+      case Shape::kProfile:
+        n = d.profile_count < kMaxProfilePoints ? d.profile_count : kMaxProfilePoints;
+        for (int k = 0; k < n; ++k) z[k] = E6(d.profile_z[k]), r[k] = E6(d.profile_r[k]);
+        break;
       case Shape::kBox:
         c->half[i][0] = E6(d.size.x) / 2;
-        c->half[i][1] = c->half_height[i] = E6(d.size.y) / 2;
+        c->half[i][1] = E6(d.size.y) / 2;
         c->half[i][2] = E6(d.size.z) / 2;
         break;
     }
-    const double w = c->wall[i];
     if (d.shape == Shape::kBox) {
       const double hx = c->half[i][0] + w, hy = c->half[i][1] + w, hz = c->half[i][2] + w;
       c->radius[i] = std::sqrt(hx * hx + hy * hy + hz * hz);
-    } else {
-      const double hy = c->half_height[i] + w, r = rmax + w;
-      c->radius[i] = std::sqrt(hy * hy + r * r);
+    } else if (n > 0) {
+      // C is the midpoint of the inner axis; the outer bottom lies a wall below the inner one.
+      const double half_height = z[n - 1] / 2;
+      c->ring_count[i] = n + 1;
+      c->ring_y[i][0] = -half_height - w;
+      c->ring_r[i][0] = r[0] + w;
+      for (int k = 0; k < n; ++k) {
+        c->ring_y[i][k + 1] = z[k] - half_height;
+        c->ring_r[i][k + 1] = r[k] + w;
+      }
+      for (int k = 0; k <= n; ++k) {
+        c->radius[i] = std::fmax(c->radius[i], std::hypot(c->ring_y[i][k], c->ring_r[i][k]));
+      }
     }
     c->pos[i][0] = E6(d.position.x);
     c->pos[i][1] = E6(d.position.y);
@@ -222,10 +236,11 @@ double Control_LowestPoint(const Control* c, int i, const double pos[3], const d
   double a[3];
   Rotate(ang, up, a);
   const double spread = std::sqrt(std::fmax(0.0, 1 - a[1] * a[1]));
-  const double hb = c->half_height[i] + w, ht = c->half_height[i];
-  const double bottom = pos[1] - a[1] * hb - (c->r_bottom[i] + w) * spread;
-  const double rim = pos[1] + a[1] * ht - (c->r_top[i] + w) * spread;
-  return std::fmin(bottom, rim);
+  double lowest = 1e300;
+  for (int k = 0; k < c->ring_count[i]; ++k) {
+    lowest = std::fmin(lowest, pos[1] + a[1] * c->ring_y[i][k] - c->ring_r[i][k] * spread);
+  }
+  return lowest < 1e300 ? lowest : pos[1];
 }
 
 }  // namespace shizuku

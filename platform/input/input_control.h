@@ -27,9 +27,13 @@ struct Control {
   bool movable[kMaxContainers];
   double radius[kMaxContainers];  ///< cm, bounding sphere about C (picking)
   Shape shape[kMaxContainers];
-  double half_height[kMaxContainers], wall[kMaxContainers];
-  double r_bottom[kMaxContainers], r_top[kMaxContainers];  ///< inner radii (revolution)
-  double half[kMaxContainers][3];                          ///< box inner half extents
+  double wall[kMaxContainers];
+  /// Revolution shapes: the outer surface's rings, bottom first: the outer bottom's edge,
+  /// then one per profile point (inner radius + wall). y along the axis from C, r outer.
+  int ring_count[kMaxContainers];
+  double ring_y[kMaxContainers][kMaxProfilePoints + 1];
+  double ring_r[kMaxContainers][kMaxProfilePoints + 1];
+  double half[kMaxContainers][3];  ///< box inner half extents
   double ground_y;
 
   int selected;                   ///< -1: none movable
@@ -79,7 +83,8 @@ bool Control_Tilt(Control* c, double dtheta, double dphi, InputRecord* out);
 /// Sets a container's pose outright (the tracker), kept above the table.
 bool Control_SetPose(Control* c, int i, const double pos[3], const double ang[3], InputRecord* out);
 
-/// The lowest y of container i's outer surface at a pose (cm).
+/// The lowest y of container i's outer surface at a pose (cm): its lowest box corner, or its
+/// lowest outer ring (the outer surface is straight between rings, so one of them holds it).
 double Control_LowestPoint(const Control* c, int i, const double pos[3], const double ang[3]);
 
 /// Applies a pose or tap command to the world (reset, splash and end are the caller's).

@@ -325,7 +325,15 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
   rewind(r->file);
   InputRecord rec{};
   int64_t last = 0;
+  int end_line = 0;
   while (ReadRecord(r, &rec)) {
+    if (end_line > 0) {
+      // A replay stops at `end`: what follows would never be applied.
+      snprintf(r->error, sizeof r->error, "%s:%d: a record after the log's end (line %d)", path,
+               r->line, end_line);
+      r->failed = true;
+      break;
+    }
     if (rec.step < last) {
       snprintf(r->error, sizeof r->error, "%s:%d: step %lld comes after step %lld", path, r->line,
                static_cast<long long>(rec.step), static_cast<long long>(last));
@@ -333,7 +341,10 @@ bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_
       break;
     }
     last = rec.step;
-    if (rec.kind == InputKind::kEnd) r->end_step = rec.step;
+    if (rec.kind == InputKind::kEnd) {
+      r->end_step = rec.step;
+      end_line = r->line;
+    }
   }
   if (r->failed) return Refuse(r, error, n, r->error);
   // What wrote it: the second line, when it is a comment.

@@ -83,7 +83,8 @@ struct InputLogReader {
   char error[512];
 };
 /// Opens a log and finds its `end` step. False, with a one-line message, on any bad line,
-/// a read error, or a file that does not start with `# shizuku input log 1`. A pipe or
+/// a record after `end`, a read error, or a file that does not start with
+/// `# shizuku input log 1`. A pipe or
 /// other stream that cannot be read twice is spooled to a temporary file first.
 bool InputLogReader_Open(InputLogReader* r, const char* path, char* error, size_t n);
 /// The next record to apply before `step`: true and fills `out` while there is one whose

@@ -208,7 +208,12 @@ bool OpenLine(TrackerDevice* t) {
   const unsigned speed = Tracker_BaudConstant(t->config.baud);
   const int fd = open(t->path, O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
-    snprintf(t->error, sizeof t->error, "tracker: cannot open %s: %s", t->path, strerror(errno));
+    const int e = errno;
+    // A directory (or a path through a file) never becomes a serial line: hopeless, as a
+    // file is. A path that does not exist yet may (the adapter not plugged in): retried.
+    t->not_a_line = e == EISDIR || e == ENOTDIR;
+    snprintf(t->error, sizeof t->error, "tracker: cannot open %s: %s%s", t->path, strerror(e),
+             t->not_a_line ? " (not a serial line)" : "");
     return false;
   }
   struct termios tio;

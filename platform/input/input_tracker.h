@@ -87,7 +87,7 @@ struct TrackerDevice {
   uint64_t connects;  ///< successful opens
   uint64_t unplugs;   ///< losses of the device (EIO, hang-up, ENODEV)
   char error[384];    ///< why the last open or read failed
-  bool not_a_line;    ///< the path opened but is no serial line (a file, /dev/null): hopeless
+  bool not_a_line;    ///< the path is no serial line (a file, /dev/null, a directory): hopeless
 };
 
 /// The baud rate's termios constant, or 0 if the rate is not one a tracker uses.
