@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
+
+#include "shizuku/world.h"
 
 namespace shizuku {
 namespace {
@@ -17,6 +20,35 @@ double MedianOfRounds(double* v) {
 }
 
 }  // namespace
+
+namespace {
+
+bool Fits(SceneDesc* conventional, int per_ml, size_t world_bytes) {
+  conventional->particles_per_ml = per_ml;
+  return World<Fixed>::BufferBytes(*conventional) <= world_bytes &&
+         World<float>::BufferBytes(*conventional) <= world_bytes &&
+         World<double>::BufferBytes(*conventional) <= world_bytes &&
+         World_DefaultCapacity(*conventional).grains <= kRenderEnvelopeMaxVertices / 4;
+}
+
+}  // namespace
+
+int CompareModels_LargestPerMl(const SceneDesc& scene, size_t world_bytes) {
+  // A SceneDesc is tens of KiB: the copy goes on the heap. Both needs grow with N.
+  std::unique_ptr<SceneDesc> conventional(new SceneDesc(scene));
+  conventional->model = ModelKind::kConventional;
+  int lo = 0, hi = 1000;  // Fits(lo) (or lo = 0); the answer is in lo..hi
+  if (Fits(conventional.get(), hi, world_bytes)) return hi;
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    if (Fits(conventional.get(), mid, world_bytes)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
 
 void CompareModels_Begin(CompareModels* c, int per_ml, const SceneDesc& scene) {
   *c = CompareModels{};

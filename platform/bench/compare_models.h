@@ -12,6 +12,7 @@
 // the table. Each call is quick: the runs go frame by frame through the demo's app loop.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "platform/display/display.h"
@@ -46,6 +47,11 @@ struct CompareModels {
   double falling[kCompareVariants][4][kCompareRounds];  ///< total, steps, geometry, pass
 };
 
+/// The largest N (1..1000) the comparison can run `scene` at, 0 if none: the conventional
+/// run's world fits `world_bytes` in every scalar type (World<R>::BufferBytes), and every
+/// particle its pool may hold fits the renderer's largest falling-liquid buffer
+/// (kRenderEnvelopeMaxVertices / 4 quads: a particle left undrawn spoils the run).
+int CompareModels_LargestPerMl(const SceneDesc& scene, size_t world_bytes);
 void CompareModels_Begin(CompareModels* c, int per_ml, const SceneDesc& scene);
 /// Sets up the next run: the scene the world is built from (splashes, model, N) and whether
 /// the renderer times the falling pass. False when every run is done: the scene and the

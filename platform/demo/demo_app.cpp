@@ -62,6 +62,10 @@ int OpenOutputsAndDevices(DemoApp* a) {
   const char* dir = o.out;
   if (dir == nullptr && a->headless && !o.bench) dir = "shizuku-frames";
   if (dir != nullptr) {
+    if (!FrameFiles_MakeDir(dir, error, sizeof error)) {  // --out names no directory
+      fprintf(stderr, "shizuku-demo: --out: %s\n", error);
+      return 2;
+    }
     if (!FrameFiles_Open(&a->files, dir, a->display->width, a->display->height, error,
                          sizeof error)) {
       fprintf(stderr, "shizuku-demo: %s\n", error);

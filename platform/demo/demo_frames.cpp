@@ -13,32 +13,6 @@
 namespace shizuku {
 namespace {
 
-bool MakeDirs(const char* path, char* error, size_t n) {
-  char buf[1024];
-  if (snprintf(buf, sizeof buf, "%s", path) >= static_cast<int>(sizeof buf)) {
-    snprintf(error, n, "--out: the path is longer than %zu characters", sizeof buf - 1);
-    return false;
-  }
-  for (char* p = buf + 1;; ++p) {
-    const bool end = *p == 0;
-    if (*p == '/' || end) {
-      *p = 0;
-      if (mkdir(buf, 0755) != 0 && errno != EEXIST) {
-        snprintf(error, n, "%.300s: cannot create: %s", buf, strerror(errno));
-        return false;
-      }
-      if (end) break;
-      *p = '/';
-    }
-  }
-  struct stat st;
-  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
-    snprintf(error, n, "%.300s: not a directory", path);
-    return false;
-  }
-  return true;
-}
-
 // Half size: each pixel the mean of a 2 x 2 block of the frame.
 void Shrink(const uint8_t* rgb, int w, int h, uint8_t* sheet, int sheet_w, int tx, int ty,
             int tile_w, int tile_h) {
@@ -80,9 +54,34 @@ void Label(ContactSheet* c, int tx, int ty, double t_s) {
 
 }  // namespace
 
+bool FrameFiles_MakeDir(const char* path, char* error, size_t n) {
+  char buf[1024];
+  if (snprintf(buf, sizeof buf, "%s", path) >= static_cast<int>(sizeof buf)) {
+    snprintf(error, n, "the path is longer than %zu characters", sizeof buf - 1);
+    return false;
+  }
+  for (char* p = buf + 1;; ++p) {
+    const bool end = *p == 0;
+    if (*p == '/' || end) {
+      *p = 0;
+      if (mkdir(buf, 0755) != 0 && errno != EEXIST) {
+        snprintf(error, n, "%.300s: cannot create: %s", buf, strerror(errno));
+        return false;
+      }
+      if (end) break;
+      *p = '/';
+    }
+  }
+  struct stat st;
+  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+    snprintf(error, n, "%.300s: not a directory", path);
+    return false;
+  }
+  return true;
+}
+
 bool FrameFiles_Open(FrameFiles* f, const char* dir, int width, int height, char* error, size_t n) {
   *f = FrameFiles{};
-  if (!MakeDirs(dir, error, n)) return false;
   char* real = realpath(dir, nullptr);
   snprintf(f->dir, sizeof f->dir, "%s", real != nullptr ? real : dir);
   free(real);

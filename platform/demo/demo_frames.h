@@ -21,7 +21,10 @@ struct FrameFiles {
   int written;  ///< frame files written
 };
 
-/// Creates `dir` (and its parents) and the read-back buffer for width x height frames.
+/// Creates `dir` and its parents (mkdir -p); false, with a one-line message, if it cannot
+/// or `dir` is something else than a directory (/dev/null, a file).
+bool FrameFiles_MakeDir(const char* dir, char* error, size_t n);
+/// The read-back buffer for width x height frames, written into `dir` (FrameFiles_MakeDir).
 bool FrameFiles_Open(FrameFiles* f, const char* dir, int width, int height, char* error, size_t n);
 /// Reads the frame just drawn back from `display` into f->rgb and writes frame_NNNN.png.
 bool FrameFiles_Write(FrameFiles* f, Platform* display, int index, char* error, size_t n);

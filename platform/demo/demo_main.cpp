@@ -31,6 +31,16 @@ bool Prepare(DemoApp* a) {
     const bool conventional = strcmp(o.model, "conventional") == 0;
     a->scene.model = conventional ? ModelKind::kConventional : ModelKind::kKey;
   }
+  if (o.compare_per_ml > 0) {
+    const int most = CompareModels_LargestPerMl(a->scene, kDemoWorldBytes);
+    if (o.compare_per_ml > most) {
+      fprintf(stderr,
+              "shizuku-demo: --compare-models: '%d' is more than scene '%s' takes (at most %d: "
+              "the conventional run's particles must fit the world's buffer and be drawn)\n",
+              o.compare_per_ml, a->scene.name, most);
+      return false;
+    }
+  }
   Control_Init(&a->input.control, a->scene);
   a->input.hud = o.hud;
   a->input.calibration = o.calibration;
