@@ -179,14 +179,32 @@ bool MakeDirs(const std::string& dir) {
   return true;
 }
 
-bool WriteFile(const char* path, const std::string& text) {
-  const std::string p(path);
-  const size_t slash = p.rfind('/');
-  if (slash != std::string::npos && slash > 0 && !MakeDirs(p.substr(0, slash))) {
-    std::fprintf(stderr, "shizuku-bench: cannot create the directory of '%s': %s\n", path,
-                 std::strerror(errno));
-    return false;
+bool OutputPathOk(const char* path, char* why, size_t n) {
+  const char* slash = strrchr(path, '/');
+  const std::string dir = slash == nullptr ? "." : slash == path ? "/" : std::string(path, slash);
+  struct stat st;
+  if (path[0] == 0 || (slash != nullptr && slash[1] == 0)) {
+    snprintf(why, n, "no file name");
+  } else if (stat(dir.c_str(), &st) != 0) {
+    snprintf(why, n, "no directory '%s' (%s)", dir.c_str(), std::strerror(errno));
+  } else if (!S_ISDIR(st.st_mode)) {
+    snprintf(why, n, "'%s' is not a directory", dir.c_str());
+  } else if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    snprintf(why, n, "it is a directory");
+  } else {
+    return true;
   }
+  return false;
+}
+
+void CheckOutputPath(const char* program, const char* flag, const char* path) {
+  char why[512];
+  if (path == nullptr || OutputPathOk(path, why, sizeof why)) return;
+  std::fprintf(stderr, "%s: %s: cannot write '%s': %s\n", program, flag, path, why);
+  std::exit(2);
+}
+
+bool WriteFile(const char* path, const std::string& text) {
   FILE* f = std::fopen(path, "w");
   if (f == nullptr) {
     std::fprintf(stderr, "shizuku-bench: cannot write '%s': %s\n", path, std::strerror(errno));

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/bench/bench_output.h"
 #include "platform/common/stats.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
@@ -138,9 +139,6 @@ void ParseOptions(int argc, char** argv, const char* allowed, const char* comman
 
 /// printf into a std::string.
 std::string Fmt(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-/// Writes `text` to `path` (creating its directory if missing); prints an error and
-/// returns false on failure.
-bool WriteFile(const char* path, const std::string& text);
 /// Creates a directory and its parents (like mkdir -p); false on failure.
 bool MakeDirs(const std::string& dir);
 

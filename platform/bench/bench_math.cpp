@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "platform/bench/bench_output.h"
 #include "platform/common/cli.h"
 #include "platform/common/stats.h"
 #include "shizuku/angle.h"
@@ -811,16 +812,6 @@ std::string Csv(std::deque<Row>& rows, const std::vector<CostRow>& cost) {
   }
   return s;
 }
-bool WriteFile(const char* path, const std::string& text) {
-  FILE* f = std::fopen(path, "w");
-  if (!f) {
-    std::fprintf(stderr, "shizuku-bench math: cannot write %s: %s\n", path, std::strerror(errno));
-    return false;
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  return std::fclose(f) == 0 && ok;
-}
-
 }  // namespace
 
 int RunMath(int argc, char** argv) {
@@ -849,6 +840,8 @@ int RunMath(int argc, char** argv) {
     }
   }
   if (cl.operand_count() > 0) cl.Fail("unexpected argument '%s'", cl.operand(0));
+  CheckOutputPath("shizuku-bench math", "--csv", o.csv);
+  CheckOutputPath("shizuku-bench math", "--md", o.md);
   const int64_t t0 = MonotonicNs();
 
   Table table;

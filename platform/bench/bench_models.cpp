@@ -12,6 +12,7 @@
 #include "platform/bench/bench_models.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 
@@ -452,6 +453,9 @@ int RunOne(int argc, char** argv, const char* command, const char* allowed, cons
   ParseOptions(argc, argv, allowed, command, usage, &o);
   if (o.csv == nullptr) o.csv = default_csv;
   if (o.svg == nullptr) o.svg = default_svg;
+  const std::string program = std::string("shizuku-bench ") + command;
+  CheckOutputPath(program.c_str(), "--csv", o.csv);
+  CheckOutputPath(program.c_str(), "--svg", o.svg);
   std::printf("shizuku-bench %s", command);
   for (int i = 1; i < argc; ++i) std::printf(" %s", argv[i]);
   std::printf("\nmachine: %s\n", MachineLine().c_str());
@@ -459,14 +463,14 @@ int RunOne(int argc, char** argv, const char* command, const char* allowed, cons
   Report r;
   bench(o, &r);
   std::printf("\n(%.1f s)\n", static_cast<double>(MonotonicNs() - t0) / 1e9);
-  bool ok = true;
-  if (o.csv != nullptr) ok = WriteFile(o.csv, r.csv) && ok;
-  if (o.svg != nullptr) ok = WriteFile(o.svg, r.svg) && ok;
-  if (o.csv != nullptr || o.svg != nullptr) {
-    std::printf("wrote%s%s%s%s\n", o.csv != nullptr ? " " : "", o.csv != nullptr ? o.csv : "",
-                o.svg != nullptr ? " " : "", o.svg != nullptr ? o.svg : "");
+  // "wrote" names only the files that were written.
+  const bool csv = o.csv != nullptr && WriteFile(o.csv, r.csv);
+  const bool svg = o.svg != nullptr && WriteFile(o.svg, r.svg);
+  if (csv || svg) {
+    std::printf("wrote%s%s%s%s\n", csv ? " " : "", csv ? o.csv : "", svg ? " " : "",
+                svg ? o.svg : "");
   }
-  return ok ? 0 : 1;
+  return csv == (o.csv != nullptr) && svg == (o.svg != nullptr) ? 0 : 1;
 }
 
 }  // namespace
@@ -496,6 +500,11 @@ int RunAll(int argc, char** argv) {
   ParseOptions(argc, argv, "--out --quick --rounds", "all",
                "all [--out DIR] [--quick] [--rounds N]", &o);
   const std::string dir = o.out != nullptr ? o.out : "docs/data";
+  if (!MakeDirs(dir)) {  // --out DIR is made (mkdir -p); the file names are then fine
+    std::fprintf(stderr, "shizuku-bench all: --out: cannot create '%s': %s\n", dir.c_str(),
+                 std::strerror(errno));
+    return 2;
+  }
   std::printf("shizuku-bench all");
   for (int i = 1; i < argc; ++i) std::printf(" %s", argv[i]);
   std::printf("\nmachine: %s\n", MachineLine().c_str());
@@ -523,8 +532,11 @@ int RunAll(int argc, char** argv) {
   for (const Target& x : targets)
     t.Add({x.what, x.goal, x.measured, x.pass ? "PASS" : "MISS", x.note});
   std::fputs(t.Markdown().c_str(), stdout);
-  std::printf("\nfiles: %s/{models,scalars,knobs,memory}.csv, %s/knobs.svg\n(all: %.1f s%s)\n",
-              dir.c_str(), dir.c_str(), static_cast<double>(MonotonicNs() - t0) / 1e9,
+  if (ok) {
+    std::printf("\nfiles: %s/{models,scalars,knobs,memory}.csv, %s/knobs.svg\n", dir.c_str(),
+                dir.c_str());
+  }
+  std::printf("(all: %.1f s%s)\n", static_cast<double>(MonotonicNs() - t0) / 1e9,
               o.quick ? ", --quick" : "");
   return ok ? 0 : 1;
 }
