@@ -20,7 +20,9 @@ constexpr const char* kUsage =
     "[--real fixed|float|double] [--json] [--trace CSV] [--loop]\n"
     "       [--particles-per-ml N]\n"
     "       shizuku-sim --list\n"
-    "SCENE is a scene file or the name of a built-in scene.\n"
+    "       shizuku-sim --print NAME\n"
+    "SCENE is a scene file or the name of a built-in scene. --print writes a built-in\n"
+    "scene's text (a scene file) to standard output: a start for a scene of your own.\n"
     "--loop replays the scene's script (tracks, tap schedules) every `duration` seconds,\n"
     "so that --seconds can run it for any length of time.\n";
 
@@ -42,8 +44,21 @@ struct Options {
   exit(2);
 }
 
-enum : int { kList = 256, kSeconds, kModel, kReal, kJson, kPerMl, kLoop, kTrace, kInput, kRecord };
+enum : int {
+  kList = 256,
+  kPrint,
+  kSeconds,
+  kModel,
+  kReal,
+  kJson,
+  kPerMl,
+  kLoop,
+  kTrace,
+  kInput,
+  kRecord
+};
 const option kOptions[] = {{"list", no_argument, nullptr, kList},
+                           {"print", required_argument, nullptr, kPrint},
                            {"help", no_argument, nullptr, 'h'},
                            {"seconds", required_argument, nullptr, kSeconds},
                            {"model", required_argument, nullptr, kModel},
@@ -58,6 +73,18 @@ const option kOptions[] = {{"list", no_argument, nullptr, kList},
 const char* const kModels[] = {"key", "conventional", nullptr};
 const char* const kReals[] = {"fixed", "float", "double", nullptr};
 
+// --print NAME: the built-in scene's text, byte for byte (it parses back to the same scene).
+[[noreturn]] void PrintBuiltin(const CommandLine& cl) {
+  for (int k = 0; k < Scene_BuiltinCount(); ++k) {
+    if (strcmp(cl.value(), Scene_BuiltinName(k)) == 0) {
+      const bool ok = fputs(Scene_BuiltinText(k), stdout) >= 0 && fflush(stdout) == 0;
+      if (!ok) cl.Fail("--print: cannot write the scene: %s", strerror(errno));
+      exit(0);
+    }
+  }
+  cl.FailValue("a built-in scene (--list names them)");
+}
+
 Options ParseArgs(int argc, char** argv) {
   Options o;
   CommandLine cl("shizuku-sim", argc, argv, kOptions);
@@ -66,6 +93,8 @@ Options ParseArgs(int argc, char** argv) {
       case kList:
         for (int k = 0; k < Scene_BuiltinCount(); ++k) printf("%s\n", Scene_BuiltinName(k));
         exit(0);
+      case kPrint:
+        PrintBuiltin(cl);
       case 'h':
         fputs(kUsage, stdout);
         exit(0);
