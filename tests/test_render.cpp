@@ -29,6 +29,7 @@
 #include "shizuku/container.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
+#include "tests/test_files.h"
 
 #if SHIZUKU_TEST_XTEST
 #include <X11/Xlib.h>
@@ -497,19 +498,9 @@ TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
 
 // ---- shizuku-demo in a window under Xvfb --------------------------------------------------------
 
+#if SHIZUKU_TEST_XTEST  // the window tests' helpers: unused (-Werror) in a build without XTest
 std::string TempPath(const char* name) {
   return std::string("/tmp/shizuku_render_") + std::to_string(getpid()) + "_" + name;
-}
-
-std::string ReadAll(const std::string& path) {
-  std::string s;
-  FILE* f = fopen(path.c_str(), "r");
-  if (f == nullptr) return s;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
-  fclose(f);
-  return s;
 }
 
 std::string Field(const std::string& out, const char* key) {
@@ -546,7 +537,6 @@ int WaitExit(pid_t pid, int seconds) {
   return -2;
 }
 
-#if SHIZUKU_TEST_XTEST
 // The top-level window whose title contains `title`, waiting up to 10 s for it; 0 if none.
 Window WaitForWindow(Display* dpy, const char* title) {
   for (int i = 0; i < 200; ++i) {
@@ -594,7 +584,7 @@ TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
   fclose(f);
   SceneDesc desc;
   {
-    std::string text = ReadAll(scene);
+    std::string text = Test_ReadFile(scene);
     ASSERT_TRUE(Scene_Parse(text.data(), text.size(), scene.c_str(), &desc, nullptr));
   }
   const std::string log = TempPath("mouse.log"), out = TempPath("live.txt");
@@ -655,8 +645,8 @@ TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
   XFlush(dpy);
   const int rc = WaitExit(pid, 30);
   XCloseDisplay(dpy);
-  ASSERT_EQ(rc, 0) << ReadAll(out);
-  const std::string live = ReadAll(out);
+  ASSERT_EQ(rc, 0) << Test_ReadFile(out);
+  const std::string live = Test_ReadFile(out);
 
   // The cup followed the mouse.
   double x = 0, y = 0, z = 0, ml = 0;
@@ -665,7 +655,7 @@ TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
       << live;
   EXPECT_NEAR(x, 12, 1.5) << live;
   EXPECT_NEAR(y, 9.2, 1.5) << live;
-  const std::string log_text = ReadAll(log);
+  const std::string log_text = Test_ReadFile(log);
   EXPECT_NE(log_text.find(" pose 0 "), std::string::npos) << log_text;
   EXPECT_NE(log_text.find(" end"), std::string::npos);
   // Tipped by the wheel: 4 notches of 5 degrees.
@@ -675,8 +665,8 @@ TEST(RenderWindow, TheDemoOpensAWindowAndFollowsTheMouse) {
   const std::string replay_out = TempPath("replay.txt");
   const pid_t rp =
       Spawn({scene, "--headless", "--bench", "--size", "64x48", "--input", log}, replay_out);
-  ASSERT_EQ(WaitExit(rp, 120), 0) << ReadAll(replay_out);
-  const std::string replay = ReadAll(replay_out);
+  ASSERT_EQ(WaitExit(rp, 120), 0) << Test_ReadFile(replay_out);
+  const std::string replay = Test_ReadFile(replay_out);
   EXPECT_FALSE(Field(live, "state_hash ").empty());
   EXPECT_EQ(Field(replay, "state_hash "), Field(live, "state_hash ")) << live << replay;
   EXPECT_EQ(Field(replay, "container cup: "), Field(live, "container cup: "));
@@ -769,10 +759,10 @@ TEST(RenderWindow, TheKeysAndTheRightButtonDoWhatTheControlsSay) {
   key(XK_q);
   const int rc = WaitExit(pid, 30);
   XCloseDisplay(dpy);
-  ASSERT_EQ(rc, 0) << ReadAll(out);
+  ASSERT_EQ(rc, 0) << Test_ReadFile(out);
   ASSERT_FALSE(with_hud.empty());
   EXPECT_NE(with_hud, without_hud) << "h did not hide the heads-up text";
-  const std::string text = ReadAll(log);
+  const std::string text = Test_ReadFile(log);
   const size_t open = text.find(" tap 0 open\n"), closed = text.find(" tap 0 closed\n");
   EXPECT_NE(open, std::string::npos) << text;
   EXPECT_NE(closed, std::string::npos) << text;
@@ -797,7 +787,7 @@ TEST(RenderWindow, TheKeysAndTheRightButtonDoWhatTheControlsSay) {
   EXPECT_NE(text.find(" splash on\n"), std::string::npos) << text;
   EXPECT_NE(text.find(" model conventional\n"), std::string::npos) << text;
   EXPECT_NE(text.find(" reset\n"), std::string::npos) << text;
-  EXPECT_NE(ReadAll(out).find("conventional model"), std::string::npos) << ReadAll(out);
+  EXPECT_NE(Test_ReadFile(out).find("conventional model"), std::string::npos) << Test_ReadFile(out);
   unlink(scene.c_str());
   unlink(log.c_str());
   unlink(out.c_str());
