@@ -100,6 +100,13 @@ if(SHIZUKU_WITH_GLES)
   shizuku_program_test(demo_input_log_out_of_order PROGRAM shizuku-demo
     ARGS ${_logs}/cup-tap.scene --input ${_logs}/out-of-order.log --bench RC 2
     STDERR "out-of-order.log:3: step 5 comes after step 10" STDERR_LINES 1)
+  shizuku_program_test(demo_input_log_record_after_end PROGRAM shizuku-demo
+    ARGS ${_logs}/cup-tap.scene --input ${_logs}/after-end.log --bench RC 2
+    STDERR "after-end.log:5: a record after the log's end \\(line 4\\)" STDERR_LINES 1)
+  shizuku_program_test(demo_input_log_no_such_tap_or_container PROGRAM shizuku-demo
+    ARGS ${_logs}/cup-tap.scene --input ${_logs}/no-such-tap.log --bench --size 64x48
+    STDOUT "input: 1 pose and 2 tap commands skipped"
+    STDERR "tap 99 cannot be opened.*container 99 cannot be moved" STDERR_LINES 2)
   shizuku_program_test(demo_input_log_not_a_log PROGRAM shizuku-demo
     ARGS ${_logs}/cup-tap.scene --input ${_logs}/cup-tap.scene --bench RC 2
     STDERR "not a shizuku input log" STDERR_LINES 1)
@@ -123,6 +130,14 @@ if(SHIZUKU_WITH_GLES)
     STDERR "frobnicate" STDERR_LINES 1)
   shizuku_program_test(demo_bad_size PROGRAM shizuku-demo ARGS --size 12 RC 2
     STDERR "--size" STDERR_LINES 1)
+  shizuku_program_test(demo_out_not_a_directory PROGRAM shizuku-demo
+    ARGS tap-cup --headless --frames 1 --size 64x48 --out /dev/null RC 2
+    STDERR "--out: /dev/null: not a directory" STDERR_LINES 1)
+  shizuku_program_test(demo_hex_seconds PROGRAM shizuku-demo ARGS tap-cup --bench --seconds 0x10
+    RC 2 STDERR "--seconds: '0x10' is not a number" STDERR_LINES 1)
+  shizuku_program_test(demo_compare_models_too_many PROGRAM shizuku-demo
+    ARGS lab --compare-models 150 --size 64x48 RC 2
+    STDERR "--compare-models: '150' is more than scene 'lab' takes \\(at most [0-9]+" STDERR_LINES 1)
   shizuku_program_test(demo_no_such_scene PROGRAM shizuku-demo ARGS no-such-scene RC 2
     STDERR "no-such-scene" STDERR_LINES 1)
   shizuku_program_test(demo_drm_without_device PROGRAM shizuku-demo ARGS --platform drm RC 1

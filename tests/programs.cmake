@@ -31,6 +31,7 @@ function(shizuku_program_test name)
   set_tests_properties(${name} PROPERTIES LABELS programs TIMEOUT 600)
 endfunction()
 
+string(REPLACE ";" "|" emu_joined "${_emu}")
 set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(_report_keys
   scene model real steps seconds step_hz
@@ -63,6 +64,17 @@ shizuku_program_test(sim_bad_real PROGRAM shizuku-sim ARGS lab --real half RC 2
   STDERR "half" STDERR_LINES 1)
 shizuku_program_test(sim_bad_seconds PROGRAM shizuku-sim ARGS lab --seconds -3 RC 2
   STDERR "seconds" STDERR_LINES 1)
+shizuku_program_test(sim_hex_seconds PROGRAM shizuku-sim ARGS lab --seconds 0x10 RC 2
+  STDERR "--seconds: '0x10' is not a number in 0..86400" STDERR_LINES 1)
+shizuku_program_test(sim_print_unknown PROGRAM shizuku-sim ARGS --print no-such-scene RC 2
+  STDERR "--print: 'no-such-scene' is not a built-in scene" STDERR_LINES 1)
+shizuku_program_test(sim_print PROGRAM shizuku-sim ARGS --print tap-cup
+  STDOUT "^# tap-cup: .*\\[scene\\]\nname     = tap-cup\n")
+# Every built-in scene's --print text, run as a file, is the same scene as the built-in.
+add_test(NAME sim_print_round_trip COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:shizuku-sim>
+  "-DEMULATOR=${emu_joined}" -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/printed
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/print_round_trip.cmake)
+set_tests_properties(sim_print_round_trip PROPERTIES LABELS programs TIMEOUT 600)
 shizuku_program_test(sim_missing_value PROGRAM shizuku-sim ARGS lab --real RC 2
   STDERR "--real" STDERR_LINES 1)
 shizuku_program_test(sim_no_scene PROGRAM shizuku-sim RC 2 STDERR "usage")
@@ -79,5 +91,11 @@ shizuku_program_test(bench_unknown_command PROGRAM shizuku-bench ARGS frobnicate
   STDERR "unknown command 'frobnicate'" STDERR_LINES 1)
 shizuku_program_test(bench_unknown_option PROGRAM shizuku-bench ARGS knobs --frobnicate RC 2
   STDERR "shizuku-bench knobs: unknown option '--frobnicate'" STDERR_LINES 1)
+shizuku_program_test(bench_csv_into_a_missing_directory PROGRAM shizuku-bench
+  ARGS memory --csv ${CMAKE_CURRENT_BINARY_DIR}/no-such-directory/memory.csv RC 2
+  STDERR "shizuku-bench memory: --csv: cannot write '.*/no-such-directory/memory.csv': no directory" STDERR_LINES 1)
+# A file that cannot be written (a full device) is one line, and no "wrote" after it.
+shizuku_program_test(bench_csv_not_written PROGRAM shizuku-bench ARGS memory --csv /dev/full
+  RC 1 STDERR "cannot write '/dev/full'" STDERR_LINES 1 STDOUT "\\([0-9.]+ s\\)\n$")
 shizuku_program_test(bench_bad_rounds PROGRAM shizuku-bench ARGS models --rounds 0 RC 2
   STDERR "--rounds: '0' is not a whole number in 1..99" STDERR_LINES 1)

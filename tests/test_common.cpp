@@ -11,6 +11,7 @@
 
 #include "platform/common/cli.h"
 #include "platform/common/png_write.h"
+#include "platform/common/scene_load.h"
 #include "platform/common/stats.h"
 
 namespace shizuku {
@@ -31,7 +32,15 @@ TEST(Cli, ParsesWholeNumbersDecimalsAndSizesAndNothingElse) {
   EXPECT_EQ(d, 2.5);
   EXPECT_TRUE(Cli_ParseDouble("1e3", 0, 86400, &d));
   EXPECT_EQ(d, 1000);
-  for (const char* bad : {"", " 1", "1 ", "-3", "86401", "nan", "inf", "1e999", "two"}) {
+  EXPECT_TRUE(Cli_ParseDouble(".5", 0, 86400, &d));
+  EXPECT_EQ(d, 0.5);
+  EXPECT_TRUE(Cli_ParseDouble("+5.", 0, 86400, &d));
+  EXPECT_EQ(d, 5);
+  // Decimals only: strtod's hex forms, spaces, nan, inf and numbers beyond a double are not.
+  for (const char* bad :
+       {"",     " 1",    "1 ",    "-3", "86401", "nan", "inf",      "1e999", "two",
+        "0x10", "0X10",  "0x1p3", " 5", "\t5",   "5\n", "infinity", "-nan",  "1e-999",
+        "1,5",  "1.5.2", "e5",    ".",  "1e",    "1e+", "--1",      "5s"}) {
     EXPECT_FALSE(Cli_ParseDouble(bad, 0, 86400, &d)) << "'" << bad << "'";
   }
   int w = 0, h = 0;
@@ -149,6 +158,24 @@ TEST(Stats, PastItsCapacityASampleSetKeepsAFairSample) {
   EXPECT_EQ(again.median(), s.median());
 }
 
+TEST(Stats, FrameTimesAreNotCappedAndP99IsNotTheFasterOfTwo) {
+  // The demo's headless frame figures are a SampleSet of ms (demo_stats.h): slow frames
+  // (seconds each, llvmpipe at a large size) are reported as they are, and with two frames
+  // the p99 is near the slower one, not the faster.
+  SampleSet frames(65536);
+  frames.Add(1500);
+  frames.Add(4000);
+  EXPECT_DOUBLE_EQ(frames.median(), 2750);
+  EXPECT_GT(frames.p99(), 3900);
+  EXPECT_LE(frames.p99(), 4000);
+  EXPECT_EQ(frames.max(), 4000);
+  SampleSet two(16);
+  two.Add(10);
+  two.Add(20);
+  EXPECT_GT(two.p99(), 19.8);
+  EXPECT_GT(Quantile({20, 10}, 0.99), 19.8);
+}
+
 TEST(Stats, TheClockIsMonotonic) {
   const int64_t a = MonotonicNs();
   const int64_t b = MonotonicNs();
@@ -185,6 +212,33 @@ long FileSize(const std::string& path) {
   const long n = ftell(f);
   fclose(f);
   return n;
+}
+
+TEST(SceneLoad, AFileOfExactly1MiBIsReadAndOneByteMoreIsNot) {
+  const std::string path = std::string("/tmp/shizuku_scene_") + std::to_string(getpid()) + ".scene";
+  const std::string scene =
+      "[scene]\nname = big\n[container cup]\nshape = cylinder\nradius = 3\nheight = 8\n"
+      "position = 0 4.2 0\n";
+  auto write = [&](size_t bytes) {
+    std::string text = scene;
+    while (text.size() < bytes) {  // comment lines, well under the 1023 bytes a line may have
+      const size_t room = bytes - text.size();
+      text += room > 1000 ? "#" + std::string(998, 'x') + "\n" : "#" + std::string(room - 1, 'y');
+    }
+    FILE* f = fopen(path.c_str(), "wb");
+    if (f == nullptr) return false;
+    const bool ok = fwrite(text.data(), 1, text.size(), f) == text.size();
+    return fclose(f) == 0 && ok && text.size() == bytes;
+  };
+  static SceneDesc desc;
+  char message[512];
+  ASSERT_TRUE(write(size_t{1} << 20));
+  EXPECT_TRUE(Scene_LoadArg(path.c_str(), &desc, message, sizeof message)) << message;
+  EXPECT_STREQ(desc.name, "big");
+  ASSERT_TRUE(write((size_t{1} << 20) + 1));
+  EXPECT_FALSE(Scene_LoadArg(path.c_str(), &desc, message, sizeof message));
+  EXPECT_NE(strstr(message, "larger than 1 MiB"), nullptr) << message;
+  unlink(path.c_str());
 }
 
 TEST(Png, WritesWhatStbImageReadsBackPixelForPixel) {

@@ -596,7 +596,23 @@ TEST(TrackerDevice, RejectsABadBaudAndAMissingDeviceClearly) {
   EXPECT_EQ(strchr(error, '\n'), nullptr);
   EXPECT_FALSE(TrackerDevice_Poll(&t, 0));  // before the retry time: nothing, no crash
   EXPECT_FALSE(TrackerDevice_Poll(&t, kTrackerRetryMs * 2));
+  EXPECT_FALSE(t.not_a_line);  // a missing device may yet be plugged in: retried
   TrackerDevice_Close(&t);
+}
+
+TEST(TrackerDevice, ADirectoryIsRefusedNotRetried) {
+  // A directory (or a path through a file) never becomes a serial line: hopeless, as a file
+  // is, so that the demo refuses it in one line (exit 2) instead of retrying for ever.
+  TrackerConfig cfg;
+  char error[256];
+  for (const char* path : {"/tmp", "/tmp/", "/dev/null/ttyUSB0"}) {
+    TrackerDevice t;
+    EXPECT_FALSE(TrackerDevice_Open(&t, path, cfg, 0, error, sizeof error)) << path;
+    EXPECT_TRUE(t.not_a_line) << path << ": " << error;
+    EXPECT_NE(strstr(error, "not a serial line"), nullptr) << error;
+    EXPECT_EQ(strchr(error, '\n'), nullptr);
+    TrackerDevice_Close(&t);
+  }
 }
 
 // ---- Input logs
@@ -638,6 +654,25 @@ TEST(InputLog, LinesRoundTripWithExactNumbers) {
                      &back, error, sizeof error),
       -1);
   EXPECT_NE(strstr(error, "...' is not a number"), nullptr) << error;
+  // 63 characters fit the reader's word and are read whole; one more is refused, whatever
+  // the word is (a step, a command, an index, a number, a keyword).
+  const std::string zeros63 = "0." + std::string(60, '0') + "1";  // 63 characters
+  ASSERT_EQ(zeros63.size(), 63u);
+  ASSERT_EQ(
+      InputLog_Parse(("8 pose 0 " + zeros63 + " 0 0 0 0 0").c_str(), &back, error, sizeof error), 1)
+      << error;
+  EXPECT_EQ(back.pos_e6[0], 0);
+  const std::string long_words[] = {
+      std::string(64, '1') + " reset",
+      "8 " + std::string(64, 'r'),
+      "8 tap " + std::string(64, '0') + " open",
+      "8 tap 0 open" + std::string(64, 'x'),
+      "8 pose 0 " + zeros63 + "0 0 0 0 0 0",
+      "8 model " + std::string(58, ' ') + "conventional" + std::string(52, 'l'),
+  };
+  for (const std::string& text : long_words) {
+    EXPECT_EQ(InputLog_Parse(text.c_str(), &back, error, sizeof error), -1) << text;
+  }
   EXPECT_EQ(InputLog_Parse("8 pose 0 99999999999 0 0 0 0 0", &back, error, sizeof error), -1);
   EXPECT_NE(strstr(error, "out of range"), nullptr) << error;
   EXPECT_EQ(InputLog_Parse("8 pose 0 10000 -10000 0 3600 -3600 0", &back, error, sizeof error), 1);
@@ -711,6 +746,12 @@ TEST(InputLog, ReaderRefusesWhatIsNotALogWithOneLine) {
       {"# shizuku input log 1\n" + std::string(600, '7') + "\n", ":2: line too long"},
       {"# shizuku input log 12\n5 reset\n", "not a shizuku input log"},  // another version
       {std::string("# shizuku input log 1\n20 end\0junk", 33), ":2: a NUL byte in the line"},
+      // A replay stops at `end`: a record after it would never be applied.
+      {"# shizuku input log 1\n5 reset\n9 end\n12 tap 0 open\n",
+       ":4: a record after the log's end (line 3)"},
+      {"# shizuku input log 1\n9 end\n# a comment\n9 reset\n",
+       ":4: a record after the log's end (line 2)"},
+      {"# shizuku input log 1\n9 end\n9 end\n", ":3: a record after the log's end (line 2)"},
   };
   for (const Case& c : cases) {
     FILE* f = fopen(path.c_str(), "wb");
@@ -823,6 +864,110 @@ TEST(Control, DragsInAPlaneFacingTheCameraAndStaysAboveTheTable) {
   EXPECT_EQ(r.deg_e6[0], -170000000);  // kept within +-180
   const double pos[3] = {1, 2, 3}, ang[3] = {0, 0, 0};
   EXPECT_FALSE(Control_SetPose(&c, 1, pos, ang, &r));  // the glass is not movable
+}
+
+// The lowest world y of the outer surface of the world's container 0 as the world holds it
+// (its pose and rotation after a step), from the scene's own numbers: a box's corners, or
+// the lowest point of each ring of a revolution shape's outer surface (inner radius + wall,
+// the outer bottom a wall below the inner one). Between rings the surface is straight, so
+// its lowest point is on a ring.
+double WorldLowestPoint(const World<double>& w, const ContainerDesc& d) {
+  const ContainerState<double>& s = w.container(0);
+  const Vec3<double> p = s.pose.position;
+  const double wall = static_cast<double>(d.wall.e6) / 1e6;
+  auto e6 = [](Dec v) { return static_cast<double>(v.e6) / 1e6; };
+  double lowest = 1e300;
+  if (d.shape == Shape::kBox) {
+    const double h[3] = {e6(d.size.x) / 2, e6(d.size.y) / 2, e6(d.size.z) / 2};
+    for (int k = 0; k < 8; ++k) {
+      const Vec3<double> v{(k & 1) ? h[0] + wall : -h[0] - wall, (k & 2) ? h[1] : -h[1] - wall,
+                           (k & 4) ? h[2] + wall : -h[2] - wall};
+      lowest = std::fmin(lowest, p.y + (s.rotation * v).y);
+    }
+    return lowest;
+  }
+  std::vector<double> z, r;
+  if (d.shape == Shape::kProfile) {
+    for (int k = 0; k < d.profile_count; ++k) {
+      z.push_back(e6(d.profile_z[k]));
+      r.push_back(e6(d.profile_r[k]));
+    }
+  } else {
+    const bool cyl = d.shape == Shape::kCylinder;
+    z = {0, e6(d.height)};
+    r = {e6(cyl ? d.radius : d.radius_bottom), e6(cyl ? d.radius : d.radius_top)};
+  }
+  const double half = z.back() / 2;
+  z.insert(z.begin(), -wall);
+  r.insert(r.begin(), r.front());
+  const Vec3<double> axis = s.rotation.c1;  // the container's +y in the world
+  const double spread = std::sqrt(std::fmax(0.0, 1 - axis.y * axis.y));
+  for (size_t k = 0; k < z.size(); ++k) {
+    lowest = std::fmin(lowest, p.y + axis.y * (z[k] - half) - (r[k] + wall) * spread);
+  }
+  return lowest;
+}
+
+TEST(InputControl, NoInputPutsAnyPartOfAContainerUnderTheTable) {
+  // Every shape at random tilts and headings, pushed down from far under the table: each
+  // comes to rest with its lowest outer point on the table top, as the world then holds it.
+  // Among them the vase of the issue (its 6.2 cm bulge, tilted to 90 degrees at y = 1.2,
+  // went 5 cm under the table: only the bottom and rim circles were looked at), a
+  // wide-bottomed flask and a box on its corner.
+  struct Shape_ {
+    const char* what;
+    const char* container;
+  };
+  const Shape_ shapes[] = {
+      {"vase", "shape = profile\nprofile = 0 1, 5 6, 10 1\nwall = 0.2\n"},
+      {"flask", "shape = profile\nprofile = 0 6, 1 6.5, 3 5, 9 1.5, 14 1.5\nwall = 0.3\n"},
+      {"bowl", "shape = profile\nprofile = 0 2, 1 5, 2 7, 3 7.5\nwall = 0.5\n"},
+      {"box", "shape = box\nsize = 10 6 4\nwall = 0.5\n"},
+      {"cylinder", "shape = cylinder\nradius = 4\nheight = 10\nwall = 0.3\n"},
+      {"frustum", "shape = frustum\nradius_bottom = 2\nradius_top = 5\nheight = 8\nwall = 0.4\n"},
+  };
+  static SceneDesc desc;
+  static World<double> w;
+  static std::vector<unsigned char> buffer;
+  uint64_t random = 12345;
+  auto uniform = [&random](double lo, double hi) {
+    random = random * 6364136223846793005u + 1442695040888963407u;
+    return lo + (hi - lo) * static_cast<double>(random >> 11) / 9007199254740992.0;
+  };
+  for (const Shape_& sh : shapes) {
+    for (const char* ground : {"0", "-3.5", "12"}) {
+      const std::string text = std::string("[scene]\nname = table\nground_y = ") + ground +
+                               "\n[container c]\n" + sh.container +
+                               "position = 0 40 0\nmovable = yes\n";
+      SceneStatus status;
+      ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "table.scene", &desc, &status))
+          << status.message;
+      buffer.assign(World<double>::BufferBytes(desc), 0);
+      ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+      Control c;
+      Control_Init(&c, desc);
+      const double table = static_cast<double>(desc.ground_y.e6) / 1e6;
+      for (int k = 0; k < 300; ++k) {
+        double pos[3] = {uniform(-20, 20), table - uniform(0, 40), uniform(-20, 20)};
+        double ang[3] = {uniform(-180, 180), uniform(-180, 180), uniform(-180, 180)};
+        if (k < 6) {  // on its side, on its head, on its corner (box), each way round
+          const double fixed[6][3] = {{90, 0, 0},  {-90, 0, 0},     {0, 90, 0},
+                                      {180, 0, 0}, {45, 35.264, 0}, {-45, -35.264, 17}};
+          for (int j = 0; j < 3; ++j) ang[j] = fixed[k][j];
+          pos[1] = table + 1.2;
+        }
+        InputRecord r;
+        ASSERT_TRUE(Control_SetPose(&c, 0, pos, ang, &r));
+        ASSERT_TRUE(Input_Apply(&w, r));
+        w.Step();
+        const double lowest = WorldLowestPoint(w, desc.containers[0]);
+        EXPECT_GE(lowest, table - 1e-4)
+            << sh.what << " at tilt " << ang[0] << " " << ang[1] << " " << ang[2] << ": "
+            << table - lowest << " cm under the table";
+        EXPECT_LE(lowest, table + 1e-4) << sh.what << ": lifted off the table";
+      }
+    }
+  }
 }
 
 alignas(16) unsigned char g_live[1 << 20];
