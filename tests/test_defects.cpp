@@ -9,6 +9,7 @@
 #include <string>
 
 #include "real_names.h"
+#include "shizuku/container.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
@@ -49,9 +50,10 @@ class Defect : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
 TYPED_TEST_SUITE(Defect, Reals, RealNames);
 
-std::string Fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0) {
+std::string Fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0,
+                double e = 0) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  std::snprintf(buf, sizeof buf, f, a, b, c, d, e);
   return buf;
 }
 
@@ -298,6 +300,110 @@ TEST(DefectFastTrack, LiquidThrownTheSameWayInFixedAndDouble) {
     EXPECT_NEAR(static_cast<double>(f[k]), static_cast<double>(d[k]), 3000.0)
         << "place " << k << ": fixed " << f[k] << " uL, double " << d[k] << " uL";
   }
+}
+
+// ---- Containers up to 2000 L ------------------------------------------------------------
+
+// Before: a container over 30 L was refused (Q16.16 kept its volumes in mL, below 32768), so
+// a 40 x 30 x 30 cm lab tank (36 L) could not be had. Now a container above 30 L measures
+// itself in a coarser unit (2^scale cm), and a bath or a water tank works in every type.
+ContainerDesc BigDesc(Shape shape, double a, double b, double c) {
+  const std::string dims =
+      shape == Shape::kBox        ? Fmt("shape = box\nsize = %g %g %g\n", a, b, c)
+      : shape == Shape::kCylinder ? Fmt("shape = cylinder\nradius = %g\nheight = %g\n", a, b)
+      : shape == Shape::kFrustum
+          ? Fmt("shape = frustum\nradius_bottom = %g\nradius_top = %g\nheight = %g\n", a, b, c)
+          : Fmt("shape = profile\nprofile = 0 %g, %g %g, %g %g\n", a, b / 2, a * 1.2, b, a * 0.8);
+  const SceneDesc d = ParseOk("[container big]\n" + dims + "wall = 1\nposition = 0 60 0\n");
+  return d.containers[0];
+}
+
+template <class R>
+class BigContainer : public ::testing::Test {};
+TYPED_TEST_SUITE(BigContainer, Reals, RealNames);
+
+TYPED_TEST(BigContainer, UprightLevelIsExact) {
+  using R = TypeParam;
+  struct Case {
+    Shape shape;
+    double a, b, c, area;  // cm; the cross-section's area, cm^2
+  } const cases[] = {
+      {Shape::kBox, 100, 90, 100, 100.0 * 100.0},                 // 900 L
+      {Shape::kBox, 40, 30, 30, 40.0 * 30.0},                     // the 36 L lab tank
+      {Shape::kBox, 200, 50, 199, 200.0 * 199.0},                 // 1990 L, a flat tank
+      {Shape::kCylinder, 55, 95, 0, 3.14159265358979 * 55 * 55},  // 903 L
+      {Shape::kCylinder, 20, 60, 0, 3.14159265358979 * 20 * 20},  // 75 L
+  };
+  for (const Case& k : cases) {
+    const ContainerShape<R> g = ContainerShape_FromDesc<R>(BigDesc(k.shape, k.a, k.b, k.c));
+    const double height = k.shape == Shape::kBox ? k.b : k.b;
+    const double capacity_ul = k.area * height * 1000.0;
+    EXPECT_GT(g.scale, 0) << "a container over 30 L has a coarser unit";
+    const Vec3<R> up{R(), FromInt<R>(1), R()};
+    for (double f : {0.001, 0.1, 0.25, 0.5, 0.77, 0.999}) {
+      const int64_t ul = static_cast<int64_t>(capacity_ul * f);
+      const double want = static_cast<double>(ul) / 1000.0 / k.area - height / 2;  // cm above C
+      const double got =
+          ToDouble(Container_ToCm(g, Container_Level(g, up, Container_FromMicrolitres(g, ul))));
+      // Q16.16 resolves a 4 cm unit to 0.6 um; its level tolerance is 4 LSB of the unit.
+      EXPECT_NEAR(got, want, 2e-3)
+          << "shape " << static_cast<int>(k.shape) << " " << k.a << " fill " << f;
+    }
+    const int64_t full = Container_ToMicrolitres(g, Container_MaxVolume(g, up));
+    EXPECT_NEAR(static_cast<double>(full), capacity_ul, capacity_ul * 1e-5);
+  }
+}
+
+TYPED_TEST(BigContainer, TiltedLevelMatchesDouble) {
+  using R = TypeParam;
+  for (Shape shape : {Shape::kBox, Shape::kCylinder, Shape::kFrustum, Shape::kProfile}) {
+    const ContainerDesc desc = BigDesc(shape, 60, 80, 70);
+    const ContainerShape<R> g = ContainerShape_FromDesc<R>(desc);
+    const ContainerShape<double> gd = ContainerShape_FromDesc<double>(desc);
+    for (int deg : {5, 30, 60, 89, 120}) {
+      const Angle t = Angle_FromDegreesE6(int64_t{deg} * 1000000);
+      const Vec3<R> u = Container_Up(Mat3_FromTilt<R>(t, Angle{0x12345678u}, Angle{0}));
+      const Vec3<double> ud = Container_Up(Mat3_FromTilt<double>(t, Angle{0x12345678u}, Angle{0}));
+      const int64_t vm = Container_ToMicrolitres(gd, Container_MaxVolume(gd, ud));
+      for (double f : {0.05, 0.5, 0.95}) {
+        const int64_t ul = static_cast<int64_t>(static_cast<double>(vm) * f);
+        const double want =
+            Container_ToCm(gd, Container_Level(gd, ud, Container_FromMicrolitres(gd, ul)));
+        const double got =
+            ToDouble(Container_ToCm(g, Container_Level(g, u, Container_FromMicrolitres(g, ul))));
+        EXPECT_NEAR(got, want, 0.01)
+            << "shape " << static_cast<int>(shape) << " tilt " << deg << " fill " << f;
+      }
+    }
+  }
+}
+
+// A 900 L tank in a world: filled from a tap, a cup dipped into it scoops, the ledger holds,
+// and the report's level is the exact one.
+TYPED_TEST(BigContainer, NineHundredLitreTankInAWorld) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(
+      "[scene]\nstep_hz = 60\n[container tank]\nshape = box\nsize = 100 90 100\nwall = 1\n"
+      "position = 0 46 0\nvolume = 450000\n"
+      "[container cup]\nshape = cylinder\nradius = 4\nheight = 10\nwall = 0.3\n"
+      "position = 20 40 0\nmovable = yes\n"
+      "[source tap]\nposition = -20 150 0\nrate = 500\nopen = 0-2\n");
+  World<R>& w = Make<R>(d);
+  // Upright, 450 L in 100 x 100 cm: 45 cm above the inner bottom, C at 45: level 0, plus
+  // what the cup standing in it displaces.
+  const double displaced = static_cast<double>(w.container(0).displaced_ul);
+  EXPECT_GT(displaced, 500000);  // the cup's outer volume, about 600 mL
+  EXPECT_NEAR(ToDouble(w.container(0).level), displaced / 1000.0 / 10000.0, 2e-3);
+  EXPECT_EQ(w.container(0).max_volume_ul, 900000000);
+  Run(w, 60 * 6);
+  const VolumeLedger l = w.Ledger();
+  EXPECT_EQ(l.falling_ul, 0);
+  EXPECT_EQ(l.ground_ul, 0);
+  EXPECT_EQ(w.container(1).dipped_into, 0);
+  EXPECT_GT(w.container(1).volume_ul, 400000) << "the cup, 5 cm under the surface, scoops";
+  const double in_tank =
+      static_cast<double>(w.container(0).volume_ul + w.container(0).displaced_ul);
+  EXPECT_NEAR(ToDouble(w.container(0).level), in_tank / 1000.0 / 10000.0 - 45.0, 2e-3);
 }
 
 }  // namespace

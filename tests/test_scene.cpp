@@ -626,13 +626,13 @@ TEST_F(SceneTest, ShapesAndCapacities) {
   EXPECT_TRUE(Parse(box + "volume = 2048\n")) << status.message;
   ExpectError(box + "volume = 2048.001\n", SceneError::kOverfull, 5, "volume");
 
-  // The 30 L limit of Q16.16 volumes, on the line of the dimension given last.
-  EXPECT_TRUE(Parse("[container t]\nshape = box\nsize = 30 40 25\nposition = 0 20 0\n"))
+  // The 2000 L limit (a particle holds at most 2^31 uL), on the line of the dimension given
+  // last. (Up to 30 L a container measures itself in cm; above, in a coarser unit.)
+  EXPECT_TRUE(Parse("[container t]\nshape = box\nsize = 200 200 50\nposition = 0 20 0\n"))
       << status.message;
-  ExpectError("[container t]\nshape = box\nsize = 30 40 25.001\nposition = 0 20 0\n",
+  ExpectError("[container t]\nshape = box\nsize = 200 200 50.001\nposition = 0 20 0\n",
               SceneError::kOutOfRange, 3, "size");
-  EXPECT_NE(std::string(status.message).find("container holds more than 30 L (the Q16.16 limit)"),
-            std::string::npos)
+  EXPECT_NE(std::string(status.message).find("container holds more than 2000 L"), std::string::npos)
       << status.message;
   ExpectError("[container t]\nshape = cylinder\nradius = 200\nheight = 200\nposition = 0 0 0\n",
               SceneError::kOutOfRange, 4, "height");
@@ -840,11 +840,12 @@ TEST_F(SceneTest, ErrorOutOfRange) {
   ExpectError(track + "-1 0 0 0 0 0 0\n", SceneError::kOutOfRange, 8, "t");
   ExpectError(track + "0 0 0 10001 0 0 0\n", SceneError::kOutOfRange, 8, "z");
   ExpectError(track + "0 0 0 0 0 0 -400\n", SceneError::kOutOfRange, 8, "psi");
-  // The 30 L limit (more in ShapesAndCapacities).
-  ExpectError("[container t]\nshape = box\nsize = 40 30 30\nposition = 0 0 0\n",
-              SceneError::kOutOfRange, 3, "size");
-  EXPECT_NE(std::string(status.message).find("container holds more than 30 L (the Q16.16 limit)"),
-            std::string::npos)
+  // The 2000 L limit (more in ShapesAndCapacities); a 36 L lab tank is fine.
+  EXPECT_TRUE(Parse("[container t]\nshape = box\nsize = 40 30 30\nposition = 0 0 0\n"))
+      << status.message;
+  ExpectError("[container t]\nshape = cylinder\nradius = 80\nheight = 100\nposition = 0 0 0\n",
+              SceneError::kOutOfRange, 4, "height");
+  EXPECT_NE(std::string(status.message).find("container holds more than 2000 L"), std::string::npos)
       << status.message;
 }
 

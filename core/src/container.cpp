@@ -207,34 +207,48 @@ R FromE6Scaled(int64_t e6, int shift) {
 
 }  // namespace
 
+// The container's own length unit: 2^scale cm, so that its capacity in (2^scale cm)^3 =
+// 8^scale mL stays below kContainerMaxUnitVolume and Q16.16 holds every volume the
+// functions form. 0 (cm and mL) for everything up to 30 L. Decided in double at set-up
+// (IEEE arithmetic, so the same on every machine).
+int ScaleFor(double capacity_ml) {
+  int scale = 0;
+  while (scale < 6 && capacity_ml > kContainerMaxUnitVolume) capacity_ml /= 8.0, ++scale;
+  return scale;
+}
+
 template <class R>
 ContainerShape<R> ContainerShape_FromDesc(const ContainerDesc& d) {
   ContainerShape<R> sh{};
   sh.shape = d.shape;
   sh.nodes = kContainerDefaultNodes;
-  sh.wall = FromE6<R>(d.wall.e6 > 0 ? d.wall.e6 : 0);
   const int64_t wall = d.wall.e6 > 0 ? d.wall.e6 : 0;
-  // The outer shape is computed at a coarser length scale when its volume would not fit
-  // Q16.16 (thick walls): lengths / 2^shift, volumes x 8^shift. Decided in double (at set-up
-  // only; IEEE arithmetic, so the same on every machine).
-  auto shift_for = [](double outer_ml) {
+  // The outer shape is computed at a coarser length scale still when its volume would not
+  // fit Q16.16 (thick walls): lengths / 2^shift, volumes x 8^shift, on top of the scale.
+  auto shift_for = [](double outer_units) {
     int shift = 0;
-    while (shift < 8 && outer_ml > 16000.0) outer_ml /= 8.0, ++shift;
+    while (shift < 8 && outer_units > 16000.0) outer_units /= 8.0, ++shift;
     return shift;
   };
   if (d.shape == Shape::kBox) {
     const int64_t sx = d.size.x.e6, sy = d.size.y.e6, sz = d.size.z.e6;
-    sh.half = {FromRatio<R>(sx, 2000000), FromRatio<R>(sy, 2000000), FromRatio<R>(sz, 2000000)};
+    const int u = ScaleFor(static_cast<double>(sx) * static_cast<double>(sy) *
+                           static_cast<double>(sz) * 1e-18);
+    sh.scale = u;
+    sh.wall = FromE6Scaled<R>(wall, u);
+    sh.half = {FromE6Scaled<R>(sx, u + 1), FromE6Scaled<R>(sy, u + 1), FromE6Scaled<R>(sz, u + 1)};
     sh.half_height = sh.half.y;
     sh.capacity = Mul3(sh.half.x * 2, sh.half.y * 2, sh.half.z * 2);
     const double w = static_cast<double>(wall);
     const double outer = (static_cast<double>(sx) + 2.0 * w) * (static_cast<double>(sy) + w) *
-                         (static_cast<double>(sz) + 2.0 * w) * 1e-18;
+                         (static_cast<double>(sz) + 2.0 * w) * 1e-18 /
+                         static_cast<double>(1 << (3 * u));
     const int k = shift_for(outer);
     sh.outer_shift = k;
-    sh.outer_half = {FromE6Scaled<R>(sx + 2 * wall, k + 1), FromE6Scaled<R>(sy + wall, k + 1),
-                     FromE6Scaled<R>(sz + 2 * wall, k + 1)};
-    sh.outer_centre_y = -FromE6Scaled<R>(wall, k + 1);
+    sh.outer_half = {FromE6Scaled<R>(sx + 2 * wall, u + k + 1),
+                     FromE6Scaled<R>(sy + wall, u + k + 1),
+                     FromE6Scaled<R>(sz + 2 * wall, u + k + 1)};
+    sh.outer_centre_y = -FromE6Scaled<R>(wall, u + k + 1);
     // A box still gets a two-point profile (its rim and bottom heights), unused.
     sh.inner.count = 2;
     sh.inner.y[0] = -sh.half.y, sh.inner.y[1] = sh.half.y;
@@ -258,12 +272,21 @@ ContainerShape<R> ContainerShape_FromDesc(const ContainerDesc& d) {
     r[0] = d.shape == Shape::kCylinder ? d.radius.e6 : d.radius_bottom.e6;
     r[1] = d.shape == Shape::kCylinder ? d.radius.e6 : d.radius_top.e6;
   }
+  double capacity_ml = 0.0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double ra = static_cast<double>(r[i]) * 1e-6, rb = static_cast<double>(r[i + 1]) * 1e-6;
+    capacity_ml +=
+        kPi * static_cast<double>(z[i + 1] - z[i]) * 1e-6 * (ra * ra + ra * rb + rb * rb) / 3.0;
+  }
+  const int u = ScaleFor(capacity_ml);
+  sh.scale = u;
+  sh.wall = FromE6Scaled<R>(wall, u);
   const int64_t height = z[n - 1];
-  sh.half_height = FromRatio<R>(height, 2000000);
+  sh.half_height = FromE6Scaled<R>(height, u + 1);
   sh.inner.count = n;
   for (int i = 0; i < n; ++i) {
-    sh.inner.y[i] = FromRatio<R>(2 * z[i] - height, 2000000);
-    sh.inner.r[i] = FromE6<R>(r[i]);
+    sh.inner.y[i] = FromE6Scaled<R>(2 * z[i] - height, u + 1);
+    sh.inner.r[i] = FromE6Scaled<R>(r[i], u);
   }
   sh.inner.volume[0] = R();
   double rmax = 0.0;
@@ -276,15 +299,16 @@ ContainerShape<R> ContainerShape_FromDesc(const ContainerDesc& d) {
   }
   sh.capacity = sh.inner.volume[n - 1];
   // Outer: every radius + wall, and a bottom slab of thickness wall below the inner bottom.
-  const double outer = kPi * (rmax + wall_d) * (rmax + wall_d) * (height_d + wall_d) * 1e-18;
+  const double outer = kPi * (rmax + wall_d) * (rmax + wall_d) * (height_d + wall_d) * 1e-18 /
+                       static_cast<double>(1 << (3 * u));
   const int k = shift_for(outer);
   sh.outer.shift = k;
   sh.outer.count = n + 1;
-  sh.outer.y[0] = FromE6Scaled<R>(-height - 2 * wall, k + 1);
-  sh.outer.r[0] = FromE6Scaled<R>(r[0] + wall, k);
+  sh.outer.y[0] = FromE6Scaled<R>(-height - 2 * wall, u + k + 1);
+  sh.outer.r[0] = FromE6Scaled<R>(r[0] + wall, u + k);
   for (int i = 0; i < n; ++i) {
-    sh.outer.y[i + 1] = FromE6Scaled<R>(2 * z[i] - height, k + 1);
-    sh.outer.r[i + 1] = FromE6Scaled<R>(r[i] + wall, k);
+    sh.outer.y[i + 1] = FromE6Scaled<R>(2 * z[i] - height, u + k + 1);
+    sh.outer.r[i + 1] = FromE6Scaled<R>(r[i] + wall, u + k);
   }
   return sh;
 }
@@ -426,7 +450,25 @@ bool Container_Contains(const ContainerShape<R>& shape, Vec3<R> p) {
   return !(Length(Vec3<R>{p.x, R(), p.z}) > r);
 }
 
+template <class R>
+int64_t Container_ToMicrolitres(const ContainerShape<R>& shape, R volume) {
+  const double v = ToDouble(volume) * 1000.0 * static_cast<double>(int64_t{1} << (3 * shape.scale));
+  return v <= 0 ? 0 : static_cast<int64_t>(v + 0.5);
+}
+template <>
+int64_t Container_ToMicrolitres<Fixed>(const ContainerShape<Fixed>& shape, Fixed volume) {
+  const int64_t raw = volume.raw();
+  // Exact integer rounding: |raw| < 2^31, 1000 x 8^6 < 2^28.
+  return raw <= 0 ? 0 : (raw * (INT64_C(1000) << (3 * shape.scale)) + 32768) >> 16;
+}
+
+template <class R>
+R Container_FromMicrolitres(const ContainerShape<R>& shape, int64_t ul) {
+  return FromRatio<R>(ul, INT64_C(1000) << (3 * shape.scale));
+}
+
 #define SHIZUKU_CONTAINER_INSTANTIATE(R)                                         \
+  template R Container_FromMicrolitres<R>(const ContainerShape<R>&, int64_t);    \
   template ContainerShape<R> ContainerShape_FromDesc<R>(const ContainerDesc&);   \
   template R Container_Volume<R>(const ContainerShape<R>&, Vec3<R>, R);          \
   template R Container_Level<R>(const ContainerShape<R>&, Vec3<R>, R);           \
@@ -439,6 +481,8 @@ bool Container_Contains(const ContainerShape<R>& shape, Vec3<R> p) {
 SHIZUKU_CONTAINER_INSTANTIATE(Fixed)
 SHIZUKU_CONTAINER_INSTANTIATE(float)
 SHIZUKU_CONTAINER_INSTANTIATE(double)
+template int64_t Container_ToMicrolitres<float>(const ContainerShape<float>&, float);
+template int64_t Container_ToMicrolitres<double>(const ContainerShape<double>&, double);
 #undef SHIZUKU_CONTAINER_INSTANTIATE
 
 }  // namespace shizuku

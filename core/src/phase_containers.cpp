@@ -12,10 +12,10 @@ void WorldPhases<R>::Containers(W& w) {
   for (int i = 0; i < w.container_count_; ++i) {
     ContainerState<R>& c = w.containers_[i];
     c.up_local = {c.rotation.c0.y, c.rotation.c1.y, c.rotation.c2.y};  // R^T (0, 1, 0)
-    c.outflow_local = Container_Outflow(c.geometry, c.up_local);
+    c.outflow_local = Container_ToCm(c.geometry, Container_Outflow(c.geometry, c.up_local));
     c.outflow_world = c.pose.position + c.rotation * c.outflow_local;
     c.max_volume = Container_MaxVolume(c.geometry, c.up_local);
-    c.max_volume_ul = ToMicrolitres(c.max_volume);
+    c.max_volume_ul = Container_ToMicrolitres(c.geometry, c.max_volume);
     c.dipped_into = kNotDipped;
   }
   // Dipping (eq. 2.8-2.11): a movable container i inside the opening of a larger container
@@ -42,19 +42,24 @@ void WorldPhases<R>::Containers(W& w) {
           continue;
         }
         ci.dipped_into = static_cast<int8_t>(j);
-        const R depth = surface - ci.pose.position.y;  // j's surface relative to C_i
+        // j's surface relative to C_i, in i's own unit.
+        const R depth = Container_FromCm(ci.geometry, surface - ci.pose.position.y);
         // Displacement: i's outer volume below j's surface, less the part of it filled by
         // i's own liquid (that liquid is counted in i, not in j).
-        const int64_t outer = ToMicrolitres(Container_OuterVolume(ci.geometry, ci.up_local, depth));
-        const int64_t inner = ToMicrolitres(Container_Volume(ci.geometry, ci.up_local, depth));
+        const ContainerShape<R>& gi = ci.geometry;
+        const int64_t outer =
+            Container_ToMicrolitres(gi, Container_OuterVolume(gi, ci.up_local, depth));
+        const int64_t inner = Container_ToMicrolitres(gi, Container_Volume(gi, ci.up_local, depth));
         const int64_t own = ci.volume_ul < inner ? ci.volume_ul : inner;
         displaced += outer > own ? outer - own : 0;
       }
       cj.displaced_ul = displaced;
       // Newton from the last level: usually one or two volume evaluations.
-      cj.level = Container_LevelFrom(cj.geometry, cj.up_local,
-                                     FromMicrolitres<R>(cj.volume_ul + cj.displaced_ul),
-                                     cj.max_volume, cj.level);
+      const ContainerShape<R>& gj = cj.geometry;
+      cj.level = Container_ToCm(
+          gj, Container_LevelFrom(gj, cj.up_local,
+                                  Container_FromMicrolitres(gj, cj.volume_ul + cj.displaced_ul),
+                                  cj.max_volume, Container_FromCm(gj, cj.level)));
     }
   }
 }

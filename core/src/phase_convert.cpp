@@ -26,7 +26,7 @@ Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uin
       continue;
     }
     const Vec3<R> q = c.rotation.TransposeMul(d);
-    if (Container_Contains(c.geometry, q)) {
+    if (Container_Contains(c.geometry, Container_FromCm(c.geometry, q))) {
       if (!(corner.y > c.pose.position.y + c.level)) return Place::Container(k);
       continue;
     }
@@ -34,7 +34,9 @@ Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uin
     const Vec3<R> q0 = c.rotation.TransposeMul(e);
     // The wall rule is not for liquid leaving the container it poured from: its ring
     // straddles that container's rim when it is made.
-    if (!from_here && Container_Contains(c.geometry, q0)) return Place::Container(k);
+    if (!from_here && Container_Contains(c.geometry, Container_FromCm(c.geometry, q0))) {
+      return Place::Container(k);
+    }
     // The swept rule: a corner that crossed the rim's plane downwards inside the opening
     // this step and is outside now went through the container (its liquid, or its bottom)
     // within the step; a fast stream must not pass through a shallow tray.
@@ -42,7 +44,9 @@ Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uin
       const R t = (q0.y - c.half_height) / (q0.y - q.y);
       Vec3<R> at = q0 + (q - q0) * t;
       at.y = c.half_height;
-      if (Container_Contains(c.geometry, at)) return Place::Container(k);
+      if (Container_Contains(c.geometry, Container_FromCm(c.geometry, at))) {
+        return Place::Container(k);
+      }
     }
   }
   if (!(corner.y > w.ground_y_) || !InBounds(w, corner)) return Place::Ground();

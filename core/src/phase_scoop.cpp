@@ -31,8 +31,10 @@ void WorldPhases<R>::Scoop(W& w) {
     if (amount > room) amount = room;
     if (amount > cj.volume_ul) amount = cj.volume_ul;
     Transfer(w, Place::Container(ci.dipped_into), Place::Container(i), amount);
-    ci.level = Container_LevelFrom(ci.geometry, ci.up_local, FromMicrolitres<R>(ci.volume_ul),
-                                   ci.max_volume, ci.level);
+    const ContainerShape<R>& gi = ci.geometry;
+    ci.level = Container_ToCm(
+        gi, Container_LevelFrom(gi, ci.up_local, Container_FromMicrolitres(gi, ci.volume_ul),
+                                ci.max_volume, Container_FromCm(gi, ci.level)));
   }
 }
 

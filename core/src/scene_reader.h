@@ -14,9 +14,11 @@
 namespace shizuku {
 namespace scene_detail {
 
-constexpr int64_t kE6 = 1000000;                  // one unit as a Dec
-constexpr size_t kMaxLineBytes = 1023;            // longer lines are refused (kLineTooLong)
-constexpr int64_t kMaxCapacityUl = 30000 * 1000;  // 30 L: what Q16.16 volumes can hold
+constexpr int64_t kE6 = 1000000;        // one unit as a Dec
+constexpr size_t kMaxLineBytes = 1023;  // longer lines are refused (kLineTooLong)
+// 2000 L (2 m^3): a container above 30 L measures itself in a coarser unit so that Q16.16
+// holds its volumes (ContainerShape::scale); a particle holds at most 2^31 µL.
+constexpr int64_t kMaxCapacityUl = INT64_C(2000) * 1000 * 1000;
 
 // ---- Byte slices of the text ------------------------------------------------------------
 
@@ -241,7 +243,7 @@ inline constexpr KeyInfo kContainerKeys[kCkCount] = {
     {"position", 3, false, -10000 * kE6, 10000 * kE6, "x y z"},
     {"tilt", 2, false, -360 * kE6, 360 * kE6, "theta phi"},
     {"heading", 1, false, -360 * kE6, 360 * kE6, nullptr},
-    {"volume", 1, false, 0, 30000 * kE6, nullptr},
+    {"volume", 1, false, 0, kMaxCapacityUl / 1000 * kE6, nullptr},
     {"color", 4, false, 0, kE6, "r g b a"},
     {"movable", 0, false, 0, 0, nullptr},
 };

@@ -371,7 +371,7 @@ bool Reader::EndContainer() {
       if ((takes & (1u << id)) != 0 && (last < 0 || key_line_[id] > key_line_[last])) last = id;
     }
     Detail()
-        .Text("container holds more than 30 L (the Q16.16 limit): its inner volume is ")
+        .Text("container holds more than 2000 L: its inner volume is ")
         .Micro(capacity * 1000)
         .Text(" mL");
     return FailKey(SceneError::kOutOfRange, key_line_[last], Cstr(kContainerKeys[last].name));

@@ -225,8 +225,9 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   }
   for (int i = 0; i < container_count_; ++i) {
     ContainerState<R>& c = containers_[i];
-    c.level =
-        Container_Level(c.geometry, Container_Up(c.rotation), FromMicrolitres<R>(c.volume_ul));
+    c.level = Container_ToCm(c.geometry,
+                             Container_Level(c.geometry, Container_Up(c.rotation),
+                                             Container_FromMicrolitres(c.geometry, c.volume_ul)));
   }
   for (int i = 0; i < 3; ++i) WorldPhases<R>::Containers(*this);  // settle any dipping at the start
   return WorldError::kOk;

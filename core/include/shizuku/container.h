@@ -75,9 +75,21 @@ struct ContainerProfile {
   int shift;                        ///< lengths are stored divided by 2^shift (0 unless huge)
 };
 
+/// The largest capacity a container's own unit keeps, mL per unit^3: a container holding
+/// more than this (30 L) measures itself in a coarser unit (ContainerShape::scale).
+constexpr double kContainerMaxUnitVolume = 30000.0;
+
 /// The geometry of one container, built once by ContainerShape_FromDesc. POD, no heap.
+///
+/// Units: every length the container functions take or return (levels H, points, F, the
+/// fields below) is in the container's own unit of 2^scale cm, and every volume in that
+/// unit cubed, 8^scale mL. scale is 0 (cm and mL) for any container up to 30 L, and grows
+/// by one for each factor of 8 above it (a 1000 L tank has scale 2: 4 cm, 64 mL), so that
+/// Q16.16 holds every volume the functions form. Container_ToCm, Container_FromCm,
+/// Container_ToMicrolitres and Container_FromMicrolitres convert.
 template <class R>
 struct ContainerShape {
+  int scale;                  ///< lengths in 2^scale cm, volumes in 8^scale mL
   Shape shape;                ///< cylinder, frustum, box or profile
   int nodes;                  ///< Gauss nodes per cut frustum, 2..8 (default 6): quality
   R wall;                     ///< cm, wall and bottom thickness
@@ -90,6 +102,29 @@ struct ContainerShape {
   R outer_centre_y;           ///< box: cm, local y of the outer box's centre (-wall/2, scaled)
   int outer_shift;            ///< box: outer lengths stored divided by 2^outer_shift
 };
+
+/// A length of the container's unit in cm, and back.
+template <class R>
+R Container_ToCm(const ContainerShape<R>& shape, R length) {
+  return shape.scale == 0 ? length : length * FromInt<R>(int64_t{1} << shape.scale);
+}
+template <class R>
+R Container_FromCm(const ContainerShape<R>& shape, R cm) {
+  return shape.scale == 0 ? cm : cm / FromInt<R>(int64_t{1} << shape.scale);
+}
+template <class R>
+Vec3<R> Container_ToCm(const ContainerShape<R>& shape, Vec3<R> p) {
+  return {Container_ToCm(shape, p.x), Container_ToCm(shape, p.y), Container_ToCm(shape, p.z)};
+}
+template <class R>
+Vec3<R> Container_FromCm(const ContainerShape<R>& shape, Vec3<R> p) {
+  return {Container_FromCm(shape, p.x), Container_FromCm(shape, p.y), Container_FromCm(shape, p.z)};
+}
+/// A volume of the container's unit in whole µL (rounded; negative gives 0), and µL in it.
+template <class R>
+int64_t Container_ToMicrolitres(const ContainerShape<R>& shape, R volume);
+template <class R>
+R Container_FromMicrolitres(const ContainerShape<R>& shape, int64_t ul);
 
 /// The shape of a parsed container (units of the scene: cm). Radii, heights and the wall are
 /// taken as given (ContainerDesc is validated by Scene_Parse).

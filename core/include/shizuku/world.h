@@ -73,7 +73,7 @@ struct ContainerState {
   int64_t volume_ul;           ///< liquid inside, µL
   int64_t displaced_ul;        ///< U: volume displaced by containers dipped into it, µL
   int64_t max_volume_ul;       ///< V_m at the present tilt, µL
-  R max_volume;                ///< V_m at the present tilt, mL
+  R max_volume;                ///< V_m at the present tilt, in the container's unit (8^scale mL)
   R level;                     ///< H: resting level above C for volume + displaced, cm
   Vec3<R> up_local;            ///< world up in container coordinates
   Vec3<R> outflow_local;       ///< F relative to C, container coordinates
