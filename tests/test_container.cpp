@@ -402,6 +402,16 @@ std::vector<TestShape> Shapes() {
   };
 }
 
+/// Containers above 30 L, which measure themselves in a coarser unit (ContainerShape::scale).
+std::vector<TestShape> BigShapes() {
+  return {
+      {"labtank", BoxDesc(40, 30, 30, 0.8)},  // 36 L
+      {"bath", BoxDesc(150, 50, 70, 1.5)},    // 525 L
+      {"water", CylinderDesc(55, 95, 1)},     // 903 L
+      {"vat", FrustumDesc(50, 65, 90, 1)},    // 950 L
+  };
+}
+
 struct Tilt {
   double theta, phi, psi;  // degrees
 };
@@ -471,15 +481,17 @@ SweepStats Sweep(const TestShape& ts, const std::vector<Tilt>& tilts,
   SweepStats st;
   const ContainerShape<R> shape = ContainerShape_FromDesc<R>(ts.desc);
   const RefShape ref = RefShape::From(ts.desc);
+  // The engine's lengths are in the container's unit (2^scale cm), its volumes in 8^scale mL.
+  const double unit_ml = static_cast<double>(int64_t{1} << (3 * shape.scale));
   for (const Tilt& t : tilts) {
     const Vec3<R> u = UpFor<R>(t);
     const RefAt g(ref, ToD3(u));
     const double bottom = g.Bottom(), hf = g.OutflowHeight(), vm = g.MaxVolume();
     // V_m and F.
-    const double vm_r = ToDouble(Container_MaxVolume(shape, u));
+    const double vm_r = ToDouble(Container_MaxVolume(shape, u)) * unit_ml;
     st.vm_abs_max = std::max(st.vm_abs_max, std::fabs(vm_r - vm));
     if (vm >= 1) st.vm_rel_max = std::max(st.vm_rel_max, std::fabs(vm_r - vm) / vm);
-    const D3 f = ToD3(Container_Outflow(shape, u)), fr = g.Outflow();
+    const D3 f = ToD3(Container_ToCm(shape, Container_Outflow(shape, u))), fr = g.Outflow();
     const bool unique_f = ref.box ? (u.x != R() && u.z != R()) : g.s > 1e-3;
     st.f_max = std::max(st.f_max, unique_f ? Norm(Sub(f, fr)) : std::fabs(Dot(f, g.u) - hf));
     // Levels at fractions of the height range, at 1 µL and at V_m.
@@ -488,9 +500,9 @@ SweepStats Sweep(const TestShape& ts, const std::vector<Tilt>& tilts,
       const double H = bottom + q * (hf - bottom);
       targets.push_back(q == 0 ? 0.0 : q == 1 ? vm : g.Volume(H));
       // The volume at that height.
-      const R hr = ToR<R>(H);
-      const double err =
-          std::fabs(ToDouble(Container_Volume(shape, u, hr)) - g.Volume(ToDouble(hr)));
+      const R hr = Container_FromCm(shape, ToR<R>(H));
+      const double err = std::fabs(ToDouble(Container_Volume(shape, u, hr)) * unit_ml -
+                                   g.Volume(ToDouble(Container_ToCm(shape, hr))));
       st.volume_max = std::max(st.volume_max, err);
     }
     if (vm > 0.002) targets.push_back(0.001);
@@ -498,9 +510,9 @@ SweepStats Sweep(const TestShape& ts, const std::vector<Tilt>& tilts,
       // The engine's volumes are whole µL: below 1 µL a level is not asked for (and Q16.16's
       // 0.015 µL volume resolution alone moves such a level by up to 0.005 mm).
       if (targets[i] > 0 && targets[i] < 0.001) continue;
-      const R v = ToR<R>(targets[i]);
-      const double vq = ToDouble(v);
-      const double h = ToDouble(Container_Level(shape, u, v));
+      const R v = ToR<R>(targets[i] / unit_ml);
+      const double vq = ToDouble(v) * unit_ml;
+      const double h = ToDouble(Container_ToCm(shape, Container_Level(shape, u, v)));
       // The exact level for the volume the engine was given (after rounding to R).
       double expect;
       if (i < fractions.size() && fractions[i] > 0 && fractions[i] < 1) {
@@ -510,7 +522,7 @@ SweepStats Sweep(const TestShape& ts, const std::vector<Tilt>& tilts,
         expect = g.Level(vq);
       }
       st.level_errors.push_back(std::fabs(h - expect));
-      if (calls) calls->push_back({{ToDouble(u.x), ToDouble(u.y), ToDouble(u.z)}, vq});
+      if (calls) calls->push_back({{ToDouble(u.x), ToDouble(u.y), ToDouble(u.z)}, ToDouble(v)});
     }
   }
   return st;
@@ -611,6 +623,22 @@ TYPED_TEST(ContainerTest, BeakerMeetsTheLevelGoalEverywhere) {
   const SweepStats st = Sweep<R>(Shapes()[0], Tilts(false, 15), HeightFractions(false));
   EXPECT_LT(st.level_max(), 0.005);
   EXPECT_GT(st.level_errors.size(), 300u);
+}
+
+TYPED_TEST(ContainerTest, BigContainersKeepTheirLevelsAtAnyTilt) {
+  // 36-950 L containers measure themselves in 2-4 cm units: in Q16.16 the level is still
+  // within a fraction of a millimetre at any tilt and fill (docs/accuracy.md has the table).
+  using R = TypeParam;
+  const bool fixed = std::is_same<R, Fixed>::value;
+  for (const TestShape& ts : BigShapes()) {
+    const ContainerShape<R> shape = ContainerShape_FromDesc<R>(ts.desc);
+    EXPECT_GT(shape.scale, 0) << ts.name;
+    const SweepStats st =
+        Sweep<R>(ts, Tilts(ts.desc.shape == Shape::kBox, 15), HeightFractions(false));
+    EXPECT_LT(st.level_max(), fixed ? 0.03 : 0.0001) << ts.name;  // cm
+    EXPECT_LT(st.level_median(), fixed ? 0.0002 : 0.00001) << ts.name;
+    EXPECT_LT(st.vm_rel_max, fixed ? 2e-3 : 1e-4) << ts.name;
+  }
 }
 
 template <class R>
@@ -1087,12 +1115,14 @@ double NanosecondsPerWarmLevel(const ContainerShape<R>& shape,
 
 template <class R>
 void PrintRows() {
-  for (const TestShape& ts : Shapes()) {
+  std::vector<TestShape> shapes = Shapes();
+  for (const TestShape& ts : BigShapes()) shapes.push_back(ts);
+  for (const TestShape& ts : shapes) {
     const bool box = ts.desc.shape == Shape::kBox;
     std::vector<LevelCall> calls;
     const SweepStats st = Sweep<R>(ts, Tilts(box, 10), HeightFractions(false), &calls);
     const ContainerShape<R> shape = ContainerShape_FromDesc<R>(ts.desc);
-    std::printf("| %-6s | %-6s | %8.5f | %8.6f | %8.1e | %8.1e | %8.1e | %7.0f | %7.0f |\n",
+    std::printf("| %-6s | %-7s | %8.5f | %8.6f | %8.1e | %8.1e | %8.1e | %7.0f | %7.0f |\n",
                 RealName<R>(), ts.name, st.level_max() * 10, st.level_median() * 10, st.vm_rel_max,
                 st.volume_max, st.f_max * 10, NanosecondsPerLevel(shape, calls),
                 NanosecondsPerWarmLevel(shape, calls));

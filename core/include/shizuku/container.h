@@ -36,7 +36,8 @@
 //    sqrt(v). 3 to 6 volume evaluations, V_m's included; Container_LevelFrom with the
 //    previous level as the guess and V_m known needs about half that.
 //  - Fixed (Q16.16): every product of three lengths is formed with one rounding in 64 bits
-//    (no intermediate overflow for any scene-valid container: up to 200 cm and 30 L), small
+//    (no intermediate overflow for any scene-valid container: up to 200 cm, and up to 30 L
+//    in its own unit, ContainerShape::scale, which a container of up to 2000 L has), small
 //    circular segments use their series so that a nearly empty container keeps its relative
 //    precision, and the outer shape of a thick-walled container is computed at a coarser
 //    length scale (its volume saturates at 32767 mL). Fixed results are bit-identical on
