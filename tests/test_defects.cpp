@@ -406,5 +406,56 @@ TYPED_TEST(BigContainer, NineHundredLitreTankInAWorld) {
   EXPECT_NEAR(ToDouble(w.container(0).level), in_tank / 1000.0 / 10000.0 - 45.0, 2e-3);
 }
 
+// ---- No container is over-full when a step ends -----------------------------------------
+
+// Before: a container that started over-full (tilted or upside down at t = 0) was reported
+// full at step 0, its excess still inside; and a stream landing in a full container left it
+// over its V_m until the next step poured the excess. Now Init pours a start's excess, and
+// the overflow phase runs after conversion, so no step ends with V + U > V_m (while the
+// pools have room).
+TYPED_TEST(Defect, OverfullAtTheStartIsSettledBeforeTheFirstReport) {
+  using R = TypeParam;
+  for (double theta : {60.0, 90.0, 135.0, 180.0}) {
+    for (const char* shape :
+         {"shape = cylinder\nradius = 4\nheight = 10\n", "shape = box\nsize = 8 10 6\n",
+          "shape = profile\nprofile = 0 1, 5 6, 10 1\n"}) {
+      const SceneDesc d =
+          ParseOk(std::string("[scene]\nstep_hz = 60\n[container c]\n") + shape +
+                  Fmt("wall = 0.3\nposition = 0 30 0\nvolume = 300\ntilt = %g 0\n", theta));
+      World<R>& w = Make<R>(d);
+      const ContainerState<R>& c = w.container(0);
+      EXPECT_LE(c.volume_ul + c.displaced_ul, c.max_volume_ul) << shape << theta;
+      EXPECT_EQ(w.Ledger().error_ul, 0);
+      EXPECT_EQ(c.volume_ul + w.Ledger().falling_ul, 300000) << shape << theta;
+      if (c.max_volume_ul < 300000) {
+        EXPECT_GT(w.Ledger().falling_ul, 0) << "the excess is falling at step 0";
+      }
+    }
+  }
+}
+
+TYPED_TEST(Defect, NoStepEndsWithAContainerOverfull) {
+  using R = TypeParam;
+  for (double rate : {5.0, 60.0, 400.0}) {
+    const SceneDesc d = ParseOk(
+        Fmt("[scene]\nstep_hz = 60\n[container cup]\nshape = cylinder\nradius = 3\nheight = 6\n"
+            "wall = 0.2\nposition = 0 6.2 0\nvolume = 160\n[container tilted]\nshape = box\n"
+            "size = 10 6 10\nwall = 0.5\nposition = 30 8 0\nvolume = 300\ntilt = 20 0\n"
+            "[source a]\nposition = 0 30 0\nrate = %g\nopen = 0-4\n"
+            "[source b]\nposition = 30 40 0\nrate = %g\nopen = 0-4\n",
+            rate, rate));
+    World<R>& w = Make<R>(d);
+    for (int step = 0; step < 300; ++step) {
+      Run(w, 1);
+      for (int i = 0; i < w.container_count(); ++i) {
+        const ContainerState<R>& c = w.container(i);
+        ASSERT_LE(c.volume_ul + c.displaced_ul, c.max_volume_ul)
+            << c.name << " at step " << w.steps() << ", tap at " << rate << " mL/s";
+      }
+    }
+    EXPECT_EQ(w.degrade().particle_pool_full + w.degrade().segment_pool_full, 0u);
+  }
+}
+
 }  // namespace
 }  // namespace shizuku

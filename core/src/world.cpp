@@ -230,6 +230,9 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
                                              Container_FromMicrolitres(c.geometry, c.volume_ul)));
   }
   for (int i = 0; i < 3; ++i) WorldPhases<R>::Containers(*this);  // settle any dipping at the start
+  // A container over-full at the start (tilted, or upside down) pours its excess now, so
+  // that the first report and the first frame already show it settled.
+  WorldPhases<R>::EmitOverflow(*this);
   return WorldError::kOk;
 }
 
@@ -269,14 +272,15 @@ void World<R>::Step() {
     Phase::MoveGrains(*this);  // conventional: particles fly with a random spread (§9)
   }
   Phase::EmitSources(*this, t);  // taps emit an exact share of their rate (creation rule 3.1)
-  Phase::EmitOverflow(*this);    // over-full containers pour the excess at F (eq. 2.12-2.14)
   Phase::Convert(*this);         // corners reaching a surface convert (a/A, eq. 3.3); first
                                  // contacts splash (phase_splash.cpp, MODEL.md §10)
   Phase::LandDroplets(*this);    // splash droplets land by the same rule, never splashing again
   if (model_ == ModelKind::kConventional) {
     Phase::ConvertGrains(*this);  // conventional: a particle reaching a surface converts whole
   }
-  Phase::Split(*this);  // stretched segments break up (capillary time, 3.2.3)
+  Phase::EmitOverflow(*this);  // over-full containers pour the excess at F (eq. 2.12-2.14),
+                               // after what landed this step: no step ends over-full
+  Phase::Split(*this);         // stretched segments break up (capillary time, 3.2.3)
 }
 
 template <class R>
