@@ -3,6 +3,21 @@
 
 namespace shizuku {
 
+namespace {
+
+// The highest a container's centre goes: where it starts, or its track's highest key
+// (cm x 10^6).
+int64_t HighestCentreE6(const SceneDesc& desc, const ContainerDesc& d) {
+  int64_t top = d.position.y.e6;
+  for (int k = 0; k < d.track_count; ++k) {
+    const int64_t y = desc.track_keys[d.track_first + k].position.y.e6;
+    if (y > top) top = y;
+  }
+  return top;
+}
+
+}  // namespace
+
 WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
   // Key particles in flight: a stream makes at most one particle a step, and a particle
   // lives about its fall time, sqrt(2 h / g). Each emitter (a tap, or a container that may
@@ -25,11 +40,7 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
     particles += fall_steps(desc.sources[i].position.y.e6);
   for (int i = 0; i < desc.container_count; ++i) {
     const ContainerDesc& d = desc.containers[i];
-    int64_t top = d.position.y.e6;
-    for (int k = 0; k < d.track_count; ++k) {
-      const int64_t y = desc.track_keys[d.track_first + k].position.y.e6;
-      if (y > top) top = y;
-    }
+    const int64_t top = HighestCentreE6(desc, d);
     const int64_t reach = d.shape == Shape::kBox ? d.size.y.e6
                           : d.shape == Shape::kProfile
                               ? d.profile_z[d.profile_count > 0 ? d.profile_count - 1 : 0].e6
@@ -50,12 +61,7 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
       ml += desc.sources[i].rate.e6 / 1000 * steps / (desc.step_hz > 0 ? desc.step_hz : 60) + 5000;
     }
     for (int i = 0; i < desc.container_count; ++i) {
-      const ContainerDesc& d = desc.containers[i];
-      int64_t top = d.position.y.e6;
-      for (int k = 0; k < d.track_count; ++k) {
-        const int64_t y = desc.track_keys[d.track_first + k].position.y.e6;
-        if (y > top) top = y;
-      }
+      const int64_t top = HighestCentreE6(desc, desc.containers[i]);
       ml += 300000 * fall_steps(top) / (desc.step_hz > 0 ? desc.step_hz : 60) + 5000;
     }
     const int64_t n = desc.particles_per_ml > 0 ? desc.particles_per_ml : 10;
