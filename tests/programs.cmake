@@ -99,3 +99,23 @@ shizuku_program_test(bench_csv_not_written PROGRAM shizuku-bench ARGS memory --c
   RC 1 STDERR "cannot write '/dev/full'" STDERR_LINES 1 STDOUT "\\([0-9.]+ s\\)\n$")
 shizuku_program_test(bench_bad_rounds PROGRAM shizuku-bench ARGS models --rounds 0 RC 2
   STDERR "--rounds: '0' is not a whole number in 1..99" STDERR_LINES 1)
+
+# The hostile scenes (tests/data/hostile/: each a defect a hostile user found) run in every
+# scalar type with the ledger exact and nothing left falling; in the ASan + fixed-trap build
+# any wrapping Q16.16 operation on the way traps. Some also pin where the liquid ends.
+file(GLOB _hostile ${_data}/hostile/*.scene)
+foreach(scene ${_hostile})
+  get_filename_component(stem ${scene} NAME_WE)
+  set(_expect "volume_ul.error=0" "volume_ul.falling=0")
+  if(stem STREQUAL "cup-under-tank")
+    list(APPEND _expect "containers.cup.volume_ul=0" "containers.tank.volume_ul=3000000")
+  elseif(stem STREQUAL "runaway")
+    list(APPEND _expect "volume_ul.ground=30000" "containers.tank.volume_ul=0")
+  elseif(stem STREQUAL "deep-scoop")
+    list(APPEND _expect "containers.cup.volume_ul=169646")
+  endif()
+  foreach(real fixed float double)
+    shizuku_program_test(sim_hostile_${stem}_${real} PROGRAM shizuku-sim
+      ARGS ${scene} --json --real ${real} JSON_EQUALS ${_expect})
+  endforeach()
+endforeach()
