@@ -169,6 +169,28 @@ TYPED_TEST(Defect, NoStreamFromAnyHeightPassesThroughATray) {
   EXPECT_EQ(cases, 63);
 }
 
+// The same for other trays: a round dish, a tray tilted by 10 degrees, a wide shallow bowl.
+TYPED_TEST(Defect, NoStreamPassesThroughADishATiltedTrayOrABowl) {
+  using R = TypeParam;
+  const char* trays[] = {
+      "shape = cylinder\nradius = 25\nheight = 2\nwall = 0.4\nposition = 2 1.4 1\n",
+      "shape = box\nsize = 60 3 60\nwall = 0.5\nposition = 0 6 0\ntilt = 10 0\n",
+      "shape = frustum\nradius_bottom = 10\nradius_top = 30\nheight = 4\nwall = 0.4\n"
+      "position = -1 2.4 0\n",
+  };
+  for (const char* tray : trays) {
+    for (double height : {40.0, 90.0, 250.0, 1000.0}) {
+      const SceneDesc d =
+          ParseOk(std::string("[scene]\nstep_hz = 60\n[container tray]\n") + tray +
+                  Fmt("[source tap]\nposition = 0 %g 0\nrate = 50\nopen = 0-1\n", height));
+      World<R>& w = Make<R>(d);
+      Run(w, 60 * 4);
+      EXPECT_EQ(w.Ledger().falling_ul, 0);
+      EXPECT_GE(w.container(0).volume_ul, 49000) << tray << "tap " << height << " cm above";
+    }
+  }
+}
+
 // ---- Runaway liquid is spilled, the same in every scalar type --------------------------
 
 // Before: liquid that flew away from everything was never counted. In Q16.16 its position
