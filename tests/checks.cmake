@@ -40,3 +40,8 @@ add_test(NAME core_transfers_only
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/core/src
     -P ${CMAKE_CURRENT_SOURCE_DIR}/transfers_only.cmake)
 set_tests_properties(core_transfers_only PROPERTIES LABELS static TIMEOUT 60)
+
+# room_sizes: core files, program mains and World::Step() stay small (tests/room_sizes.cmake).
+add_test(NAME room_sizes
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/room_sizes.cmake)
+set_tests_properties(room_sizes PROPERTIES LABELS static TIMEOUT 60)

@@ -9,129 +9,18 @@
 #include "platform/common/scene_load.h"
 #include "platform/common/stats.h"
 #include "platform/sim/report_json.h"
+#include "platform/sim/sim_options.h"
 #include "shizuku/envelope.h"
 #include "shizuku/world.h"
 
 namespace shizuku {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: shizuku-sim SCENE [--seconds S] [--model key|conventional] "
-    "[--real fixed|float|double] [--json] [--trace CSV] [--loop]\n"
-    "       [--particles-per-ml N]\n"
-    "       shizuku-sim --list\n"
-    "       shizuku-sim --print NAME\n"
-    "SCENE is a scene file or the name of a built-in scene. --print writes a built-in\n"
-    "scene's text (a scene file) to standard output: a start for a scene of your own.\n"
-    "--loop replays the scene's script (tracks, tap schedules) every `duration` seconds,\n"
-    "so that --seconds can run it for any length of time.\n";
-
-struct Options {
-  const char* scene = nullptr;
-  double seconds = -1;  // < 0: the scene's duration
-  const char* model = nullptr;
-  const char* real = "fixed";
-  bool json = false;
-  const char* trace = nullptr;
-  bool loop = false;
-  int per_ml = 0;  // 0: the scene's particles_per_ml
-};
-
 [[noreturn]] void Fail(const char* fmt, const char* a, const char* b = "") {
   fputs("shizuku-sim: ", stderr);
   fprintf(stderr, fmt, a, b);
   fputc('\n', stderr);
   exit(2);
-}
-
-enum : int {
-  kList = 256,
-  kPrint,
-  kSeconds,
-  kModel,
-  kReal,
-  kJson,
-  kPerMl,
-  kLoop,
-  kTrace,
-  kInput,
-  kRecord
-};
-const option kOptions[] = {{"list", no_argument, nullptr, kList},
-                           {"print", required_argument, nullptr, kPrint},
-                           {"help", no_argument, nullptr, 'h'},
-                           {"seconds", required_argument, nullptr, kSeconds},
-                           {"model", required_argument, nullptr, kModel},
-                           {"real", required_argument, nullptr, kReal},
-                           {"json", no_argument, nullptr, kJson},
-                           {"particles-per-ml", required_argument, nullptr, kPerMl},
-                           {"loop", no_argument, nullptr, kLoop},
-                           {"trace", required_argument, nullptr, kTrace},
-                           {"input", required_argument, nullptr, kInput},
-                           {"record", required_argument, nullptr, kRecord},
-                           {nullptr, 0, nullptr, 0}};
-const char* const kModels[] = {"key", "conventional", nullptr};
-const char* const kReals[] = {"fixed", "float", "double", nullptr};
-
-// --print NAME: the built-in scene's text, byte for byte (it parses back to the same scene).
-[[noreturn]] void PrintBuiltin(const CommandLine& cl) {
-  for (int k = 0; k < Scene_BuiltinCount(); ++k) {
-    if (strcmp(cl.value(), Scene_BuiltinName(k)) == 0) {
-      const bool ok = fputs(Scene_BuiltinText(k), stdout) >= 0 && fflush(stdout) == 0;
-      if (!ok) cl.Fail("--print: cannot write the scene: %s", strerror(errno));
-      exit(0);
-    }
-  }
-  cl.FailValue("a built-in scene (--list names them)");
-}
-
-Options ParseArgs(int argc, char** argv) {
-  Options o;
-  CommandLine cl("shizuku-sim", argc, argv, kOptions);
-  for (int c; (c = cl.Next()) != -1;) {
-    switch (c) {
-      case kList:
-        for (int k = 0; k < Scene_BuiltinCount(); ++k) printf("%s\n", Scene_BuiltinName(k));
-        exit(0);
-      case kPrint:
-        PrintBuiltin(cl);
-      case 'h':
-        fputs(kUsage, stdout);
-        exit(0);
-      case kSeconds:
-        o.seconds = cl.Double(0, 86400);
-        break;
-      case kModel:
-        o.model = kModels[cl.Word(kModels)];
-        break;
-      case kReal:
-        o.real = kReals[cl.Word(kReals)];
-        break;
-      case kJson:
-        o.json = true;
-        break;
-      case kPerMl:
-        o.per_ml = static_cast<int>(cl.Long(1, 1000));
-        break;
-      case kLoop:
-        o.loop = true;
-        break;
-      case kTrace:
-        o.trace = cl.value();
-        break;
-      default:  // kInput, kRecord
-        cl.Fail("%s: input logs are not available in this build yet", cl.flag());
-    }
-  }
-  if (cl.operand_count() > 1) {
-    cl.Fail("more than one scene given ('%s' and '%s')", cl.operand(0), cl.operand(1));
-  }
-  if (cl.operand_count() == 0) {
-    fputs(kUsage, stderr);
-    exit(2);
-  }
-  o.scene = cl.operand(0);
-  return o;
 }
 
 // One world buffer for any scene this build accepts: a key-particle world needs a few tens of
@@ -233,7 +122,7 @@ void WriteTraceRow(FILE* f, const World<R>& w) {
 }
 
 template <class R>
-int Run(const SceneDesc& desc, const Options& o, RunReport* report) {
+int Run(const SceneDesc& desc, const SimOptions& o, RunReport* report) {
   static World<R> world;
   const WorldError e = world.Init(desc, g_world_buffer, sizeof g_world_buffer);
   if (e != WorldError::kOk) Fail("%s: %s", o.scene, WorldError_Text(e));
@@ -267,7 +156,7 @@ int Run(const SceneDesc& desc, const Options& o, RunReport* report) {
 
 int main(int argc, char** argv) {
   using namespace shizuku;
-  const Options o = ParseArgs(argc, argv);
+  const SimOptions o = Sim_ParseArgs(argc, argv);
   static SceneDesc desc;
   char message[512];
   if (!Scene_LoadArg(o.scene, &desc, message, sizeof message)) {
