@@ -3,9 +3,11 @@
 # list of phases of at most 60 lines. Run as: cmake -DROOT=<source dir> -P this.
 cmake_minimum_required(VERSION 3.25)
 set(bad "")
+# Lines as `wc -l` counts them (file(STRINGS) would drop empty lines and split at ';').
 function(count_lines file out)
-  file(STRINGS ${file} lines)
-  list(LENGTH lines n)
+  file(READ ${file} text)
+  string(REGEX REPLACE "[^\n]" "" newlines "${text}")
+  string(LENGTH "${newlines}" n)
   set(${out} ${n} PARENT_SCOPE)
 endfunction()
 file(GLOB core_files ${ROOT}/core/src/*)
