@@ -363,7 +363,7 @@ Pieces CountPieces(double q, double split) {
     for (uint16_t ss = 1; ss <= w.segments().capacity(); ++ss) {
       if (!w.segments().AliveAt(ss)) continue;
       const Segment<R>& seg = w.segments().At(ss);
-      if (seg.emitter == 0 || (seg.flags & kSegmentFrontLanded) != 0) continue;
+      if (seg.emitter == kSegmentDetached || (seg.flags & kSegmentFrontLanded) != 0) continue;
       now = uint32_t{ss} << 16 | seg.front;
       depth = h - ToDouble(w.particles().At(seg.front).position.y);
     }
