@@ -75,7 +75,7 @@ void Int32(Bytes* b, int32_t v) {
 
 // World seeds: type byte, scene, NUL, then commands (fuzz_world.cpp says the format).
 void WorldSeeds(const std::string& name, const std::string& text, const SceneDesc& d) {
-  for (int type : {0, 2, 3}) {
+  for (int type : {0, 2, 3, 4}) {
     Bytes b{static_cast<uint8_t>(type)};
     Append(&b, text);
     b.push_back(0);
@@ -92,7 +92,7 @@ void WorldSeeds(const std::string& name, const std::string& text, const SceneDes
     b.push_back(4 * 40);
     for (int s = 0; s < d.source_count; ++s) b.insert(b.end(), {2, static_cast<uint8_t>(s), 0});
     b.push_back(4 * 63);
-    static const char* kType[] = {"fixed", "", "float", "double"};
+    static const char* kType[] = {"fixed", "", "float", "double", "fixed-small-pools"};
     Write("world", name + "-" + kType[type] + ".bin", b);
   }
 }
@@ -219,6 +219,15 @@ int main(int argc, char** argv) {
     Write("scene", name + ".scene", b);
     if (Scene_Parse(text.data(), text.size(), "builtin", &desc, nullptr))
       WorldSeeds(name, text, desc);
+    // The same scene in the conventional model (no built-in scene uses it).
+    const size_t at = text.find("[scene]\n");
+    if (at != std::string::npos) {
+      std::string conv = text;
+      conv.insert(at + 8, "model = conventional\nparticles_per_ml = 5\n");
+      if (Scene_Parse(conv.data(), conv.size(), "builtin", &desc, nullptr)) {
+        WorldSeeds(name + "-conventional", conv, desc);
+      }
+    }
   }
   for (int i = 2; i < argc; ++i) {
     std::string text;

@@ -3,7 +3,8 @@
 // may become NaN or infinite. Built with SHIZUKU_FIXED_TRAP, so any wrapping Q16.16
 // operation traps too.
 //
-// Input: byte 0 chooses the scalar type (Fixed, Fixed, float, double); then the scene's text
+// Input: byte 0 chooses the scalar type (bits 0-1: Fixed, Fixed, float, double) and the pools
+// (bit 2: tiny pools, see Run); then the scene's text
 // up to the first NUL byte; then commands, one byte each with its arguments:
 //   op % 4 == 0  step 1 + op / 4 times (1..64)
 //   op % 4 == 1  pose I: container I (a byte) takes 3 positions and 3 angles (int32 each,
@@ -12,6 +13,7 @@
 //   op % 4 == 3  nudge I: container I moves by 3 int8 mm and turns by 3 int8 degrees
 // Commands go through Input_Apply, the path of the demo's input and of replayed logs. A run
 // has at most kMaxSteps steps; scenes that need more than kMaxBufferBytes are skipped.
+// (A capacity profile that is not the default keeps the conventional model's pool small.)
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -94,13 +96,28 @@ void CheckWorld(const World<R>& w) {
   }
 }
 
+uint16_t AtMost(uint16_t v, uint16_t cap) {
+  return v < cap ? v : cap;
+}
+
 template <class R>
-void Run(const SceneDesc& desc, Reader commands) {
-  const size_t bytes = World<R>::BufferBytes(desc);
+void Run(const SceneDesc& desc, bool small_pools, Reader commands) {
+  // A capacity profile, as World::Init allows: the conventional model's grains (tens of
+  // thousands by default) kept within kMaxBufferBytes, and with `small_pools` every pool
+  // tiny, so that the degrade paths (a full pool keeps all liquid) run too.
+  WorldCapacity cap = World_DefaultCapacity(desc);
+  cap.grains = AtMost(cap.grains, 4096);
+  if (small_pools) {
+    cap.particles = AtMost(cap.particles, 8);
+    cap.segments = AtMost(cap.segments, 8);
+    cap.droplets = AtMost(cap.droplets, 8);
+    cap.grains = AtMost(cap.grains, 16);
+  }
+  const size_t bytes = World<R>::BufferBytes(desc, &cap);
   if (bytes > kMaxBufferBytes) return;
   std::unique_ptr<unsigned char[]> buffer(new unsigned char[bytes]);
   static World<R> w;  // not on the stack: the object holds its pools' bookkeeping
-  FUZZ_CHECK(w.Init(desc, buffer.get(), bytes) == WorldError::kOk);
+  FUZZ_CHECK(w.Init(desc, buffer.get(), bytes, &cap) == WorldError::kOk);
   CheckWorld(w);
   int steps = 0;
   auto step = [&](int n) {
@@ -180,15 +197,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!Scene_Parse(text, text_size, "fuzz.scene", &desc, &status)) return -1;  // not a world
   Reader commands{data + 1 + text_size, size - 1 - text_size};
   if (nul != nullptr) ++commands.p, --commands.n;  // the NUL itself
+  const bool small_pools = (type & 4) != 0;
   switch (type & 3) {
     case 2:
-      Run<float>(desc, commands);
+      Run<float>(desc, small_pools, commands);
       break;
     case 3:
-      Run<double>(desc, commands);
+      Run<double>(desc, small_pools, commands);
       break;
     default:
-      Run<Fixed>(desc, commands);
+      Run<Fixed>(desc, small_pools, commands);
       break;
   }
   return 0;
