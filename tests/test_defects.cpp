@@ -3,6 +3,7 @@
 // for the example that found it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -476,6 +477,113 @@ TYPED_TEST(Defect, NoStepEndsWithAContainerOverfull) {
       }
     }
     EXPECT_EQ(w.degrade().particle_pool_full + w.degrade().segment_pool_full, 0u);
+  }
+}
+
+// ---- Found in review: input, strong gravity, huge outflow, very long pieces -------------
+
+// The bounds hold anywhere input can carry a movable container: a cup and a glass carried
+// together 15 m away still pour into each other (before: the bounds came from the scene
+// file only, and all of it counted as spilled past 10 m).
+TYPED_TEST(Defect, BoundsFollowWhereInputCanCarryAContainer) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(
+      "[scene]\n[container cup]\nshape = cylinder\nradius = 4\nheight = 10\nwall = 0.3\n"
+      "position = 0 10 0\nvolume = 400\nmovable = yes\n"
+      "[container glass]\nshape = cylinder\nradius = 6\nheight = 12\nwall = 0.3\n"
+      "position = 0 6.3 0\nmovable = yes\n");
+  for (double x : {0.0, 1500.0, -9000.0}) {
+    World<R>& w = Make<R>(d);
+    for (int s = 0; s < 180; ++s) {
+      if (s == 0) {
+        w.SetContainerPose(1, Vec3<R>{Lit<R>(x), FromInt<R>(7), R()}, Angle{0}, Angle{0}, Angle{0});
+      }
+      const int64_t deg = s < 5 ? 0 : std::min<int64_t>((s - 5) * 3000000, 100000000);
+      w.SetContainerPose(0, Vec3<R>{Lit<R>(x + 8), FromInt<R>(24), R()}, Angle_FromDegreesE6(deg),
+                         Angle{0}, Angle{0});
+      Run(w, 1);
+    }
+    EXPECT_EQ(w.Ledger().ground_ul, 0) << "x = " << x;
+    EXPECT_EQ(w.container(1).volume_ul, 400000) << "x = " << x;
+  }
+}
+
+// Strong gravity: 2 g does not fit Q16.16 above 16384 cm/s^2. Torricelli's speed and the
+// splashes now use sqrt(2 g) computed once from the scene's number, so fixed and double
+// scoop the same under any gravity the reader takes.
+TEST(DefectScoop, StrongGravityScoopsTheSameInFixedAndDouble) {
+  for (int g : {980, 5000, 16384, 20000, 60000, 100000}) {
+    const std::string text =
+        Fmt("[scene]\ngravity = 0 %g 0\n[container tank]\nshape = box\nsize = 25 45 20\n"
+            "wall = 0.5\nposition = 0 23 0\nvolume = 20000\n[container cup]\nshape = cylinder\n"
+            "radius = 3\nheight = 6\nwall = 0.2\nposition = 0 27.5 0\nmovable = yes\n",
+            -g);
+    const SceneDesc d = ParseOk(text);
+    // One world at a time: they share the test's buffer.
+    World<Fixed>& f = Make<Fixed>(d);
+    shizuku::Run(f, 1);
+    const double fv = static_cast<double>(f.container(1).volume_ul);
+    World<double>& e = Make<double>(d);
+    shizuku::Run(e, 1);
+    const double dv = static_cast<double>(e.container(1).volume_ul);
+    ASSERT_GT(dv, 1000) << g;
+    EXPECT_NEAR(fv / dv, 1.0, 0.01) << "gravity " << g << ": fixed " << fv << " double " << dv;
+  }
+}
+
+// Liquid in flight is held to the speed limit too (its terminal velocity), so a sideways
+// gravity of 60000 cm/s^2 cannot make a landing speed Q16.16 cannot hold.
+TYPED_TEST(Defect, LiquidInFlightKeepsTheSpeedLimit) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(
+      "[scene]\ngravity = 60000 -980 0\nfeatures = splash\n[container tray]\nshape = box\n"
+      "size = 40 5 40\nwall = 0.5\nposition = 2000 3 0\n[source tap]\n"
+      "position = -10000 200 0\nrate = 200\nopen = 0-0.2\n");
+  World<R>& w = Make<R>(d);
+  for (int step = 0; step < 240; ++step) {
+    Run(w, 1);
+    for (const Pool<KeyParticle<R>>* pool : {&w.particles(), &w.droplets()}) {
+      for (uint16_t s = 1; s <= pool->capacity(); ++s) {
+        if (!pool->AliveAt(s)) continue;
+        const KeyParticle<R>& p = pool->At(s);
+        for (R c : {p.position.x - p.previous.x, p.position.y - p.previous.y,
+                    p.position.z - p.previous.z}) {
+          ASSERT_LE(std::fabs(ToDouble(c)) * w.step_hz(), kMaxSpeedCmS * 1.001);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(w.Ledger().falling_ul, 0);
+}
+
+// No key particle holds more than kMaxParticleUl (its int32 volume): a 2000 L tank turned
+// upside down at the start pours in pieces of at most 1000 L.
+TYPED_TEST(Defect, NoParticleHoldsMoreThanItsLimit) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(
+      "[scene]\n[container bath]\nshape = box\nsize = 200 50 200\nwall = 1\n"
+      "position = 0 200 0\nvolume = 2000000\ntilt = 180 0\n");
+  World<R>& w = Make<R>(d);
+  for (int step = 0; step < 300; ++step) {
+    for (uint16_t s = 1; s <= w.particles().capacity(); ++s) {
+      if (w.particles().AliveAt(s)) {
+        ASSERT_LE(w.particles().At(s).volume_ul, kMaxParticleUl);
+      }
+    }
+    Run(w, 1);
+  }
+  EXPECT_EQ(w.Ledger().falling_ul, 0);
+  EXPECT_EQ(w.Ledger().ground_ul, INT64_C(2000000000));
+}
+
+// A piece of stream over 100 m long: in Q16.16, pi x length wrapped past 10430 cm.
+TEST(DefectTubeRadius, VeryLongPiecesDoNotWrap) {
+  for (double length : {100.0, 10000.0, 20000.0, 32000.0}) {
+    const double d = Envelope_TubeRadius<double>(2000, length, 0, 0.0, 0.02);
+    const double f = ToDouble(
+        Envelope_TubeRadius<Fixed>(2000, Lit<Fixed>(length), 0, Fixed(), Lit<Fixed>(0.02)));
+    EXPECT_NEAR(f, d, 1e-3 + 0.01 * d) << length;
+    EXPECT_GE(f, 0.02);
   }
 }
 

@@ -43,7 +43,8 @@ void WorldPhases<R>::MoveGrains(W& w) {
     // eq. 2.1 with the random spread R(t).
     const Vec3<R> jitter{RandomSigned(w) * w.params_.spread, RandomSigned(w) * w.params_.spread,
                          RandomSigned(w) * w.params_.spread};
-    const Vec3<R> next = g.position + (g.position - g.previous) + w.gdt2_ + jitter;
+    const Vec3<R> next =
+        g.position + LimitStep((g.position - g.previous) + w.gdt2_ + jitter, w.max_step_);
     g.previous = g.position;
     g.position = next;
   }

@@ -227,12 +227,12 @@ R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length
   const R bound = Cbrt(v * FromInt<R>(3) / pi);
   const R base = length + cone_length / FromInt<R>(3);
   R r = bound;
-  if (SatMul(pi * base, bound * bound) > v) r = Sqrt(v / (pi * base));
+  if (SatMul(SatMul(pi, base), bound * bound) > v) r = Sqrt(v / SatMul(pi, base));
   if (round_caps > 0) {
     // Two fixed-point steps of r = sqrt(V / (pi (base + caps r / 3))) from the bound.
     for (int i = 0; i < 2; ++i) {
       const R l = base + r * FromInt<R>(round_caps) / FromInt<R>(3);
-      if (SatMul(pi * l, bound * bound) > v) r = Sqrt(v / (pi * l));
+      if (SatMul(SatMul(pi, l), bound * bound) > v) r = Sqrt(v / SatMul(pi, l));
     }
   }
   r = r * unit;

@@ -80,13 +80,19 @@ void WorldPhases<R>::Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R>
     em.flowed = false;
     return;
   }
+  if (volume_ul > kMaxParticleUl) {  // one particle holds at most this; the rest waits
+    if (origin == kOriginTap) em.backlog_ul += volume_ul - kMaxParticleUl;
+    volume_ul = kMaxParticleUl;
+  }
   Segment<R>* seg = em.flowed ? w.segments_.Get(em.segment) : nullptr;
   if (seg == nullptr && em.flowed) em.segment = kNullHandle;  // its segment was consumed
   const uint16_t rear = seg != nullptr ? seg->rear : kNoSlot;
+  // Whether the newest particle can take this much more (kMaxParticleUl).
+  const bool rear_has_room =
+      rear != kNoSlot && w.particles_.At(rear).volume_ul <= kMaxParticleUl - volume_ul;
   em.flowed = true;
   // Creation rule (eq. 3.1): the newest particle takes the outflow while within D of F.
-  if (rear != kNoSlot &&
-      !(Length(w.particles_.At(rear).position - point) > w.params_.key_distance)) {
+  if (rear_has_room && !(Length(w.particles_.At(rear).position - point) > w.params_.key_distance)) {
     Transfer(w, from, Place::Particle(rear), volume_ul);
     return;
   }
@@ -104,7 +110,7 @@ void WorldPhases<R>::Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R>
   const Handle ph = w.particles_.Create();
   if (ph.IsNull()) {
     ++w.degrade_.particle_pool_full;
-    if (rear != kNoSlot) {  // the newest particle takes it, wherever it is
+    if (rear_has_room) {  // the newest particle takes it, wherever it is
       Transfer(w, from, Place::Particle(rear), volume_ul);
       return;
     }

@@ -6,12 +6,12 @@ namespace shizuku {
 namespace {
 
 template <class R>
-void MovePool(Pool<KeyParticle<R>>* pool, Vec3<R> gdt2) {
+void MovePool(Pool<KeyParticle<R>>* pool, Vec3<R> gdt2, R max_step) {
   for (uint16_t s = 1; s <= pool->capacity(); ++s) {
     if (!pool->AliveAt(s)) continue;
     KeyParticle<R>& p = pool->At(s);
     // Verlet (eq. 2.1): P(t) = 2 P(t - dt) - P(t - 2 dt) + g dt^2.
-    const Vec3<R> next = p.position + (p.position - p.previous) + gdt2;
+    const Vec3<R> next = p.position + LimitStep((p.position - p.previous) + gdt2, max_step);
     p.previous = p.position;
     p.position = next;
     if (p.age < 0xffff) ++p.age;
@@ -22,8 +22,8 @@ void MovePool(Pool<KeyParticle<R>>* pool, Vec3<R> gdt2) {
 
 template <class R>
 void WorldPhases<R>::Move(W& w) {
-  MovePool(&w.particles_, w.gdt2_);
-  MovePool(&w.droplets_, w.gdt2_);
+  MovePool(&w.particles_, w.gdt2_, w.max_step_);
+  MovePool(&w.droplets_, w.gdt2_, w.max_step_);
 }
 
 #define SHIZUKU_X(R) template void WorldPhases<R>::Move(World<R>&);

@@ -20,10 +20,9 @@ void WorldPhases<R>::Scoop(W& w) {
     if (!(head > zero)) continue;
     const int64_t room = ci.max_volume_ul - ci.volume_ul;
     if (room <= 0 || cj.volume_ul <= 0) continue;
-    // Torricelli through a fraction of the rim's area: q = c pi r^2 sqrt(2 g h).
-    const R g = Abs(w.gravity_.y);
-    // sqrt(2 g) sqrt(h), not sqrt(2 g h): in Q16.16, 2 g h wraps from h = 16.7 cm.
-    const R speed = Sqrt(FromInt<R>(2) * g) * Sqrt(head);
+    // Torricelli through a fraction of the rim's area: q = c pi r^2 sqrt(2 g h), as
+    // sqrt(2 g) sqrt(h): in Q16.16, 2 g h wraps from h = 16.7 cm, and 2 g above 16384 cm/s^2.
+    const R speed = w.sqrt_2g_ * Sqrt(head);
     const R area =
         SatMul(w.params_.inflow_coefficient * Lit<R>(kPi) * ci.opening_radius, ci.opening_radius);
     int64_t amount = ToMicrolitres(SatMul(area, speed * w.dt_));

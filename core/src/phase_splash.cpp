@@ -20,7 +20,7 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
   int32_t n = (p.volume_ul + 10 * m.droplet_ul - 1) / (10 * m.droplet_ul);
   if (n > total) n = total;  // at least 1 µL a droplet
   if (n <= 0) return;
-  const Vec3<R> u = (p.position - p.previous) * FromInt<R>(w.step_hz_);  // cm/s
+  const Vec3<R> u = SatScale(p.position - p.previous, FromInt<R>(w.step_hz_));  // cm/s
   R j = m.splash_j * Cbrt(FromRatio<R>(p.volume_ul, 1000));
   if (first_of_segment) j = j * m.splash_first_factor;
   if (target.IsContainer()) j = j * m.splash_liquid_factor;
@@ -35,8 +35,7 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
   const Vec3<R> impact{p.position.x, SurfaceHeight(w, target), p.position.z};
   // Launched from the impact point towards where it was placed, fast enough that the
   // highest droplets rise about the cylinder's height again: v = offset / sqrt(H / (2 g)).
-  const R g = Max(Abs(w.gravity_.y), FromInt<R>(1));
-  const R rate = Sqrt(FromInt<R>(2) * g / height);  // 1 / tau
+  const R rate = Max(w.sqrt_2g_, Lit<R>(1.4142135623730951)) / Sqrt(height);  // 1 / tau
   for (int32_t i = 0; i < n; ++i) {
     const Handle h = w.droplets_.Create();
     if (h.IsNull()) {

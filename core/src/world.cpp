@@ -59,9 +59,10 @@ void Dimensions(const ContainerDesc& d, R* sphere, R* opening, R* half_height) {
 }
 
 // The box liquid may fly in, from the scene's exact numbers (the same integers for every
-// scalar type): its containers (each as a cube of its largest dimension about C), sources,
-// track keys and the ground, grown by kBoundsMarginCm and kept inside +-kWorldLimitCm so
-// that a Q16.16 position never wraps before a particle is found outside.
+// scalar type): its containers (each as a cube of its largest dimension about C; a movable
+// one anywhere input can put it), sources, track keys and the ground, grown by kBoundsMarginCm and
+// kept inside +-kWorldLimitCm so that a Q16.16 position never wraps before a particle is found
+// outside.
 void SceneBoundsE6(const SceneDesc& d, int64_t lo[3], int64_t hi[3]) {
   constexpr int64_t kE6 = 1000000;
   for (int k = 0; k < 3; ++k) lo[k] = INT64_MAX, hi[k] = INT64_MIN;
@@ -84,6 +85,11 @@ void SceneBoundsE6(const SceneDesc& d, int64_t lo[3], int64_t hi[3]) {
     }
     reach += c.wall.e6;
     add(c.position, reach);
+    if (c.movable) {
+      // Input may carry a movable container anywhere an input pose reaches (+-10000 cm).
+      add(Dec3{Dec{-kMaxInputCm * kE6}, Dec{-kMaxInputCm * kE6}, Dec{-kMaxInputCm * kE6}}, reach);
+      add(Dec3{Dec{kMaxInputCm * kE6}, Dec{kMaxInputCm * kE6}, Dec{kMaxInputCm * kE6}}, reach);
+    }
     for (int k = 0; k < c.track_count; ++k) add(d.track_keys[c.track_first + k].position, reach);
   }
   for (int i = 0; i < d.source_count; ++i) add(d.sources[i].position, 0);
@@ -140,6 +146,11 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
            FromRatio<R>(desc.gravity.y.e6, hz2 * 1000000),
            FromRatio<R>(desc.gravity.z.e6, hz2 * 1000000)};
   ground_y_ = FromE6<R>(desc.ground_y.e6);
+  // sqrt(2 |g_y|) once, from the scene's exact number (IEEE double at set-up: the same on
+  // every machine): 2 g itself does not fit Q16.16 above 16384 cm/s^2.
+  const double g_y = static_cast<double>(desc.gravity.y.e6) * 1e-6;
+  sqrt_2g_ = Lit<R>(__builtin_sqrt(2.0 * (g_y < 0 ? -g_y : g_y)));
+  max_step_ = FromRatio<R>(kMaxSpeedCmS, step_hz_);
   int64_t lo[3], hi[3];
   SceneBoundsE6(desc, lo, hi);
   bounds_min_ = Vec3FromE6<R>(lo);

@@ -211,6 +211,14 @@ template <>
 inline Vec3<Fixed> SatAdd<Fixed>(Vec3<Fixed> a, Vec3<Fixed> b) {
   return {Fixed_SatAdd(a.x, b.x), Fixed_SatAdd(a.y, b.y), Fixed_SatAdd(a.z, b.z)};
 }
+// Liquid in flight moves at most `max_step` a step on each axis: the world's speed limit
+// (kMaxSpeedCmS) is its terminal velocity, the same in every scalar type.
+template <class R>
+Vec3<R> LimitStep(Vec3<R> d, R max_step) {
+  return {Clamp(d.x, -max_step, max_step), Clamp(d.y, -max_step, max_step),
+          Clamp(d.z, -max_step, max_step)};
+}
+
 /// A velocity within the world's speed limit, each component within +-kMaxSpeedCmS.
 template <class R>
 Vec3<R> LimitSpeed(Vec3<R> v) {

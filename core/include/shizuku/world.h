@@ -38,6 +38,11 @@ const char* WorldError_Text(WorldError e);
 /// How far beyond the scene's box (its containers, sources, tracks and ground) liquid may
 /// fly before it counts as spilled, cm; the bounds never reach past +-kWorldLimitCm.
 constexpr int kBoundsMarginCm = 1000;
+/// How far input may carry a movable container from the origin, cm per axis (an input log's
+/// limit); the bounds hold that far too.
+constexpr int kMaxInputCm = 10000;
+/// The most liquid one key particle holds, µL (1000 L): more waits in its container or tap.
+constexpr int32_t kMaxParticleUl = 1000000000;
 constexpr int kWorldLimitCm = 16000;
 
 /// ContainerState::dipped_into of a container not dipped into another.
@@ -274,6 +279,8 @@ class World {
   Vec3<R> gdt2_{};  ///< g dt^2, cm
   R ground_y_{};
   Vec3<R> bounds_min_{}, bounds_max_{};  ///< cm: see bounds_min()
+  R sqrt_2g_{};   ///< sqrt(2 |g_y|), sqrt(cm)/s: Torricelli and splashes (2 g wraps in Q16.16)
+  R max_step_{};  ///< cm: kMaxSpeedCmS / step_hz, the most liquid moves in one step
   uint32_t rng_state_ = 1;
   uint32_t features_ = 0;
   WorldCapacity capacity_{};
