@@ -408,7 +408,7 @@ std::vector<TestShape> BigShapes() {
       {"labtank", BoxDesc(40, 30, 30, 0.8)},  // 36 L
       {"bath", BoxDesc(150, 50, 70, 1.5)},    // 525 L
       {"water", CylinderDesc(55, 95, 1)},     // 903 L
-      {"vat", FrustumDesc(50, 65, 90, 1)},    // 950 L
+      {"vat", FrustumDesc(50, 65, 90, 1)},    // 940 L
   };
 }
 
@@ -626,7 +626,7 @@ TYPED_TEST(ContainerTest, BeakerMeetsTheLevelGoalEverywhere) {
 }
 
 TYPED_TEST(ContainerTest, BigContainersKeepTheirLevelsAtAnyTilt) {
-  // 36-950 L containers measure themselves in 2-4 cm units: in Q16.16 the level is still
+  // 36-940 L containers measure themselves in 2-4 cm units: in Q16.16 the level is still
   // within a fraction of a millimetre at any tilt and fill (docs/accuracy.md has the table).
   using R = TypeParam;
   const bool fixed = std::is_same<R, Fixed>::value;
