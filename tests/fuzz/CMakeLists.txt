@@ -12,12 +12,12 @@ foreach(name ${SHIZUKU_FUZZ_TARGETS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The seed corpora: built-in scenes, tests/data's scenes and logs, a few touch and tracker
+# The seed corpora: built-in scenes, tests/data's scenes (hostile/ too) and logs, a few touch and tracker
 # streams, written into build-fuzz/fuzz/seeds/<target>/.
 add_executable(fuzz_seeds fuzz_seeds.cpp)
 target_link_libraries(fuzz_seeds PRIVATE shizuku_input shizuku_core)
 file(GLOB SHIZUKU_FUZZ_DATA CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/*.scene
-     ${PROJECT_SOURCE_DIR}/tests/data/*.log)
+     ${PROJECT_SOURCE_DIR}/tests/data/hostile/*.scene ${PROJECT_SOURCE_DIR}/tests/data/*.log)
 set(_stamp ${CMAKE_BINARY_DIR}/fuzz/seeds.stamp)
 add_custom_command(OUTPUT ${_stamp}
   COMMAND fuzz_seeds ${CMAKE_BINARY_DIR}/fuzz/seeds ${SHIZUKU_FUZZ_DATA}
