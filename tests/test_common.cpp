@@ -156,6 +156,15 @@ TEST(Stats, PastItsCapacityASampleSetKeepsAFairSample) {
   SampleSet again(1000);  // the same samples give the same figures
   for (int64_t i = 0; i < 100000; ++i) again.Add(static_cast<double>((i * 7919) % 100000));
   EXPECT_EQ(again.median(), s.median());
+  // ... also when quantiles are asked for along the way (the demo's window asks twice a
+  // second; a headless run only at the end): asking must not change what is kept.
+  SampleSet asked(1000);
+  for (int64_t i = 0; i < 100000; ++i) {
+    asked.Add(static_cast<double>((i * 7919) % 100000));
+    if (i % 997 == 0) (void)asked.p99();
+  }
+  EXPECT_EQ(asked.median(), s.median());
+  EXPECT_EQ(asked.p99(), s.p99());
 }
 
 TEST(Stats, FrameTimesAreNotCappedAndP99IsNotTheFasterOfTwo) {

@@ -43,6 +43,7 @@ double Mean(const std::vector<double>& v) {
 
 SampleSet::SampleSet(size_t capacity) : capacity_(capacity > 0 ? capacity : 1) {
   kept_.reserve(capacity_);
+  sorted_.reserve(capacity_);
   Clear();
 }
 
@@ -53,7 +54,7 @@ void SampleSet::Add(double v) {
   ++count_;
   if (kept_.size() < capacity_) {
     kept_.push_back(v);
-    sorted_ = false;
+    sorted_valid_ = false;
     return;
   }
   // Reservoir sampling (algorithm R): the n-th sample replaces a kept one with probability
@@ -66,13 +67,14 @@ void SampleSet::Add(double v) {
   const uint64_t j = z % static_cast<uint64_t>(count_);
   if (j < capacity_) {
     kept_[static_cast<size_t>(j)] = v;
-    sorted_ = false;
+    sorted_valid_ = false;
   }
 }
 
 void SampleSet::Clear() {
   kept_.clear();
-  sorted_ = true;
+  sorted_.clear();
+  sorted_valid_ = true;
   count_ = 0;
   sum_ = min_ = max_ = 0;
   random_ = kSeed;
@@ -80,11 +82,14 @@ void SampleSet::Clear() {
 
 double SampleSet::QuantileOf(double q) const {
   if (kept_.empty()) return 0.0;
-  if (!sorted_) {
-    std::sort(kept_.begin(), kept_.end());
-    sorted_ = true;
+  if (!sorted_valid_) {
+    // A copy: sorting the reservoir itself would change which samples it replaces later,
+    // so the figures would depend on when they were asked for.
+    sorted_.assign(kept_.begin(), kept_.end());
+    std::sort(sorted_.begin(), sorted_.end());
+    sorted_valid_ = true;
   }
-  return SortedQuantile(kept_, q);
+  return SortedQuantile(sorted_, q);
 }
 
 }  // namespace shizuku

@@ -20,7 +20,7 @@ inline double Median(const std::vector<double>& v) {
 /// The arithmetic mean; 0 if `v` is empty.
 double Mean(const std::vector<double>& v);
 
-/// Samples with their quantiles in memory fixed at construction (capacity * 8 bytes). Up to
+/// Samples with their quantiles in memory fixed at construction (capacity * 16 bytes). Up to
 /// `capacity` samples are all kept, so quantiles are exact; past that a uniform random
 /// subset of `capacity` of them is kept (reservoir sampling with a fixed seed: the same
 /// samples give the same figures), and quantiles are estimates from it. count, mean, min and
@@ -45,8 +45,9 @@ class SampleSet {
 
  private:
   size_t capacity_;
-  mutable std::vector<double> kept_;  // sorted in place when a quantile is asked for
-  mutable bool sorted_ = true;
+  std::vector<double> kept_;            // in the order the reservoir keeps them
+  mutable std::vector<double> sorted_;  // a sorted copy, made when a quantile is asked for
+  mutable bool sorted_valid_ = true;
   int64_t count_ = 0;
   double sum_ = 0, min_ = 0, max_ = 0;
   uint64_t random_ = 0;
