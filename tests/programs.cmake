@@ -119,3 +119,5 @@ foreach(scene ${_hostile})
       ARGS ${scene} --json --real ${real} JSON_EQUALS ${_expect})
   endforeach()
 endforeach()
+shizuku_program_test(sim_ambiguous_option PROGRAM shizuku-sim ARGS --p lab RC 2
+  STDERR "ambiguous option '--p' \\(--print, --particles-per-ml\\)" STDERR_LINES 1)

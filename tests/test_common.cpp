@@ -109,7 +109,8 @@ TEST(CliDeathTest, EveryMistakeIsOneLineAndExitStatusTwo) {
               "^prog: --real: 'half' is not fixed, float or double\n$");
   EXPECT_EXIT(Parse({"--real", "a\nb"}), two,
               "^prog: --real: 'a\\\\x0ab' is not fixed, float or double\n$");
-  EXPECT_EXIT(Parse({"--s", "1"}), two, "unknown option '--s'");  // ambiguous: --seconds, --size
+  // A prefix of two options names both.
+  EXPECT_EXIT(Parse({"--s", "1"}), two, "ambiguous option .--s. \\(--seconds, --size\\)");
 }
 
 TEST(Stats, QuantilesInterpolateBetweenOrderStatistics) {

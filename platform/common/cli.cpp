@@ -134,6 +134,19 @@ int CommandLine::Next() {
       Fail("%.*s takes no value", static_cast<int>(strcspn(word, "=")), word);
     }
     if (optopt != 0) Fail("unknown option '-%c' (--help lists them)", optopt);
+    if (long_word) {
+      // getopt_long also says '?' for a prefix of more than one option: name them.
+      const size_t n = strcspn(word + 2, "=");
+      char matches[160] = "";
+      int count = 0;
+      for (const option* o = options_; o->name != nullptr; ++o) {
+        if (n == 0 || strncmp(o->name, word + 2, n) != 0) continue;
+        const size_t used = strlen(matches);
+        snprintf(matches + used, sizeof matches - used, "%s--%s", count > 0 ? ", " : "", o->name);
+        ++count;
+      }
+      if (count > 1) Fail("ambiguous option '%.*s' (%s)", static_cast<int>(n + 2), word, matches);
+    }
     Fail("unknown option '%s' (--help lists them)", word);
   }
   if (c == ':') {
