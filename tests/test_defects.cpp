@@ -176,8 +176,8 @@ TYPED_TEST(Defect, NoStreamPassesThroughADishATiltedTrayOrABowl) {
   const char* trays[] = {
       "shape = cylinder\nradius = 25\nheight = 2\nwall = 0.4\nposition = 2 1.4 1\n",
       "shape = box\nsize = 60 3 60\nwall = 0.5\nposition = 0 6 0\ntilt = 10 0\n",
-      "shape = frustum\nradius_bottom = 10\nradius_top = 30\nheight = 4\nwall = 0.4\n"
-      "position = -1 2.4 0\n",
+      ("shape = frustum\nradius_bottom = 10\nradius_top = 30\nheight = 4\nwall = 0.4\n"
+       "position = -1 2.4 0\n"),
   };
   for (const char* tray : trays) {
     for (double height : {40.0, 90.0, 250.0, 1000.0}) {
