@@ -119,6 +119,12 @@ class SceneTest : public ::testing::Test {
     }
     return nullptr;
   }
+  const shizuku::RodDesc* Rod(const char* name) const {
+    for (int i = 0; i < desc->rod_count; ++i) {
+      if (std::strcmp(desc->rods[i].name, name) == 0) return &desc->rods[i];
+    }
+    return nullptr;
+  }
 
   std::unique_ptr<SceneDesc> desc = std::make_unique<SceneDesc>();
   SceneStatus status{};
@@ -426,6 +432,8 @@ TEST_F(SceneTest, DefaultsApply) {
   EXPECT_EQ(desc->duration.e6, 10 * kE6);
   EXPECT_EQ(desc->model, shizuku::ModelKind::kKey);
   EXPECT_EQ(desc->features, 0u);
+  EXPECT_EQ(desc->wave_grid, shizuku::kWaveGridDefault);
+  EXPECT_EQ(desc->rod_count, 0);
   const shizuku::ContainerDesc& cup = desc->containers[0];
   EXPECT_EQ(cup.wall.e6, 200000);
   EXPECT_EQ(cup.theta.e6, 0);
@@ -685,6 +693,224 @@ TEST_F(SceneTest, TracksBindToTheirContainers) {
   EXPECT_EQ(desc->containers[0].track_count, shizuku::kMaxTrackKeys);
 }
 
+// ---- Rods and the wave grid ----------------------------------------------------------------
+
+// A rod with every key, lines 1-7.
+const char kRod[] =
+    "[rod stirrer]\n"         // 1
+    "radius = 0.4\n"          // 2
+    "length = 20\n"           // 3
+    "position = 1 12 -2.5\n"  // 4
+    "tilt = 15 -30\n"         // 5
+    "heading = 90\n"          // 6
+    "movable = yes\n";        // 7
+
+TEST_F(SceneTest, RodParsesWithAllKeys) {
+  ASSERT_TRUE(Parse(std::string(kCup) + kRod)) << status.message;
+  ASSERT_EQ(desc->rod_count, 1);
+  ASSERT_EQ(desc->container_count, 1);
+  const shizuku::RodDesc* rod = Rod("stirrer");
+  ASSERT_NE(rod, nullptr);
+  EXPECT_EQ(rod->radius.e6, 400000);
+  EXPECT_EQ(rod->length.e6, 20 * kE6);
+  EXPECT_EQ(rod->position.x.e6, 1 * kE6);
+  EXPECT_EQ(rod->position.y.e6, 12 * kE6);
+  EXPECT_EQ(rod->position.z.e6, -2500000);
+  EXPECT_EQ(rod->theta.e6, 15 * kE6);
+  EXPECT_EQ(rod->phi.e6, -30 * kE6);
+  EXPECT_EQ(rod->heading.e6, 90 * kE6);
+  EXPECT_TRUE(rod->movable);
+  EXPECT_EQ(rod->track_count, 0);
+  EXPECT_EQ(rod->line, 6);
+  // The rod's section ended the cup's: the cup is unchanged.
+  EXPECT_EQ(desc->containers[0].radius.e6, 3 * kE6);
+}
+
+TEST_F(SceneTest, RodDefaults) {
+  ASSERT_TRUE(Parse("[rod r]\nradius = 0.05\nlength = 0.1\nposition = 0 0 0\n")) << status.message;
+  ASSERT_EQ(desc->rod_count, 1);
+  const shizuku::RodDesc& rod = desc->rods[0];
+  EXPECT_STREQ(rod.name, "r");
+  EXPECT_EQ(rod.radius.e6, kE6 / 20);
+  EXPECT_EQ(rod.length.e6, kE6 / 10);
+  EXPECT_EQ(rod.theta.e6, 0);
+  EXPECT_EQ(rod.phi.e6, 0);
+  EXPECT_EQ(rod.heading.e6, 0);
+  EXPECT_FALSE(rod.movable);
+  EXPECT_EQ(rod.track_first, 0);
+  EXPECT_EQ(rod.track_count, 0);
+  EXPECT_EQ(desc->container_count, 0);
+  // The upper ends of the ranges, and movable's other words.
+  ASSERT_TRUE(
+      Parse("[rod r]\nradius = 20\nlength = 200\nposition = -10000 10000 0\nmovable = 1\n"
+            "[rod s]\nradius = 1\nlength = 1\nposition = 0 0 0\nmovable = false\n"))
+      << status.message;
+  ASSERT_EQ(desc->rod_count, 2);
+  EXPECT_TRUE(Rod("r")->movable);
+  EXPECT_FALSE(Rod("s")->movable);
+}
+
+TEST_F(SceneTest, ErrorRodMissingKey) {
+  ExpectError("[rod r]\nlength = 10\nposition = 0 0 0\n", SceneError::kMissingKey, 1, "radius");
+  ExpectError("[scene]\n[rod r]\nradius = 1\nposition = 0 0 0\n[scene]\n", SceneError::kMissingKey,
+              2, "length");
+  ExpectError("[rod r]\nradius = 1\nlength = 10\n" + std::string(kCup), SceneError::kMissingKey, 1,
+              "position");
+  EXPECT_STREQ(status.message,
+               "file.txt:1: [rod r] position: missing required key (a rod needs position = x y "
+               "z, the centre of its axis)");
+}
+
+TEST_F(SceneTest, ErrorRodOutOfRange) {
+  ExpectError("[rod r]\nradius = 0.04\n", SceneError::kOutOfRange, 2, "radius");
+  EXPECT_STREQ(status.message, "file.txt:2: [rod r] radius: value out of range (0.05..20)");
+  ExpectError("[rod r]\nradius = 20.5\n", SceneError::kOutOfRange, 2, "radius");
+  ExpectError("[rod r]\nlength = 0.09\n", SceneError::kOutOfRange, 2, "length");
+  ExpectError("[rod r]\nlength = 201\n", SceneError::kOutOfRange, 2, "length");
+  ExpectError("[rod r]\nposition = 0 0 -10001\n", SceneError::kOutOfRange, 2, "position");
+  EXPECT_NE(std::string(status.message).find("z is -10001"), std::string::npos) << status.message;
+  ExpectError("[rod r]\ntilt = 361 0\n", SceneError::kOutOfRange, 2, "tilt");
+  ExpectError("[rod r]\nheading = -360.5\n", SceneError::kOutOfRange, 2, "heading");
+  // And the other errors of a value, as in any section.
+  ExpectError("[rod r]\nradius = thin\n", SceneError::kBadNumber, 2, "radius");
+  ExpectError("[rod r]\nposition = 0 0\n", SceneError::kBadNumber, 2, "position");
+  ExpectError("[rod r]\nmovable = maybe\n", SceneError::kBadWord, 2, "movable");
+  ExpectError("[rod r]\nradius = 1\nradius = 2\n", SceneError::kDuplicateKey, 3, "radius");
+  ExpectError("[rod r]\nshape = cylinder\n", SceneError::kUnknownKey, 2, "shape");
+  EXPECT_NE(std::string(status.message).find("radius length position tilt heading movable"),
+            std::string::npos)
+      << status.message;
+  ExpectError("[rod r]\nlenght = 3\n", SceneError::kUnknownKey, 2, "lenght");
+  EXPECT_NE(std::string(status.message).find("did you mean length?"), std::string::npos)
+      << status.message;
+  ExpectError("[rod]\n", SceneError::kBadName, 1, "rod");
+  ExpectError("[rod a b]\n", SceneError::kBadName, 1, "rod");
+}
+
+TEST_F(SceneTest, ErrorTooManyRods) {
+  std::string rods;
+  for (int i = 0; i < shizuku::kMaxRods; ++i) {
+    rods += "[rod r" + std::to_string(i) + "]\nradius = 1\nlength = 10\nposition = 0 0 0\n";
+  }
+  ASSERT_TRUE(Parse(rods)) << status.message;
+  EXPECT_EQ(desc->rod_count, shizuku::kMaxRods);
+  ExpectError(rods + "[rod extra]\n", SceneError::kTooMany, 4 * shizuku::kMaxRods + 1, "rod");
+  EXPECT_NE(
+      std::string(status.message).find("at most " + std::to_string(shizuku::kMaxRods) + " rods"),
+      std::string::npos)
+      << status.message;
+}
+
+TEST_F(SceneTest, ErrorRodDuplicateName) {
+  // A rod after a container of its name, and a container after a rod.
+  ExpectError(std::string(kCup) + "[rod cup]\nradius = 1\n", SceneError::kDuplicateName, 6, "rod");
+  EXPECT_NE(std::string(status.message).find("[container cup] is on line 1"), std::string::npos)
+      << status.message;
+  ExpectError("[rod cup]\nradius = 1\nlength = 10\nposition = 0 0 0\n" + std::string(kCup),
+              SceneError::kDuplicateName, 5, "container");
+  EXPECT_NE(std::string(status.message).find("[rod cup] is on line 1"), std::string::npos)
+      << status.message;
+  ExpectError(
+      "[rod s]\nradius = 1\nlength = 10\nposition = 0 0 0\n"
+      "[source s]\nposition = 0 0 0\nrate = 1\n",
+      SceneError::kDuplicateName, 5, "source");
+  ExpectError("[source s]\nposition = 0 0 0\nrate = 1\n[rod s]\n", SceneError::kDuplicateName, 4,
+              "rod");
+  ExpectError("[rod r]\nradius = 1\nlength = 10\nposition = 0 0 0\n[rod r]\n",
+              SceneError::kDuplicateName, 5, "rod");
+  // A rod has at most one track, like a container.
+  ExpectError(std::string(kRod) + "[track stirrer]\n0 0 0 0 0 0 0\n[track stirrer]\n",
+              SceneError::kDuplicateName, 10, "track");
+}
+
+TEST_F(SceneTest, TrackBindsToARod) {
+  ASSERT_TRUE(
+      Parse("[track stirrer]\n"
+            "0 1 12 -2.5 0 0 0\n"
+            "2 3 12 -2.5 0 0 360\n"
+            "[container cup]\nshape = box\nsize = 1 1 1\nposition = 0 0 0\nmovable = yes\n"
+            "[track cup]\n"
+            "0 0 0 0 0 0 0\n" +
+            std::string(kRod)))
+      << status.message;
+  ASSERT_EQ(desc->track_key_count, 3);
+  const shizuku::RodDesc* rod = Rod("stirrer");
+  ASSERT_NE(rod, nullptr);
+  EXPECT_EQ(rod->track_first, 0);
+  EXPECT_EQ(rod->track_count, 2);
+  EXPECT_EQ(desc->track_keys[1].position.x.e6, 3 * kE6);
+  EXPECT_EQ(desc->track_keys[1].psi.e6, 360 * kE6);
+  const shizuku::ContainerDesc* cup = Container("cup");
+  EXPECT_EQ(cup->track_first, 2);
+  EXPECT_EQ(cup->track_count, 1);
+
+  // Every container and every rod with a track of its own.
+  std::string all;
+  for (int i = 0; i < shizuku::kMaxContainers; ++i) {
+    const std::string n = "c" + std::to_string(i);
+    all += "[container " + n + "]\nshape = box\nsize = 1 1 1\nposition = 0 0 0\nmovable = yes\n";
+    all += "[track " + n + "]\n0 0 0 0 0 0 0\n";
+  }
+  for (int i = 0; i < shizuku::kMaxRods; ++i) {
+    const std::string n = "r" + std::to_string(i);
+    all += "[rod " + n + "]\nradius = 1\nlength = 10\nposition = 0 0 0\nmovable = yes\n";
+    all += "[track " + n + "]\n0 0 0 0 0 0 0\n1 0 1 0 0 0 0\n";
+  }
+  ASSERT_TRUE(Parse(all)) << status.message;
+  for (int i = 0; i < shizuku::kMaxRods; ++i) {
+    EXPECT_EQ(desc->rods[i].track_first, shizuku::kMaxContainers + 2 * i);
+    EXPECT_EQ(desc->rods[i].track_count, 2);
+  }
+}
+
+TEST_F(SceneTest, ErrorTrackOnNonMovableRod) {
+  const std::string rod = "[rod stirrer]\nradius = 0.4\nlength = 20\nposition = 0 10 0\n";
+  ExpectError(rod + "[track stirrer]\n0 0 10 0 0 0 0\n", SceneError::kTrackNotMovable, 5, "track");
+  EXPECT_STREQ(status.message,
+               "file.txt:5: [track stirrer] track on a container without movable = yes (add "
+               "movable = yes to [rod stirrer] on line 1)");
+  ExpectError(std::string(kCup) + rod + "movable = no\n[track stirrer]\n0 0 10 0 0 0 0\n",
+              SceneError::kTrackNotMovable, 11, "track");
+  EXPECT_NE(std::string(status.message).find("[rod stirrer] on line 6"), std::string::npos)
+      << status.message;
+  // A track naming neither a container nor a rod lists both.
+  ExpectError(std::string(kCup) + rod + "[track spoon]\n0 0 10 0 0 0 0\n",
+              SceneError::kTrackUnknownContainer, 10, "track");
+  EXPECT_NE(std::string(status.message).find("containers: cup; rods: stirrer"), std::string::npos)
+      << status.message;
+}
+
+TEST_F(SceneTest, WaveGrid) {
+  ASSERT_TRUE(Parse("[scene]\nfeatures = waves\n")) << status.message;
+  EXPECT_EQ(desc->wave_grid, shizuku::kWaveGridDefault);
+  EXPECT_EQ(desc->wave_grid, 16);
+  for (int n : {shizuku::kWaveGridMin, 12, shizuku::kWaveGridMax}) {
+    ASSERT_TRUE(Parse("[scene]\nfeatures = vortex\nwave_grid = " + std::to_string(n) + "\n"))
+        << status.message;
+    EXPECT_EQ(desc->wave_grid, n);
+  }
+  ASSERT_TRUE(Parse("[scene]\nwave_grid = 2.4e1\n")) << status.message;  // a whole number
+  EXPECT_EQ(desc->wave_grid, 24);
+  // A later parse starts again from the default.
+  ASSERT_TRUE(Parse("")) << status.message;
+  EXPECT_EQ(desc->wave_grid, shizuku::kWaveGridDefault);
+
+  ExpectError("[scene]\nwave_grid = 7\n", SceneError::kOutOfRange, 2, "wave_grid");
+  EXPECT_STREQ(status.message, "file.txt:2: [scene] wave_grid: value out of range (8..32)");
+  ExpectError("[scene]\nwave_grid = 33\n", SceneError::kOutOfRange, 2, "wave_grid");
+  ExpectError("[scene]\nwave_grid = -16\n", SceneError::kOutOfRange, 2, "wave_grid");
+  ExpectError("[scene]\nwave_grid = 1e30\n", SceneError::kOutOfRange, 2, "wave_grid");
+  ExpectError("[scene]\nwave_grid = 16.5\n", SceneError::kBadNumber, 2, "wave_grid");
+  EXPECT_NE(std::string(status.message).find("16.5 is not a whole number"), std::string::npos)
+      << status.message;
+  ExpectError("[scene]\nwave_grid = fine\n", SceneError::kBadNumber, 2, "wave_grid");
+  ExpectError("[scene]\nwave_grid = 16 16\n", SceneError::kBadNumber, 2, "wave_grid");
+  ExpectError("[scene]\nwave_grid =\n", SceneError::kBadNumber, 2, "wave_grid");
+  ExpectError("[scene]\nwave_grid = 16\nwave_grid = 16\n", SceneError::kDuplicateKey, 3,
+              "wave_grid");
+  ExpectError("[container c]\nwave_grid = 16\n", SceneError::kUnknownKey, 2, "wave_grid");
+}
+
 // ---- One test per error -------------------------------------------------------------------
 
 TEST_F(SceneTest, ErrorSyntax) {
@@ -714,6 +940,10 @@ TEST_F(SceneTest, ErrorUnknownSection) {
   EXPECT_NE(std::string(status.message).find("did you mean [container]"), std::string::npos)
       << status.message;
   ExpectError("[]\n", SceneError::kUnknownSection, 1, "");
+  EXPECT_NE(std::string(status.message).find("[rod NAME]"), std::string::npos) << status.message;
+  ExpectError("[rood stirrer]\n", SceneError::kUnknownSection, 1, "rood");
+  EXPECT_NE(std::string(status.message).find("did you mean [rod]"), std::string::npos)
+      << status.message;
 }
 
 TEST_F(SceneTest, ErrorUnknownKey) {
@@ -894,11 +1124,13 @@ TEST_F(SceneTest, ErrorTooMany) {
   for (int i = 0; i <= shizuku::kMaxTrackKeys; ++i) keys += std::to_string(i) + " 0 0 0 0 0 0\n";
   ExpectError(keys, SceneError::kTooMany, 8 + shizuku::kMaxTrackKeys, "track");
 
+  // One track per container and one per rod.
+  constexpr int kMaxTracks = shizuku::kMaxContainers + shizuku::kMaxRods;
   std::string tracks;
-  for (int i = 0; i <= shizuku::kMaxContainers; ++i) {
+  for (int i = 0; i <= kMaxTracks; ++i) {
     tracks += "[track c" + std::to_string(i) + "]\n0 0 0 0 0 0 0\n";
   }
-  ExpectError(tracks, SceneError::kTooMany, 2 * shizuku::kMaxContainers + 1, "track");
+  ExpectError(tracks, SceneError::kTooMany, 2 * kMaxTracks + 1, "track");
 }
 
 TEST_F(SceneTest, ErrorTrackUnknownContainer) {
@@ -990,6 +1222,11 @@ TEST_F(SceneTest, RandomInputsNeverCrash) {
                                         "[source s]",
                                         "[track a]",
                                         "[track b]",
+                                        "[rod r]",
+                                        "[track r]",
+                                        "length = ",
+                                        "heading = ",
+                                        "wave_grid = ",
                                         "[",
                                         "]",
                                         "shape = ",

@@ -148,17 +148,17 @@ bool Reader::Header(Str s) {
     scene_line_ = line_;
     return Begin(Section::kScene, "scene", nullptr);
   }
-  const bool container = Eq(word, "container"), source = Eq(word, "source"),
+  const bool container = Eq(word, "container"), source = Eq(word, "source"), rod = Eq(word, "rod"),
              track = Eq(word, "track");
-  if (!container && !source && !track) {
+  if (!container && !source && !rod && !track) {
     TextBuilder d = Detail();
-    if (const char* guess = Suggest(word, kSectionWords, 4)) {
+    if (const char* guess = Suggest(word, kSectionWords, kSectionWordCount)) {
       d.Text("did you mean [").Text(guess).Text("]? ");
     }
-    d.Text("sections are [scene], [container NAME], [source NAME] and [track NAME]");
+    d.Text("sections are [scene], [container NAME], [source NAME], [rod NAME] and [track NAME]");
     return Fail(SceneError::kUnknownSection, line_, word, true);
   }
-  const char* kind = container ? "container" : source ? "source" : "track";
+  const char* kind = container ? "container" : source ? "source" : rod ? "rod" : "track";
   if (rest.n == 0) {
     Detail().Text("a [").Text(kind).Text("] needs a name: [").Text(kind).Text(" NAME]");
     return FailSection(SceneError::kBadName, line_, kind);
@@ -177,7 +177,7 @@ bool Reader::Header(Str s) {
           .Text(rest.p, rest.n)
           .Text("] is on line ")
           .Int(out_->containers[i].line)
-          .Text("; containers and sources share one set of names");
+          .Text("; containers, sources and rods share one set of names");
       return FailSection(SceneError::kDuplicateName, line_, kind);
     }
   }
@@ -188,9 +188,31 @@ bool Reader::Header(Str s) {
           .Text(rest.p, rest.n)
           .Text("] is on line ")
           .Int(out_->sources[i].line)
-          .Text("; containers and sources share one set of names");
+          .Text("; containers, sources and rods share one set of names");
       return FailSection(SceneError::kDuplicateName, line_, kind);
     }
+  }
+  for (int i = 0; i < out_->rod_count; ++i) {
+    if (Eq(rest, out_->rods[i].name)) {
+      Detail()
+          .Text("[rod ")
+          .Text(rest.p, rest.n)
+          .Text("] is on line ")
+          .Int(out_->rods[i].line)
+          .Text("; containers, sources and rods share one set of names");
+      return FailSection(SceneError::kDuplicateName, line_, kind);
+    }
+  }
+  if (rod) {
+    if (out_->rod_count >= kMaxRods) {
+      Detail().Text("this build holds at most ").Int(kMaxRods).Text(" rods");
+      return FailSection(SceneError::kTooMany, line_, kind);
+    }
+    index_ = out_->rod_count++;
+    RodDesc& r = out_->rods[index_];
+    CopyTo(r.name, sizeof r.name, rest);
+    r.line = line_;
+    return Begin(Section::kRod, kind, r.name);
   }
   if (container) {
     if (out_->container_count >= kMaxContainers) {
@@ -221,16 +243,15 @@ bool Reader::BeginTrack(Str name) {
   for (int i = 0; i < track_count_; ++i) {
     if (Eq(name, tracks_[i].name)) {
       Detail()
-          .Text("container ")
           .Text(name.p, name.n)
           .Text(" already has a track (line ")
           .Int(tracks_[i].line)
-          .Text("); a container has at most one");
+          .Text("); a container or rod has at most one");
       return FailSection(SceneError::kDuplicateName, line_, "track");
     }
   }
-  if (track_count_ >= kMaxContainers) {
-    Detail().Text("at most ").Int(kMaxContainers).Text(" tracks, one per container");
+  if (track_count_ >= kMaxTracks) {
+    Detail().Text("at most ").Int(kMaxTracks).Text(" tracks, one per container or rod");
     return FailSection(SceneError::kTooMany, line_, "track");
   }
   index_ = track_count_++;
@@ -269,14 +290,17 @@ bool Reader::KeyValue(Str s) {
   }
   if (kind_ == Section::kNone) {
     Detail().Text(
-        "a key before any section; put it under [scene], [container NAME] or [source NAME]");
+        "a key before any section; put it under [scene], [container NAME], [source NAME] or "
+        "[rod NAME]");
     return FailKey(SceneError::kSyntax, line_, key);
   }
   const KeyInfo* keys = kind_ == Section::kScene       ? kSceneKeys
                         : kind_ == Section::kContainer ? kContainerKeys
+                        : kind_ == Section::kRod       ? kRodKeys
                                                        : kSourceKeys;
   const int count = kind_ == Section::kScene       ? static_cast<int>(kSkCount)
                     : kind_ == Section::kContainer ? static_cast<int>(kCkCount)
+                    : kind_ == Section::kRod       ? static_cast<int>(kRkCount)
                                                    : static_cast<int>(kSoCount);
   int id = -1;
   for (int i = 0; i < count && id < 0; ++i) {
@@ -305,6 +329,8 @@ bool Reader::KeyValue(Str s) {
       return SceneValue(id, key, value);
     case Section::kContainer:
       return ContainerValue(id, key, value);
+    case Section::kRod:
+      return RodValue(id, key, value);
     default:
       return SourceValue(id, key, value);
   }
@@ -408,6 +434,8 @@ bool Reader::EndSection() {
         return Missing("rate");
       }
       return true;
+    case Section::kRod:
+      return EndRod();
     case Section::kTrack:
       if (tracks_[index_].count == 0) {
         Detail().Text("a [track] needs at least one row \"t x y z theta phi psi\"");

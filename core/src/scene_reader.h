@@ -178,7 +178,7 @@ int64_t InnerCapacityUl(const ContainerDesc& c);
 
 // ---- What each section accepts ----------------------------------------------------------
 
-enum class Section : uint8_t { kNone, kScene, kContainer, kSource, kTrack };
+enum class Section : uint8_t { kNone, kScene, kContainer, kSource, kRod, kTrack };
 
 /// A key whose value is numbers (count > 0), or words / a special list (count == 0).
 struct KeyInfo {
@@ -199,6 +199,7 @@ enum SceneKey {
   kSkParticlesPerMl,
   kSkModel,
   kSkFeatures,
+  kSkWaveGrid,
   kSkCount
 };
 inline constexpr KeyInfo kSceneKeys[kSkCount] = {
@@ -211,6 +212,7 @@ inline constexpr KeyInfo kSceneKeys[kSkCount] = {
     {"particles_per_ml", 1, true, 1 * kE6, 1000 * kE6, nullptr},
     {"model", 0, false, 0, 0, nullptr},
     {"features", 0, false, 0, 0, nullptr},
+    {"wave_grid", 1, true, int64_t{kWaveGridMin} * kE6, int64_t{kWaveGridMax} * kE6, nullptr},
 };
 
 enum ContainerKey {
@@ -275,6 +277,23 @@ inline constexpr KeyInfo kSourceKeys[kSoCount] = {
     {"open", 0, false, 0, 0, nullptr},
 };
 
+/// [rod NAME] (CONTRACT.md): a stirring rod, a solid cylinder; radius 0.05..20 cm.
+enum RodKey { kRkRadius, kRkLength, kRkPosition, kRkTilt, kRkHeading, kRkMovable, kRkCount };
+inline constexpr KeyInfo kRodKeys[kRkCount] = {
+    {"radius", 1, false, kE6 / 20, 20 * kE6, nullptr},
+    {"length", 1, false, kMinSize, kMaxSize, nullptr},
+    {"position", 3, false, -10000 * kE6, 10000 * kE6, "x y z"},
+    {"tilt", 2, false, -360 * kE6, 360 * kE6, "theta phi"},
+    {"heading", 1, false, -360 * kE6, 360 * kE6, nullptr},
+    {"movable", 0, false, 0, 0, nullptr},
+};
+// KeyValue's list of key names, seen_ and key_line_ are sized for the longest section.
+static_assert(static_cast<int>(kRkCount) <= static_cast<int>(kCkCount) &&
+                  static_cast<int>(kSkCount) <= static_cast<int>(kCkCount) &&
+                  static_cast<int>(kSoCount) <= static_cast<int>(kCkCount),
+              "the container's keys are the most of any section");
+static_assert(kCkCount <= 32, "seen_ holds one bit per key");
+
 inline constexpr int kTrackColumns = 7;
 inline constexpr KeyInfo kTrackColumn[kTrackColumns] = {
     {"t", 1, false, 0, 86400 * kE6, nullptr},
@@ -292,18 +311,23 @@ inline constexpr const char* kFeatureWords[] = {"splash", "waves", "color",
 inline constexpr uint32_t kFeatureBits[] = {kFeatureSplash, kFeatureWaves, kFeatureColor,
                                             kFeatureVortex, kFeatureFlows, 0u};
 inline constexpr const char* kBoolWords[] = {"yes", "no", "true", "false", "1", "0"};
-inline constexpr const char* kSectionWords[] = {"scene", "container", "source", "track"};
+inline constexpr int kSectionWordCount = 5;
+inline constexpr const char* kSectionWords[kSectionWordCount] = {"scene", "container", "source",
+                                                                 "rod", "track"};
 
 inline constexpr int64_t kMaxOpenTime = 86400 * kE6;
 inline constexpr Rgba kWaterColor = {{800000}, {900000}, {1000000}, {350000}};
 
-/// A [track NAME] section, until the end of the file says which container it moves.
+/// A [track NAME] section, until the end of the file says which container or rod it moves.
 struct TrackSection {
   char name[kNameCapacity];
   int line;
   int first;
   int count;
 };
+
+/// Tracks of one scene: at most one per container and one per rod.
+inline constexpr int kMaxTracks = kMaxContainers + kMaxRods;
 
 // ---- The reader -------------------------------------------------------------------------
 
@@ -368,6 +392,7 @@ class Reader {
   /// profile = z r, z r, ...: from the inner bottom (z = 0) up, z strictly increasing.
   bool Profile(ContainerDesc& c, Str key, Str value);
   bool SourceValue(int id, Str key, Str value);
+  bool RodValue(int id, Str key, Str value);
 
   /// open = a-b c-d ...: seconds, 0 <= a < b <= 86400, in order, not overlapping.
   bool Open(SourceDesc& src, Str key, Str value);
@@ -386,9 +411,11 @@ class Reader {
   /// radius on a box; checked as soon as both are known, and again at the section's end.
   bool ForeignDimension(const ContainerDesc& c);
   bool EndContainer();
+  bool EndRod();
 
-  /// After the whole file: every track names a movable container; keys stay in file order,
-  /// which is already contiguous per track (a container has at most one track section).
+  /// After the whole file: every track names a movable container or rod; keys stay in file
+  /// order, which is already contiguous per track (a container or rod has at most one track
+  /// section, as names are unique among containers, sources and rods).
   bool BindTracks();
 
   const char* text_;
@@ -401,14 +428,14 @@ class Reader {
 
   int line_ = 0;
   Section kind_ = Section::kNone;
-  int index_ = 0;        // of the current container, source or track
+  int index_ = 0;        // of the current container, source, rod or track
   int header_line_ = 0;  // of the current section
   uint32_t seen_ = 0;    // keys given in the current section
   int key_line_[kCkCount] = {};
   int scene_line_ = 0;
   int last_row_line_ = 0;
   int track_count_ = 0;
-  TrackSection tracks_[kMaxContainers] = {};
+  TrackSection tracks_[kMaxTracks] = {};
 
   char label_[64] = {};
   char detail_[200] = {};

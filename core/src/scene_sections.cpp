@@ -1,5 +1,5 @@
 // The scene-file reader, part two: the values of each section (scene, container, source,
-// track) and the checks when a section ends (scene_reader.h).
+// rod, track) and the checks when a section ends (scene_reader.h).
 #include "scene_reader.h"
 
 namespace shizuku {
@@ -17,6 +17,7 @@ void Reader::SetDefaults() {
   out_->duration.e6 = 10 * kE6;
   out_->model = ModelKind::kKey;
   out_->features = 0;
+  out_->wave_grid = kWaveGridDefault;
 }
 
 bool Reader::SceneValue(int id, Str key, Str value) {
@@ -50,6 +51,9 @@ bool Reader::SceneValue(int id, Str key, Str value) {
       return true;
     case kSkParticlesPerMl:
       out_->particles_per_ml = static_cast<int>(v[0] / kE6);
+      return true;
+    case kSkWaveGrid:
+      out_->wave_grid = static_cast<int>(v[0] / kE6);
       return true;
     case kSkModel: {
       int m = 0;
@@ -212,6 +216,37 @@ bool Reader::SourceValue(int id, Str key, Str value) {
       return true;
     default:
       return Open(src, key, value);
+  }
+}
+
+bool Reader::RodValue(int id, Str key, Str value) {
+  RodDesc& r = out_->rods[index_];
+  int64_t v[3] = {};
+  const KeyInfo& k = kRodKeys[id];
+  if (k.count > 0 && !Numbers(k, key, value, v)) return false;
+  switch (id) {
+    case kRkRadius:
+      r.radius.e6 = v[0];
+      return true;
+    case kRkLength:
+      r.length.e6 = v[0];
+      return true;
+    case kRkPosition:
+      r.position = Dec3{{v[0]}, {v[1]}, {v[2]}};
+      return true;
+    case kRkTilt:
+      r.theta.e6 = v[0];
+      r.phi.e6 = v[1];
+      return true;
+    case kRkHeading:
+      r.heading.e6 = v[0];
+      return true;
+    default: {  // movable
+      int b = 0;
+      if (!OneWord(key, value, kBoolWords, 6, &b)) return false;
+      r.movable = b % 2 == 0;
+      return true;
+    }
   }
 }
 
@@ -387,6 +422,22 @@ bool Reader::EndContainer() {
   return true;
 }
 
+bool Reader::EndRod() {
+  if (!Seen(kRkRadius)) {
+    Detail().Text("a rod needs radius = cm, 0.05..20");
+    return Missing("radius");
+  }
+  if (!Seen(kRkLength)) {
+    Detail().Text("a rod needs length = cm, 0.1..200");
+    return Missing("length");
+  }
+  if (!Seen(kRkPosition)) {
+    Detail().Text("a rod needs position = x y z, the centre of its axis");
+    return Missing("position");
+  }
+  return true;
+}
+
 bool Reader::BindTracks() {
   for (int i = 0; i < track_count_; ++i) {
     const TrackSection& t = tracks_[i];
@@ -395,9 +446,13 @@ bool Reader::BindTracks() {
     for (int j = 0; j < out_->container_count && c == nullptr; ++j) {
       if (Eq(Cstr(t.name), out_->containers[j].name)) c = &out_->containers[j];
     }
-    if (c == nullptr) {
+    RodDesc* r = nullptr;
+    for (int j = 0; j < out_->rod_count && c == nullptr && r == nullptr; ++j) {
+      if (Eq(Cstr(t.name), out_->rods[j].name)) r = &out_->rods[j];
+    }
+    if (c == nullptr && r == nullptr) {
       TextBuilder d = Detail();
-      d.Text("there is no [container ").Text(t.name).Text("]");
+      d.Text("there is no [container ").Text(t.name).Text("] or [rod ").Text(t.name).Text("]");
       for (int j = 0; j < out_->source_count; ++j) {
         if (Eq(Cstr(t.name), out_->sources[j].name)) d.Text(" (a source cannot move)");
       }
@@ -405,18 +460,28 @@ bool Reader::BindTracks() {
         d.Text("; containers:");
         for (int j = 0; j < out_->container_count; ++j) d.Char(' ').Text(out_->containers[j].name);
       }
+      if (out_->rod_count > 0) {
+        d.Text("; rods:");
+        for (int j = 0; j < out_->rod_count; ++j) d.Char(' ').Text(out_->rods[j].name);
+      }
       return FailSection(SceneError::kTrackUnknownContainer, t.line, "track");
     }
-    if (!c->movable) {
+    const bool movable = c != nullptr ? c->movable : r->movable;
+    if (!movable) {
       Detail()
-          .Text("add movable = yes to [container ")
+          .Text(c != nullptr ? "add movable = yes to [container " : "add movable = yes to [rod ")
           .Text(t.name)
           .Text("] on line ")
-          .Int(c->line);
+          .Int(c != nullptr ? c->line : r->line);
       return FailSection(SceneError::kTrackNotMovable, t.line, "track");
     }
-    c->track_first = t.first;
-    c->track_count = t.count;
+    if (c != nullptr) {
+      c->track_first = t.first;
+      c->track_count = t.count;
+    } else {
+      r->track_first = t.first;
+      r->track_count = t.count;
+    }
   }
   return true;
 }
