@@ -23,6 +23,12 @@ constexpr int kMaxProfilePoints = 16;  ///< "z r" pairs of one profile container
 constexpr int kMaxTrackKeys = 256;     ///< track keys of all tracks together
 constexpr int kMaxOpenIntervals = 16;  ///< open intervals of one source
 constexpr int kNameCapacity = 32;      ///< bytes of a name, including the terminating 0
+constexpr int kMaxRods = 4;            ///< [rod NAME] sections of one scene
+
+/// The surface-wave grid's cells per side (`[scene] wave_grid`), with `waves` or `vortex`.
+constexpr int kWaveGridMin = 8;
+constexpr int kWaveGridMax = 32;
+constexpr int kWaveGridDefault = 16;
 
 /// A decimal number from a scene file: the value times 10^6, rounded half away from zero.
 struct Dec {
@@ -70,6 +76,21 @@ struct ContainerDesc {
   int line;         ///< line of the section header
 };
 
+/// A stirring rod (`[rod NAME]`, CONTRACT.md): a solid cylinder that stirs the liquid it
+/// passes through. Its axis runs along its local +y, like a container's.
+struct RodDesc {
+  char name[kNameCapacity];
+  Dec radius;      ///< cm
+  Dec length;      ///< cm
+  Dec3 position;   ///< cm, world position of the centre of its axis
+  Dec theta, phi;  ///< degrees, tilt (CONTRACT.md angles)
+  Dec heading;     ///< degrees
+  bool movable;
+  int track_first;  ///< index of its first key in SceneDesc::track_keys
+  int track_count;  ///< 0: no track
+  int line;         ///< line of the section header
+};
+
 struct OpenInterval {
   Dec from, to;  ///< seconds
 };
@@ -103,10 +124,13 @@ struct SceneDesc {
   ModelKind model;
   int particles_per_ml;  ///< N of the conventional model: equal particles per mL, 1..1000
   uint32_t features;     ///< Feature bits
+  int wave_grid;         ///< surface-wave cells per side, kWaveGridMin..kWaveGridMax
   int container_count;
   ContainerDesc containers[kMaxContainers];
   int source_count;
   SourceDesc sources[kMaxSources];
+  int rod_count;
+  RodDesc rods[kMaxRods];
   int track_key_count;
   TrackKey track_keys[kMaxTrackKeys];
 };
