@@ -18,7 +18,9 @@ include(GoogleTest)
 
 # Every tests/test_*.cpp goes into one executable.
 file(GLOB SHIZUKU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(shizuku_tests ${SHIZUKU_TEST_SOURCES})
+add_executable(shizuku_tests ${SHIZUKU_TEST_SOURCES}
+  ${PROJECT_SOURCE_DIR}/platform/bench/wave_experiments.cpp)
+target_include_directories(shizuku_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shizuku_tests PRIVATE shizuku_core gtest_main)
 target_compile_definitions(shizuku_tests PRIVATE
   SHIZUKU_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHIZUKU_BINARY_DIR="${CMAKE_BINARY_DIR}")

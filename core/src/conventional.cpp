@@ -62,6 +62,10 @@ void WorldPhases<R>::ConvertGrains(W& w) {
     const Place target = TargetAt(w, g.position, g.previous, g.origin, g.flags);
     if (target.IsNowhere()) continue;
     Transfer(w, Place::Grain(s), target, g.volume_ul);
+    if (target.IsContainer()) {
+      Impact(w, target.index, g.position, (g.position - g.previous) * FromInt<R>(w.step_hz_),
+             g.volume_ul);
+    }
     w.grains_.Destroy(w.grains_.HandleAt(s));
   }
 }

@@ -125,6 +125,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
     const int64_t v0 = p.entry_volume_ul;
     const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
     Transfer(w, self, target, moved);
+    if (target.IsContainer()) Impact(w, target.index, corner, motion * FromInt<R>(w.step_hz_), moved);
   }
   return first_contact;
 }

@@ -57,6 +57,18 @@ void WorldPhases<R>::EmitOverflow(W& w) {
       excess = 0;
     }
     const int e = w.source_count_ + i;
+    // A crest that rose above the rim (phase_waves.cpp) spills there, by the same path.
+    int64_t crest = c.surface != nullptr ? c.surface->spill_ul : 0;
+    if (crest > c.volume_ul - excess) crest = c.volume_ul - excess;
+    if (crest > 0) {
+      const WaveField<R>& f = *c.surface;
+      if (w.model_ == ModelKind::kConventional) {
+        EmitGrains(w, e, crest, f.spill_point, f.spill_velocity, Origin_OfContainer(i));
+      } else {
+        Emit(w, e, crest, f.spill_point, f.spill_velocity, Origin_OfContainer(i));
+      }
+      if (excess == 0) continue;  // the crest's particle stays its emitter's newest
+    }
     if (w.model_ == ModelKind::kConventional) {
       EmitGrains(w, e, excess, c.outflow_world, velocity, Origin_OfContainer(i));
     } else {

@@ -19,25 +19,33 @@ int64_t LerpTime(int64_t v0, int64_t v1, int64_t dt, int64_t span) {
 
 }  // namespace
 
+namespace {
+
+// One body (a container or a rod) takes its pose for this step.
+template <class R, class Body>
+void TakePose(const World<R>& w, Body& c) {
+  c.previous_rotation = c.rotation;
+  if (c.pose_pending) {
+    // The move over the step, within the speed limit (a pose far from the last one,
+    // a tracker's jump, must not wrap in Q16.16).
+    c.velocity =
+        LimitSpeed(SatScale(SatSub(c.pending.position, c.pose.position), FromInt<R>(w.step_hz())));
+    c.pose = c.pending;
+    c.rotation = Mat3_FromTilt<R>(c.pose.theta, c.pose.phi, c.pose.psi);
+    c.pose_pending = false;
+  } else if (c.input_driven) {
+    c.velocity = Vec3_Zero<R>();  // held where input left it
+  } else if (c.track != nullptr) {
+    WorldPhases<R>::UpdateTrack(w, &c);
+  }
+}
+
+}  // namespace
+
 template <class R>
 void WorldPhases<R>::Tracks(W& w) {
-  for (int i = 0; i < w.container_count_; ++i) {
-    ContainerState<R>& c = w.containers_[i];
-    c.previous_rotation = c.rotation;
-    if (c.pose_pending) {
-      // The move over the step, within the speed limit (a pose far from the last one,
-      // a tracker's jump, must not wrap in Q16.16).
-      c.velocity =
-          LimitSpeed(SatScale(SatSub(c.pending.position, c.pose.position), FromInt<R>(w.step_hz_)));
-      c.pose = c.pending;
-      c.rotation = Mat3_FromTilt<R>(c.pose.theta, c.pose.phi, c.pose.psi);
-      c.pose_pending = false;
-    } else if (c.input_driven) {
-      c.velocity = Vec3_Zero<R>();  // held where input left it
-    } else if (c.track != nullptr) {
-      UpdateTrack(w, &c);
-    }
-  }
+  for (int i = 0; i < w.container_count_; ++i) TakePose(w, w.containers_[i]);
+  for (int i = 0; i < w.rod_count_; ++i) TakePose(w, w.rods_[i]);
 }
 
 template <class R>
@@ -47,7 +55,8 @@ int64_t WorldPhases<R>::ScriptTime(const W& w) {
 }
 
 template <class R>
-void WorldPhases<R>::UpdateTrack(const W& w, ContainerState<R>* c) {
+template <class Body>
+void WorldPhases<R>::UpdateTrack(const W& w, Body* c) {
   const TrackKeyState* k = c->track;
   const int n = c->track_count;
   const int64_t t = ScriptTime(w);
@@ -82,7 +91,8 @@ void WorldPhases<R>::UpdateTrack(const W& w, ContainerState<R>* c) {
 #define SHIZUKU_X(R)                                            \
   template void WorldPhases<R>::Tracks(World<R>&);              \
   template int64_t WorldPhases<R>::ScriptTime(const World<R>&); \
-  template void WorldPhases<R>::UpdateTrack(const World<R>&, ContainerState<R>*);
+  template void WorldPhases<R>::UpdateTrack(const World<R>&, ContainerState<R>*); \
+  template void WorldPhases<R>::UpdateTrack(const World<R>&, RodState<R>*);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X
 

@@ -102,7 +102,27 @@ void SceneBoundsE6(const SceneDesc& d, int64_t lo[3], int64_t hi[3]) {
   }
 }
 
+// The surface grid's side, cells: the scene's wave_grid, within the build's limits.
+int WaveGrid(const SceneDesc& d) {
+  return d.wave_grid < kWaveGridMin   ? kWaveGridDefault
+         : d.wave_grid > kWaveGridMax ? kWaveGridMax
+                                      : d.wave_grid;
+}
+
 }  // namespace
+
+// Bytes of one container's surface (waves.h): the field, and per cell its displacement,
+// two fluxes, two Courant numbers and its wet flag; with `vortex` the vortex's surface and
+// a scratch array too.
+template <class R>
+static size_t SurfaceBytes(const SceneDesc& d) {
+  const size_t cells = static_cast<size_t>(WaveGrid(d) * WaveGrid(d));
+  size_t n = Arena::BytesFor<WaveField<R>>(1);
+  n += 3 * Arena::BytesFor<int32_t>(cells) + 2 * Arena::BytesFor<R>(cells);
+  n += Arena::BytesFor<uint8_t>(cells);
+  if ((d.features & kFeatureVortex) != 0) n += 2 * Arena::BytesFor<int32_t>(cells);
+  return n;
+}
 
 template <class R>
 size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacity) {
@@ -115,6 +135,10 @@ size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacit
   n += Arena::BytesFor<TrackKeyState>(static_cast<size_t>(desc.track_key_count));
   for (int i = 0; i < desc.source_count; ++i) {
     n += Arena::BytesFor<OpenInterval>(static_cast<size_t>(desc.sources[i].open_count));
+  }
+  n += Arena::BytesFor<RodState<R>>(static_cast<size_t>(desc.rod_count));
+  if ((desc.features & (kFeatureWaves | kFeatureVortex)) != 0) {
+    n += static_cast<size_t>(desc.container_count) * SurfaceBytes<R>(desc);
   }
   n += Pool<KeyParticle<R>>::BytesFor(cap.particles);
   n += Pool<Segment<R>>::BytesFor(cap.segments);
@@ -163,6 +187,17 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   container_count_ = desc.container_count;
   containers_ = arena_.TakeArray<ContainerState<R>>(static_cast<size_t>(container_count_));
   TrackKeyState* keys = arena_.TakeArray<TrackKeyState>(static_cast<size_t>(desc.track_key_count));
+  for (int k = 0; k < desc.track_key_count && keys != nullptr; ++k) {
+    const TrackKey& tk = desc.track_keys[k];
+    TrackKeyState& s = keys[k];
+    s.t_us = ToMicros(tk.t);
+    s.pos_e6[0] = tk.position.x.e6;
+    s.pos_e6[1] = tk.position.y.e6;
+    s.pos_e6[2] = tk.position.z.e6;
+    s.deg_e6[0] = tk.theta.e6;
+    s.deg_e6[1] = tk.phi.e6;
+    s.deg_e6[2] = tk.psi.e6;
+  }
   for (int i = 0; i < container_count_; ++i) {
     const ContainerDesc& d = desc.containers[i];
     ContainerState<R>& c = containers_[i];
@@ -183,17 +218,6 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
     if (d.track_count > 0) {
       if (d.track_first < 0 || d.track_first + d.track_count > desc.track_key_count) {
         return WorldError::kBadScene;
-      }
-      for (int k = 0; k < d.track_count; ++k) {
-        const TrackKey& tk = desc.track_keys[d.track_first + k];
-        TrackKeyState& s = keys[d.track_first + k];
-        s.t_us = ToMicros(tk.t);
-        s.pos_e6[0] = tk.position.x.e6;
-        s.pos_e6[1] = tk.position.y.e6;
-        s.pos_e6[2] = tk.position.z.e6;
-        s.deg_e6[0] = tk.theta.e6;
-        s.deg_e6[1] = tk.phi.e6;
-        s.deg_e6[2] = tk.psi.e6;
       }
       c.track = keys + d.track_first;
       c.track_count = static_cast<uint16_t>(d.track_count);
@@ -219,6 +243,59 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
     OpenInterval* open = arena_.TakeArray<OpenInterval>(static_cast<size_t>(d.open_count));
     for (int k = 0; k < d.open_count && open != nullptr; ++k) open[k] = d.open[k];
     s.open = open;
+  }
+  rod_count_ = desc.rod_count < 0 ? 0 : desc.rod_count > kMaxRods ? kMaxRods : desc.rod_count;
+  rods_ = arena_.TakeArray<RodState<R>>(static_cast<size_t>(rod_count_));
+  for (int i = 0; i < rod_count_ && rods_ != nullptr; ++i) {
+    const RodDesc& d = desc.rods[i];
+    RodState<R>& r = rods_[i];
+    r = RodState<R>{};
+    CopyName(r.name, d.name);
+    r.radius = FromE6<R>(d.radius.e6);
+    r.length = FromE6<R>(d.length.e6);
+    const int64_t pos[3] = {d.position.x.e6, d.position.y.e6, d.position.z.e6};
+    const int64_t deg[3] = {d.theta.e6, d.phi.e6, d.heading.e6};
+    SetPose(&r, pos, deg);
+    r.movable = d.movable;
+    r.in_container = kNotDipped;
+    if (d.track_count > 0) {
+      if (d.track_first < 0 || d.track_first + d.track_count > desc.track_key_count) {
+        return WorldError::kBadScene;
+      }
+      r.track = keys + d.track_first;
+      r.track_count = static_cast<uint16_t>(d.track_count);
+      WorldPhases<R>::UpdateTrack(*this, &r);
+    }
+    r.previous_rotation = r.rotation;
+  }
+  if ((features_ & (kFeatureWaves | kFeatureVortex)) != 0) {
+    const int n = WaveGrid(desc);
+    wave_grid_ = n;
+    const size_t cells = static_cast<size_t>(n * n);
+    for (int i = 0; i < container_count_; ++i) {
+      WaveField<R>* f = arena_.TakeArray<WaveField<R>>(1);
+      if (f == nullptr) return WorldError::kBufferTooSmall;
+      *f = WaveField<R>{};
+      f->n = n;
+      f->u = arena_.TakeArray<int32_t>(cells);
+      f->qx = arena_.TakeArray<int32_t>(cells);
+      f->qz = arena_.TakeArray<int32_t>(cells);
+      f->kx = arena_.TakeArray<R>(cells);
+      f->kz = arena_.TakeArray<R>(cells);
+      f->wet = arena_.TakeArray<uint8_t>(cells);
+      if ((features_ & kFeatureVortex) != 0) {
+        f->ref = arena_.TakeArray<int32_t>(cells);
+        f->scratch = arena_.TakeArray<int32_t>(cells);
+      }
+      if (!arena_.Ok()) return WorldError::kBufferTooSmall;
+      for (size_t k = 0; k < cells; ++k) {
+        f->u[k] = f->qx[k] = f->qz[k] = 0;
+        f->kx[k] = f->kz[k] = R();
+        f->wet[k] = 0;
+        if (f->ref != nullptr) f->ref[k] = f->scratch[k] = 0;
+      }
+      containers_[i].surface = f;
+    }
   }
   const size_t emitters = static_cast<size_t>(source_count_ + container_count_);
   emitters_ = arena_.TakeArray<Emitter>(emitters);
@@ -289,8 +366,12 @@ void World<R>::Step() {
   if (model_ == ModelKind::kConventional) {
     Phase::ConvertGrains(*this);  // conventional: a particle reaching a surface converts whole
   }
+  if (containers_ != nullptr && container_count_ > 0 && containers_[0].surface != nullptr) {
+    Phase::Stir(*this);   // rods and dipped containers crossing a surface: waves, the vortex
+    Phase::Waves(*this);  // the surfaces' height fields step (waves.h); crests over a rim
+  }
   Phase::EmitOverflow(*this);  // over-full containers pour the excess at F (eq. 2.12-2.14),
-                               // after what landed this step: no step ends over-full
+                               // and crests their spill, after what landed this step
   Phase::Split(*this);         // stretched segments break up (capillary time, 3.2.3)
 }
 
@@ -301,6 +382,16 @@ bool World<R>::SetContainerPose(int i, Vec3<R> position, Angle theta, Angle phi,
   c.pending = Pose<R>{position, theta, phi, psi};
   c.pose_pending = true;
   c.input_driven = true;
+  return true;
+}
+
+template <class R>
+bool World<R>::SetRodPose(int i, Vec3<R> position, Angle theta, Angle phi, Angle psi) {
+  if (i < 0 || i >= rod_count_ || !rods_[i].movable) return false;
+  RodState<R>& r = rods_[i];
+  r.pending = Pose<R>{position, theta, phi, psi};
+  r.pose_pending = true;
+  r.input_driven = true;
   return true;
 }
 

@@ -31,6 +31,29 @@ uint64_t World<R>::StateHash() const {
     h.Add(c.level);
     h.AddU8(static_cast<uint8_t>((c.input_driven ? 1 : 0) | (c.pose_pending ? 2 : 0)));
   }
+  // The surfaces and rods exist only in scenes that name them: other scenes hash as before.
+  for (int i = 0; i < container_count_; ++i) {
+    const WaveField<R>* f = containers_[i].surface;
+    if (f == nullptr) continue;
+    const int cells = f->n * f->n;
+    for (int k = 0; k < cells; ++k) {
+      h.AddU32(static_cast<uint32_t>(f->u[k]));
+      h.AddU32(static_cast<uint32_t>(f->qx[k]));
+      h.AddU32(static_cast<uint32_t>(f->qz[k]));
+    }
+    h.Add(f->omega);
+    h.Add(f->core);
+    h.AddI64(f->spilled_ul);
+  }
+  for (int i = 0; i < rod_count_; ++i) {
+    const RodState<R>& r = rods_[i];
+    h.Add(r.pose.position.x);
+    h.Add(r.pose.position.y);
+    h.Add(r.pose.position.z);
+    h.AddU32(r.pose.theta.turn);
+    h.AddU32(r.pose.phi.turn);
+    h.AddU32(r.pose.psi.turn);
+  }
   for (int i = 0; i < source_count_; ++i) {
     h.AddU8(sources_[i].is_open ? 1 : 0);
     h.AddU8(sources_[i].input_open ? 1 : 0);

@@ -9,6 +9,8 @@
 //   phase_convert.cpp     ring corners that reach a liquid or the ground convert (a/A rule)
 //   phase_splash.cpp      first contacts splash; droplets land
 //   phase_split.cpp       stretched segments break up; the segments' topology
+//   phase_vortex.cpp      stirring rods and dipped containers: waves, spin, the vortex
+//   phase_waves.cpp       the surfaces' height fields: excitation, sub-steps, crest spills
 //   conventional.cpp      the conventional model's own phases (emit, move, convert grains)
 //
 // Every change of a volume between two places (a tap, a container, a particle, a droplet,
@@ -80,6 +82,10 @@ struct WorldPhases {
   static void LandDroplets(W& w);  // phase_splash.cpp
   /// Segments stretched past their capillary breakup time are cut.
   static void Split(W& w);  // phase_split.cpp
+  /// Rods and dipped containers crossing a surface make waves and spin the vortex.
+  static void Stir(W& w);  // phase_vortex.cpp
+  /// The surfaces' height fields step; crests above a rim are marked to spill.
+  static void Waves(W& w);  // phase_waves.cpp
   /// The conventional model: its particles fly with a random spread ...
   static void MoveGrains(W& w);  // conventional.cpp
   /// ... and convert whole when they reach a surface.
@@ -93,8 +99,9 @@ struct WorldPhases {
 
   /// The script's time: steps so far, wrapped by the loop period (phase_tracks.cpp).
   static int64_t ScriptTime(const W& w);
-  /// A container's pose from its track at the script's time (phase_tracks.cpp).
-  static void UpdateTrack(const W& w, ContainerState<R>* c);
+  /// A container's (or a rod's) pose from its track at the script's time (phase_tracks.cpp).
+  template <class Body>
+  static void UpdateTrack(const W& w, Body* c);
 
   /// Emits `volume_ul` from emitter `e` at `point` as key particles (phase_emit.cpp).
   static void Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R> velocity, uint8_t origin);
@@ -112,6 +119,12 @@ struct WorldPhases {
   static bool InBounds(const W& w, Vec3<R> p);
   /// The height of the surface of a place a particle landed in, cm.
   static R SurfaceHeight(const W& w, Place target);
+
+  /// Rebuilds container `i`'s grid for its present tilt and level (phase_waves.cpp).
+  static void RefreshSurface(W& w, int i);
+  /// Liquid of `ul` µL landing in container `i` at `point` with `velocity` excites its
+  /// surface (with `waves`; phase_waves.cpp). No volume moves: Transfer does that.
+  static void Impact(W& w, int i, Vec3<R> point, Vec3<R> velocity, int64_t ul);
 
   /// A particle landing with enough volume throws droplets (phase_splash.cpp).
   static void Splash(W& w, uint16_t slot, Place target, bool first_of_segment);
@@ -164,9 +177,11 @@ Vec3<R> Vec3FromE6(const int64_t e6[3]) {
   return {FromE6<R>(e6[0]), FromE6<R>(e6[1]), FromE6<R>(e6[2])};
 }
 
-/// Sets a container's pose (and rotation) from exact integers: cm and degrees x 10^6.
-template <class R>
-void SetPose(ContainerState<R>* c, const int64_t pos_e6[3], const int64_t deg_e6[3]) {
+/// Sets a container's (or a rod's) pose and rotation from exact integers: cm and degrees
+/// x 10^6.
+template <class Body>
+void SetPose(Body* c, const int64_t pos_e6[3], const int64_t deg_e6[3]) {
+  using R = decltype(c->pose.position.x);
   c->pose.position = Vec3FromE6<R>(pos_e6);
   c->pose.theta = Angle_FromDegreesE6(deg_e6[0]);
   c->pose.phi = Angle_FromDegreesE6(deg_e6[1]);

@@ -17,6 +17,7 @@
 #include "shizuku/pool.h"
 #include "shizuku/scene.h"
 #include "shizuku/vec.h"
+#include "shizuku/waves.h"
 
 /// World<R>::SetContainerPose exists (for platform code that predates it).
 #define SHIZUKU_HAVE_SET_POSE 1
@@ -90,6 +91,30 @@ struct ContainerState {
   const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
   uint16_t track_count;
   bool movable;
+  WaveField<R>* surface;       ///< into the world buffer, with `waves` or `vortex`; else null
+};
+
+/// A stirring rod (`[rod NAME]`): a solid cylinder of `radius` and `length` along its local
+/// +y axis about its centre. It stirs (vortex) and makes waves where it passes through a
+/// liquid's surface; it holds and displaces no liquid, and falling liquid passes it.
+template <class R>
+struct RodState {
+  char name[kNameCapacity];
+  R radius, length;            ///< cm
+  Pose<R> pose;
+  Mat3<R> rotation;            ///< local to world
+  Mat3<R> previous_rotation;
+  Vec3<R> velocity;            ///< cm/s, of its centre
+  int8_t in_container;         ///< the container whose liquid's surface it crosses, or kNotDipped
+  Vec3<R> at_surface;          ///< where its axis crosses that surface (world, cm)
+  Vec3<R> surface_velocity;    ///< cm/s, that point's horizontal velocity
+  R immersed;                  ///< cm, its length below that surface (vertical)
+  bool input_driven;
+  bool pose_pending;
+  Pose<R> pending;
+  const TrackKeyState* track;
+  uint16_t track_count;
+  bool movable;
 };
 
 template <class R>
@@ -142,6 +167,13 @@ struct ModelParams {
   R splash_liquid_factor;   ///< j is this much larger on liquid than on the ground
   R spread;                 ///< cm: random spread R(t) of conventional particles per step
   int container_nodes;      ///< Gauss nodes per cut frustum of the container functions, 2..8
+  // Surface waves and the vortex (waves.h), with `waves` or `vortex`.
+  R wave_courant;      ///< the largest Courant number c dt / cell a sub-step may have (< 0.707)
+  R wave_decay;        ///< s: waves' amplitude falls by 1/e in this time (damping)
+  R impact_factor;     ///< fraction of a landing's momentum that makes waves
+  R rod_drag;          ///< C_d of a stirring rod (a cylinder across a flow: about 1.2)
+  R viscosity;         ///< cm^2/s: the liquid's kinematic viscosity (water 0.01): spin-down
+  R core_time;         ///< s: the vortex's core radius follows the stirrer's orbit this fast
 };
 template <class R>
 ModelParams<R> World_DefaultParams();
@@ -189,6 +221,9 @@ class World {
   /// drives it. False, and nothing changes, for a container that is not movable.
   bool SetContainerPose(int i, Vec3<R> position, Angle theta, Angle phi, Angle psi);
 
+  /// The same for a movable rod.
+  bool SetRodPose(int i, Vec3<R> position, Angle theta, Angle phi, Angle psi);
+
   /// Opens or closes a source that has no `open` schedule (input control).
   void SetSourceOpen(int source, bool open);
 
@@ -201,6 +236,12 @@ class World {
   const ContainerState<R>& container(int i) const { return containers_[i]; }
   int source_count() const { return source_count_; }
   const SourceState<R>& source(int i) const { return sources_[i]; }
+  int rod_count() const { return rod_count_; }
+  const RodState<R>& rod(int i) const { return rods_[i]; }
+  /// Container i's surface waves (waves.h), or nullptr when the scene has neither `waves`
+  /// nor `vortex`.
+  const WaveField<R>* surface(int i) const { return containers_[i].surface; }
+  uint32_t features() const { return features_; }
 
   const Pool<KeyParticle<R>>& particles() const { return particles_; }
   const Pool<Segment<R>>& segments() const { return segments_; }
@@ -270,8 +311,11 @@ class World {
   Arena arena_;
   ContainerState<R>* containers_ = nullptr;
   SourceState<R>* sources_ = nullptr;
+  RodState<R>* rods_ = nullptr;
   int container_count_ = 0;
   int source_count_ = 0;
+  int rod_count_ = 0;
+  int wave_grid_ = kWaveGridDefault;
   int step_hz_ = 60;
   int64_t steps_ = 0;
   int64_t loop_us_ = 0;

@@ -1,0 +1,335 @@
+// Phase "waves" (MODEL.md §5, thesis 2.4.1): each container's surface as a height field
+// (waves.h). The grid follows the container; when its tilt or level has changed, the wet
+// cells, the local depths and the faces' Courant numbers are rebuilt. Then the field is
+// excited (the container's own acceleration, landings: Impact) and stepped in sub-steps that
+// keep every face within ModelParams::wave_courant, and crests above the rim spill.
+#include "waves_internal.h"
+
+namespace shizuku {
+
+using waves_detail::CellAt;
+using waves_detail::CellOffset;
+using waves_detail::ClampUnits;
+using waves_detail::FromUnits;
+using waves_detail::MulUnits;
+using waves_detail::Rebalance;
+using waves_detail::Tanh;
+using waves_detail::ToUnits;
+
+namespace {
+
+constexpr int kMaxSubsteps = 64;
+
+// The half-width of the world-horizontal square that holds the container's inner space at
+// its present tilt, cm: the larger horizontal half-extent of the inner space's bounding box.
+template <class R>
+R SurfaceReach(const ContainerState<R>& c) {
+  const Mat3<R>& m = c.rotation;
+  if (c.shape == Shape::kBox) {
+    const Vec3<R> h = Container_ToCm(c.geometry, c.geometry.half);
+    const R ex = Abs(m.c0.x) * h.x + Abs(m.c1.x) * h.y + Abs(m.c2.x) * h.z;
+    const R ez = Abs(m.c0.z) * h.x + Abs(m.c1.z) * h.y + Abs(m.c2.z) * h.z;
+    return Max(ex, ez);
+  }
+  // A solid of revolution: radius r about the axis a, half-height hh along it.
+  R r{};
+  const ContainerProfile<R>& p = c.geometry.inner;
+  for (int k = 0; k < p.count; ++k) r = Max(r, p.r[k]);
+  r = Container_ToCm(c.geometry, p.shift > 0 ? r * FromInt<R>(int64_t{1} << p.shift) : r);
+  const R one = FromInt<R>(1);
+  const R ex = c.half_height * Abs(m.c1.x) + r * Sqrt(Max(R(), one - m.c1.x * m.c1.x));
+  const R ez = c.half_height * Abs(m.c1.z) + r * Sqrt(Max(R(), one - m.c1.z * m.c1.z));
+  return Max(ex, ez);
+}
+
+template <class R>
+bool Moved(const Vec3<R>& a, const Vec3<R>& b, R tolerance) {
+  return Abs(a.x - b.x) > tolerance || Abs(a.y - b.y) > tolerance || Abs(a.z - b.z) > tolerance;
+}
+
+}  // namespace
+
+template <class R>
+void WorldPhases<R>::RefreshSurface(W& w, int index) {
+  ContainerState<R>& c = w.containers_[index];
+  WaveField<R>& f = *c.surface;
+  const int n = f.n, cells = n * n;
+  const R zero{};
+  // The grid: centred above C on the resting surface, wide enough for the inner space.
+  const R reach = SurfaceReach(c);
+  const R cell = Max(reach * FromRatio<R>(2, n), Lit<R>(0.01));
+  const bool resize = !(f.cell > zero) || Abs(cell - f.cell) > f.cell * Lit<R>(0.1);
+  if (resize) {
+    // A new cell size: the displacements are carried over from the nearest old cell (qx is
+    // their scratch copy), the fluxes start again from rest.
+    const R old_cell = f.cell;
+    for (int k = 0; k < cells; ++k) f.qx[k] = f.u[k];
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        int32_t v = 0;
+        if (old_cell > zero) {
+          const R x = f.centre.x + CellOffset(f, i) * cell / old_cell;
+          const R z = f.centre.z + CellOffset(f, j) * cell / old_cell;
+          const int from = CellAt(f, x, z);
+          if (from >= 0 && f.wet[from]) v = f.qx[from];
+        }
+        f.u[j * n + i] = v;
+      }
+    }
+    for (int k = 0; k < cells; ++k) f.qx[k] = f.qz[k] = 0;
+    f.cell = cell;
+  }
+  f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
+  f.centre_local = {zero, c.level, zero};
+  f.centre_local = c.rotation.TransposeMul(f.centre - c.pose.position);
+  f.built_rotation = c.rotation;
+  f.built_level = c.level;
+
+  // Wet cells and their depths: the cell's centre on the resting plane inside the inner
+  // space; the depth is the vertical distance from there down to the bottom's plane.
+  const Vec3<R> up = c.up_local;
+  const Mat3<R>& m = c.rotation;
+  const R deepest = (c.half_height + c.sphere_radius) * FromInt<R>(2);
+  R* depth = f.kz;  // scratch: the cells' depths, before the faces' coefficients
+  int wet = 0;
+  for (int j = 0; j < n; ++j) {
+    const R oz = CellOffset(f, j);
+    for (int i = 0; i < n; ++i) {
+      const R ox = CellOffset(f, i);
+      const Vec3<R> local = f.centre_local + Vec3<R>{m.c0.x * ox + m.c0.z * oz,
+                                                     m.c1.x * ox + m.c1.z * oz,
+                                                     m.c2.x * ox + m.c2.z * oz};
+      const int k = j * n + i;
+      const bool inside = c.volume_ul > 0 &&
+                          Container_Contains(c.geometry, Container_FromCm(c.geometry, local));
+      R d = deepest;
+      if (up.y > Lit<R>(0.05)) d = Min(deepest, (local.y + c.half_height) / up.y);
+      f.wet[k] = inside && d > zero ? 1 : 0;
+      depth[k] = f.wet[k] ? d : zero;
+      if (f.wet[k]) ++wet;
+      if (!f.wet[k]) f.u[k] = 0;
+    }
+  }
+  f.wet_count = wet;
+  const int below = CellAt(f, f.centre.x, f.centre.z);
+  f.depth = below >= 0 ? depth[below] : zero;
+  // The first sloshing mode's wavenumber: a box's pi / L along its longer side; a circular
+  // section's 1.8412 / a, with a the radius of the wet cells' area.
+  f.radius = Sqrt(FromInt<R>(wet > 0 ? wet : 1) * f.cell * f.cell / Lit<R>(kPi));
+  if (c.shape == Shape::kBox) {
+    const Vec3<R> h = Container_ToCm(c.geometry, c.geometry.half);
+    f.wavenumber = Lit<R>(kPi / 2) / Max(h.x, h.z);
+  } else {
+    f.wavenumber = Lit<R>(1.841184) / f.radius;
+  }
+  // Wave speed per cell from the dispersion relation, c^2 = g tanh(k d) / k, kept as
+  // tanh(k d) / k (cm) until the sub-step is known: c^2 dt_s^2 / cell^2 = that x g dt_s^2 / cell^2.
+  const R g = Abs(w.gravity_.y);
+  R longest{};
+  for (int k = 0; k < cells; ++k) {
+    if (!f.wet[k]) continue;
+    depth[k] = Tanh(f.wavenumber * depth[k]) / f.wavenumber;
+    longest = Max(longest, depth[k]);
+  }
+  // Sub-steps: the fastest cell's Courant number c dt_s / cell within wave_courant.
+  const R c_max = Sqrt(g * longest);
+  const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.7));
+  const R needed = c_max * w.dt_ / (f.cell * courant);
+  int sub = 1;
+  while (sub < kMaxSubsteps && FromInt<R>(sub) < needed) ++sub;
+  f.substeps = sub;
+  const R step_over_cell = w.dt_ / FromInt<R>(sub) / f.cell;
+  const R factor = g * step_over_cell * step_over_cell;
+  const R limit = courant * courant;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int k = j * n + i;
+      R kx{}, kzv{};
+      if (f.wet[k] && i + 1 < n && f.wet[k + 1]) kx = Min(limit, factor * Min(depth[k], depth[k + 1]));
+      if (f.wet[k] && j + 1 < n && f.wet[k + n]) kzv = Min(limit, factor * Min(depth[k], depth[k + n]));
+      f.kx[k] = kx;
+      f.qx[k] = kx > zero ? f.qx[k] : 0;
+      depth[k] = kzv;  // f.kz[k]: the scratch depth of cell k is no longer needed
+      f.qz[k] = kzv > zero ? f.qz[k] : 0;
+    }
+  }
+  // The displacements of cells that went dry have gone; the rest keep a zero mean.
+  int64_t sum = 0;
+  for (int k = 0; k < cells; ++k) sum += f.wet[k] ? f.u[k] - (f.ref != nullptr ? f.ref[k] : 0) : 0;
+  Rebalance(f, sum);
+  f.asleep = false;
+}
+
+template <class R>
+void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, int64_t ul) {
+  if ((w.features_ & kFeatureWaves) == 0) return;
+  WaveField<R>* f = w.containers_[index].surface;
+  if (f == nullptr || f->wet_count == 0 || ul <= 0) return;
+  const int k = CellAt(*f, point.x, point.z);
+  if (k < 0 || !f->wet[k]) return;
+  // The landing's downward momentum V w, shared with the liquid under the cell (a column of
+  // the cell's area and of its depth, at least a cell deep), becomes the surface's downward
+  // speed there, a fraction impact_factor of it making waves (the rest goes into splashes
+  // and turbulence); the cell's four faces carry it out to its neighbours, so no volume is
+  // made. A crater never goes deeper than half the depth or half a cell: a stream that keeps
+  // landing holds a dip of that depth and sends ripples out from it.
+  const R deep = Max(f->depth, f->cell);
+  if (f->u[k] <= -ToUnits(Min(f->depth, f->cell) * Lit<R>(0.5))) return;
+  const R down = Min(Max(R(), -velocity.y), FromInt<R>(kMaxSpeedCmS));
+  const R column = f->cell * f->cell * deep;
+  const R volume = FromMicrolitres<R>(ul);
+  const R speed = down * (volume / (volume + column)) * w.params_.impact_factor;
+  const int32_t each = ToUnits(speed * w.dt_ / FromInt<R>(f->substeps) / FromInt<R>(4));
+  if (each == 0) return;
+  const int n = f->n, i = k % n;
+  if (i + 1 < n && f->kx[k] > R()) f->qx[k] = ClampUnits(int64_t{f->qx[k]} + each);
+  if (i > 0 && f->kx[k - 1] > R()) f->qx[k - 1] = ClampUnits(int64_t{f->qx[k - 1]} - each);
+  if (k + n < n * n && f->kz[k] > R()) f->qz[k] = ClampUnits(int64_t{f->qz[k]} + each);
+  if (k >= n && f->kz[k - n] > R()) f->qz[k - n] = ClampUnits(int64_t{f->qz[k - n]} - each);
+  f->asleep = false;
+}
+
+template <class R>
+void WorldPhases<R>::Waves(W& w) {
+  const R zero{};
+  const R g = Abs(w.gravity_.y);
+  for (int index = 0; index < w.container_count_; ++index) {
+    ContainerState<R>& c = w.containers_[index];
+    if (c.surface == nullptr) continue;
+    WaveField<R>& f = *c.surface;
+    const int n = f.n, cells = n * n;
+    f.spill_ul = 0;
+    if (c.volume_ul <= 0) {
+      if (f.wet_count > 0 || !(f.cell > zero)) {
+        for (int k = 0; k < cells; ++k) f.u[k] = f.qx[k] = f.qz[k] = 0, f.wet[k] = 0;
+        f.wet_count = 0;
+        f.omega = zero;
+      }
+      continue;
+    }
+    // Rebuild the grid when the tilt has changed by more than about half a degree, or the
+    // level by a quarter of a cell.
+    const R turn = Lit<R>(0.01);
+    if (!(f.cell > zero) || f.wet_count == 0 || Moved(c.rotation.c0, f.built_rotation.c0, turn) ||
+        Moved(c.rotation.c1, f.built_rotation.c1, turn) ||
+        Moved(c.rotation.c2, f.built_rotation.c2, turn) ||
+        Abs(c.level - f.built_level) > f.cell * Lit<R>(0.25)) {
+      RefreshSurface(w, index);
+    }
+    f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
+    if (f.wet_count == 0) continue;
+
+    // The container's own acceleration at the surface's centre (its track or input moving
+    // it, or tilting it fast) tilts the surface's equilibrium by -a / g.
+    const Vec3<R> arm = f.centre_local;
+    const Vec3<R> v_surface = SatAdd(
+        c.velocity, SatScale(c.rotation * arm - c.previous_rotation * arm, FromInt<R>(w.step_hz_)));
+    const Vec3<R> accel = SatScale(SatSub(v_surface, f.surface_velocity), FromInt<R>(w.step_hz_));
+    f.surface_velocity = v_surface;
+    int32_t ox = 0, oz = 0;
+    if ((w.features_ & kFeatureWaves) != 0 && g > zero) {
+      const R one = FromInt<R>(1);
+      ox = ToUnits(Clamp(accel.x / g, -one, one) * f.cell);
+      oz = ToUnits(Clamp(accel.z / g, -one, one) * f.cell);
+      if (ox != 0 || oz != 0) f.asleep = false;
+    }
+    if (f.asleep) continue;
+
+    // Sub-steps: fluxes from the slopes (less the vortex's and the acceleration's), damped,
+    // then each flux moves its displacement from one cell to the next.
+    const R decay = Max(w.params_.wave_decay, Lit<R>(0.05));
+    const R damp = FromInt<R>(2) * w.dt_ / FromInt<R>(f.substeps) / decay;
+    const int32_t* ref = f.ref;
+    int32_t moving = 0;
+    for (int s = 0; s < f.substeps; ++s) {
+      moving = 0;
+      for (int k = 0; k < cells; ++k) {
+        const int32_t wk = f.u[k] - (ref != nullptr ? ref[k] : 0);
+        if (f.kx[k] > zero) {
+          const int32_t slope = wk - (f.u[k + 1] - (ref != nullptr ? ref[k + 1] : 0)) - ox;
+          int32_t q = ClampUnits(int64_t{f.qx[k]} + MulUnits(slope, f.kx[k]));
+          const int32_t damped = q - MulUnits(q, damp);
+          q = damped != q ? damped : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;  // always towards rest
+          f.qx[k] = q;
+          moving |= q;
+        }
+        if (f.kz[k] > zero) {
+          const int32_t slope = wk - (f.u[k + n] - (ref != nullptr ? ref[k + n] : 0)) - oz;
+          int32_t q = ClampUnits(int64_t{f.qz[k]} + MulUnits(slope, f.kz[k]));
+          const int32_t damped = q - MulUnits(q, damp);
+          q = damped != q ? damped : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;
+          f.qz[k] = q;
+          moving |= q;
+        }
+      }
+      for (int k = 0; k < cells; ++k) {
+        if (f.qx[k] != 0) {
+          f.u[k] = ClampUnits(int64_t{f.u[k]} - f.qx[k]);
+          f.u[k + 1] = ClampUnits(int64_t{f.u[k + 1]} + f.qx[k]);
+        }
+        if (f.qz[k] != 0) {
+          f.u[k] = ClampUnits(int64_t{f.u[k]} - f.qz[k]);
+          f.u[k + n] = ClampUnits(int64_t{f.u[k + n]} + f.qz[k]);
+        }
+      }
+    }
+    if (moving == 0 && ox == 0 && oz == 0) f.asleep = true;  // at rest until excited again
+
+    // Crests above the rim spill (the overflow phase emits them), and no cell shows liquid
+    // above the rim. The rim's plane over the grid: y_rim(x, z) from its centre and axis.
+    const Vec3<R> axis = c.rotation.c1;
+    if (axis.y > Lit<R>(0.05)) {
+      const Vec3<R> rim = c.pose.position + axis * c.half_height;
+      const R gx = -axis.x / axis.y, gz = -axis.z / axis.y;  // dy_rim / dx, dy_rim / dz
+      const R gap0 = rim.y - f.centre.y + gx * (f.centre.x - rim.x) + gz * (f.centre.z - rim.z);
+      int64_t removed = 0;
+      int32_t worst = 0;
+      int worst_cell = -1;
+      for (int j = 0; j < n; ++j) {
+        const R oz_cm = CellOffset(f, j);
+        for (int i = 0; i < n; ++i) {
+          const int k = j * n + i;
+          if (!f.wet[k]) continue;
+          const int32_t gap = ToUnits(gap0 + gx * CellOffset(f, i) + gz * oz_cm);
+          const int32_t over = f.u[k] - (gap > 0 ? gap : 0);
+          if (over > 0) {
+            f.u[k] -= over;
+            removed += over;
+            if (over > worst) worst = over, worst_cell = k;
+          }
+          const int64_t wave = int64_t{f.u[k]} - (ref != nullptr ? ref[k] : 0);
+          const int64_t mag = wave < 0 ? -wave : wave;
+          if (mag > f.max_abs) f.max_abs = mag;
+        }
+      }
+      if (removed > 0) {
+        // The crest's liquid leaves the container (exact µL, through the overflow phase);
+        // the field keeps its zero mean, and the level drops by what left.
+        Rebalance(f, -removed);
+        const R cm3 = FromUnits<R>(removed) * f.cell * f.cell;
+        int64_t ul = ToMicrolitres(cm3);
+        if (ul > c.volume_ul) ul = c.volume_ul;
+        f.spill_ul = ul;
+        f.spilled_ul += ul;
+        const int wi = worst_cell % n, wj = worst_cell / n;
+        const R x = f.centre.x + CellOffset(f, wi), z = f.centre.z + CellOffset(f, wj);
+        f.spill_point = {x, f.centre.y + gap0 + gx * CellOffset(f, wi) + gz * CellOffset(f, wj), z};
+        Vec3<R> out = f.spill_point - rim;
+        out.y = zero;
+        f.spill_velocity =
+            LimitSpeed(SatAdd(v_surface, Normalize(out) * w.params_.spill_speed));
+        f.asleep = false;
+      }
+    }
+  }
+  (void)g;
+}
+
+#define SHIZUKU_X(R)                                                                       \
+  template void WorldPhases<R>::RefreshSurface(World<R>&, int);                            \
+  template void WorldPhases<R>::Impact(World<R>&, int, Vec3<R>, Vec3<R>, int64_t);         \
+  template void WorldPhases<R>::Waves(World<R>&);
+SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
+#undef SHIZUKU_X
+
+}  // namespace shizuku
