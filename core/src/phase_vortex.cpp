@@ -51,11 +51,14 @@ void ZeroSum(const WaveField<R>& f, int32_t* a) {
   }
 }
 
-// The waves (u - ref) at a point of the grid, bilinear over the wet cells; `own` if none.
-template <class R>
-int32_t WaveAt(const WaveField<R>& f, const int32_t* wave, R x, R z, int32_t own) {
+// A value of the grid `a` at a point (cm from the grid's centre), bilinear over the places
+// where `open(index)` holds; `own` where none is near. `shift_i` and `shift_j` place the
+// values: 0 at the cells' centres (u), 1/2 on the +x faces (qx) or the +z faces (qz).
+template <class R, class Open>
+int32_t SampleAt(const WaveField<R>& f, const int32_t* a, Open open, R x, R z, R shift_i,
+                 R shift_j, int32_t own) {
   const R half = FromInt<R>(f.n) * Lit<R>(0.5) - Lit<R>(0.5);
-  const R fi = x / f.cell + half, fj = z / f.cell + half;
+  const R fi = x / f.cell + half - shift_i, fj = z / f.cell + half - shift_j;
   const int i0 = waves_detail::FloorInt(fi), j0 = waves_detail::FloorInt(fj);
   const R ti = fi - FromInt<R>(i0), tj = fj - FromInt<R>(j0);
   const R one = FromInt<R>(1);
@@ -63,9 +66,9 @@ int32_t WaveAt(const WaveField<R>& f, const int32_t* wave, R x, R z, int32_t own
   for (int dj = 0; dj < 2; ++dj) {
     for (int di = 0; di < 2; ++di) {
       const int i = i0 + di, j = j0 + dj;
-      if (i < 0 || j < 0 || i >= f.n || j >= f.n || !f.wet[j * f.n + i]) continue;
+      if (i < 0 || j < 0 || i >= f.n || j >= f.n || !open(j * f.n + i)) continue;
       const R wgt = (di ? ti : one - ti) * (dj ? tj : one - tj);
-      sum += FromUnits<R>(wave[j * f.n + i]) * wgt;
+      sum += FromUnits<R>(a[j * f.n + i]) * wgt;
       weight += wgt;
     }
   }
@@ -87,6 +90,7 @@ void WorldPhases<R>::Stir(W& w) {
     ContainerState<R>& c = w.containers_[index];
     if (c.surface == nullptr) continue;
     WaveField<R>& f = *c.surface;
+    f.bumps = 0;
     if (f.wet_count == 0) {
       f.omega = zero;
       f.dip = zero;
@@ -129,22 +133,30 @@ void WorldPhases<R>::Stir(W& w) {
                            ci.opening_radius + ci.geometry.wall, immersed};
     }
 
-    // Waves: a body moving through the surface lifts the liquid ahead of it and lowers it
-    // behind by the volume it sweeps in the step, 2 r_b l |v| dt: a bow wave and a wake.
-    for (int s = 0; s < count && waves; ++s) {
+    // Waves: a body moving through the liquid raises its surface ahead of it by the
+    // stagnation head v^2 / 2g of its speed relative to the liquid (which swirls at
+    // Omega x r) and lowers it behind by as much: a moving pressure, the bow wave and the wake
+    // it sends out (phase_waves.cpp applies it through the step's sub-steps).
+    f.bumps = 0;
+    for (int s = 0; s < count && waves && g > zero; ++s) {
       const Stirrer<R>& st = stirrers[s];
-      const R speed = Length(st.velocity);
+      const R rx = st.at.x - f.centre.x, rz = st.at.z - f.centre.z;
+      const Vec3<R> rel = {st.velocity.x - f.omega * rz, zero, st.velocity.z + f.omega * rx};
+      const R speed = Min(Length(rel), FromInt<R>(150));
       if (!(speed > Lit<R>(0.5))) continue;
-      const Vec3<R> dir = st.velocity / speed;
+      const Vec3<R> dir = rel / speed;
       const R reach = st.radius + f.cell * Lit<R>(0.5);
       const int ahead = CellAt(f, st.at.x + dir.x * reach, st.at.z + dir.z * reach);
       const int behind = CellAt(f, st.at.x - dir.x * reach, st.at.z - dir.z * reach);
       if (ahead < 0 || behind < 0 || ahead == behind || !f.wet[ahead] || !f.wet[behind]) continue;
-      const R swept = FromInt<R>(2) * st.radius * Min(st.immersed, f.cell) * Min(speed, FromInt<R>(500)) * w.dt_;
-      const int32_t lift = ToUnits(swept / (f.cell * f.cell));
-      f.u[ahead] = ClampUnits(int64_t{f.u[ahead]} + lift);
-      f.u[behind] = ClampUnits(int64_t{f.u[behind]} - lift);
-      if (lift != 0) f.asleep = false;
+      const R head = Min(speed * speed / (g + g), Max(f.depth, zero) * Lit<R>(0.5));
+      const int32_t lift = ToUnits(head);
+      if (lift == 0 || f.bumps + 2 > 8) continue;
+      f.bump_cell[f.bumps] = ahead;
+      f.bump_units[f.bumps++] = lift;
+      f.bump_cell[f.bumps] = behind;
+      f.bump_units[f.bumps++] = -lift;
+      f.asleep = false;
     }
     if (!vortex || f.ref == nullptr) continue;
 
@@ -231,25 +243,58 @@ void WorldPhases<R>::Stir(W& w) {
     }
     if (changed) f.asleep = false;
     // ... and the waves are carried round on the swirl, semi-Lagrangian: each cell takes
-    // the waves from where the flow brings them, the cell's centre turned back by the angle
-    // the swirl turns there in a step (Omega inside the core, Omega a^2 / r^2 outside).
+    // the waves from where the flow brings them, the cell's centre (a face's, for the fluxes)
+    // turned back by the angle the swirl turns there in a step (Omega inside the core,
+    // Omega a^2 / r^2 outside); the fluxes, a vector, turn with it.
     if (!waves || !(Abs(f.omega) > Lit<R>(0.05)) || f.asleep) continue;
     int32_t* wave = f.scratch;
-    for (int k = 0; k < cells; ++k) wave[k] = f.wet[k] ? f.u[k] - f.ref[k] : 0;
+    int32_t* fx = f.scratch + cells;
+    int32_t* fz = f.scratch + 2 * cells;
+    for (int k = 0; k < cells; ++k) {
+      wave[k] = f.wet[k] ? f.u[k] - f.ref[k] : 0;
+      fx[k] = f.qx[k];
+      fz[k] = f.qz[k];
+    }
     const R turn = f.omega * w.dt_;
-    const R limit = Lit<R>(0.5);
+    const R limit = Lit<R>(0.5), half_cell = f.cell * Lit<R>(0.5);
+    auto wet_at = [&f](int k) { return f.wet[k] != 0; };
+    auto x_open = [&f](int k) { return f.kx[k] > R(); };
+    auto z_open = [&f](int k) { return f.kz[k] > R(); };
+    // The angle turned in a step at (x, z), and its cosine and sine (series: |phi| <= 1/2).
+    auto rotate = [&](R x, R z, R* cs, R* sn) {
+      const R r2 = x * x + z * z;
+      const R phi = Clamp(r2 < core2 ? turn : turn * (core2 / Max(r2, f.cell * f.cell)), -limit, limit);
+      *cs = one - phi * phi * Lit<R>(0.5);
+      *sn = phi - phi * phi * phi / FromInt<R>(6);
+    };
     for (int j = 0; j < n; ++j) {
       const R oz = CellOffset(f, j);
       for (int i = 0; i < n; ++i) {
         const int k = j * n + i;
         if (!f.wet[k]) continue;
         const R ox = CellOffset(f, i);
-        const R r2 = ox * ox + oz * oz;
-        const R phi = Clamp(r2 < core2 ? turn : turn * (core2 / r2), -limit, limit);
-        const R cs = one - phi * phi * Lit<R>(0.5), sn = phi - phi * phi * phi / FromInt<R>(6);
+        R cs, sn;
+        rotate(ox, oz, &cs, &sn);
         // The departure point: the centre turned by -phi about +y.
-        const R x = ox * cs - oz * sn, z = ox * sn + oz * cs;
-        f.u[k] = ClampUnits(int64_t{f.ref[k]} + WaveAt(f, wave, x, z, wave[k]));
+        f.u[k] = ClampUnits(int64_t{f.ref[k]} + SampleAt(f, wave, wet_at, ox * cs - oz * sn,
+                                                         ox * sn + oz * cs, zero, zero, wave[k]));
+        const R h = Lit<R>(0.5);
+        if (f.kx[k] > zero) {
+          const R x = ox + half_cell;
+          rotate(x, oz, &cs, &sn);
+          const R dx = x * cs - oz * sn, dz = x * sn + oz * cs;
+          const R ax = FromUnits<R>(SampleAt(f, fx, x_open, dx, dz, h, zero, fx[k]));
+          const R az = FromUnits<R>(SampleAt(f, fz, z_open, dx, dz, zero, h, 0));
+          f.qx[k] = ToUnits(ax * cs + az * sn);
+        }
+        if (f.kz[k] > zero) {
+          const R z = oz + half_cell;
+          rotate(ox, z, &cs, &sn);
+          const R dx = ox * cs - z * sn, dz = ox * sn + z * cs;
+          const R ax = FromUnits<R>(SampleAt(f, fx, x_open, dx, dz, h, zero, 0));
+          const R az = FromUnits<R>(SampleAt(f, fz, z_open, dx, dz, zero, h, fz[k]));
+          f.qz[k] = ToUnits(az * cs - ax * sn);
+        }
       }
     }
     int64_t total = 0;

@@ -243,6 +243,9 @@ void WorldPhases<R>::Waves(W& w) {
     int32_t moving = 0;
     for (int s = 0; s < f.substeps; ++s) {
       moving = 0;
+      // Pressure under bodies (Stir) raises or lowers their cells' equilibrium: the fluxes
+      // see the displacement less the bump, the volume stays where it is.
+      for (int b = 0; b < f.bumps; ++b) f.u[f.bump_cell[b]] -= f.bump_units[b];
       for (int k = 0; k < cells; ++k) {
         const int32_t wk = f.u[k] - (ref != nullptr ? ref[k] : 0);
         if (f.kx[k] > zero) {
@@ -262,6 +265,7 @@ void WorldPhases<R>::Waves(W& w) {
           moving |= q;
         }
       }
+      for (int b = 0; b < f.bumps; ++b) f.u[f.bump_cell[b]] += f.bump_units[b];
       for (int k = 0; k < cells; ++k) {
         if (f.qx[k] != 0) {
           f.u[k] = ClampUnits(int64_t{f.u[k]} - f.qx[k]);
@@ -273,7 +277,7 @@ void WorldPhases<R>::Waves(W& w) {
         }
       }
     }
-    if (moving == 0 && ox == 0 && oz == 0) f.asleep = true;  // at rest until excited again
+    if (moving == 0 && ox == 0 && oz == 0 && f.bumps == 0) f.asleep = true;  // at rest until excited again
 
     // Crests above the rim spill (the overflow phase emits them), and no cell shows liquid
     // above the rim. The rim's plane over the grid: y_rim(x, z) from its centre and axis.

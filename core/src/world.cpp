@@ -113,14 +113,14 @@ int WaveGrid(const SceneDesc& d) {
 
 // Bytes of one container's surface (waves.h): the field, and per cell its displacement,
 // two fluxes, two Courant numbers and its wet flag; with `vortex` the vortex's surface and
-// a scratch array too.
+// a scratch of three arrays (the waves and both fluxes, carried round on the swirl) too.
 template <class R>
 static size_t SurfaceBytes(const SceneDesc& d) {
   const size_t cells = static_cast<size_t>(WaveGrid(d) * WaveGrid(d));
   size_t n = Arena::BytesFor<WaveField<R>>(1);
   n += 3 * Arena::BytesFor<int32_t>(cells) + 2 * Arena::BytesFor<R>(cells);
   n += Arena::BytesFor<uint8_t>(cells);
-  if ((d.features & kFeatureVortex) != 0) n += 2 * Arena::BytesFor<int32_t>(cells);
+  if ((d.features & kFeatureVortex) != 0) n += Arena::BytesFor<int32_t>(cells) + Arena::BytesFor<int32_t>(3 * cells);
   return n;
 }
 
@@ -285,14 +285,14 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
       f->wet = arena_.TakeArray<uint8_t>(cells);
       if ((features_ & kFeatureVortex) != 0) {
         f->ref = arena_.TakeArray<int32_t>(cells);
-        f->scratch = arena_.TakeArray<int32_t>(cells);
+        f->scratch = arena_.TakeArray<int32_t>(3 * cells);
       }
       if (!arena_.Ok()) return WorldError::kBufferTooSmall;
       for (size_t k = 0; k < cells; ++k) {
         f->u[k] = f->qx[k] = f->qz[k] = 0;
         f->kx[k] = f->kz[k] = R();
         f->wet[k] = 0;
-        if (f->ref != nullptr) f->ref[k] = f->scratch[k] = 0;
+        if (f->ref != nullptr) f->ref[k] = f->scratch[k] = f->scratch[k + cells] = f->scratch[k + 2 * cells] = 0;
       }
       containers_[i].surface = f;
     }

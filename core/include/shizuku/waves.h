@@ -51,7 +51,7 @@ struct WaveField {
   R* kx;                ///< squared Courant number of each +x face (0: closed)
   R* kz;                ///< the same for each +z face
   int32_t* ref;         ///< the vortex's surface (zero mean over the wet cells); with vortex
-  int32_t* scratch;     ///< n*n, for carrying the waves round with the swirl; with vortex
+  int32_t* scratch;     ///< 3 n*n, for carrying the waves round with the swirl; with vortex
   uint8_t* wet;         ///< 1: the cell holds liquid
   int wet_count;
   int substeps;         ///< sub-steps per world step
@@ -61,6 +61,11 @@ struct WaveField {
   R built_level;           ///< cm, the level they were built for
   Vec3<R> surface_velocity;  ///< cm/s, the resting surface's centre at the previous step
   bool asleep;          ///< every u and q is zero and nothing excites it: no work
+  // Pressure under bodies crossing the surface this step (phase_vortex.cpp): cell k's
+  // equilibrium is raised by bump_units (ahead of a body) or lowered (behind it).
+  int bumps;
+  int32_t bump_cell[8];
+  int32_t bump_units[8];
   // The vortex (with `vortex`): angular speed and core radius of a Rankine vortex about the
   // grid's centre.
   R omega;              ///< rad/s
