@@ -1,8 +1,11 @@
 // Surface waves, sloshing and the vortex (waves.h) against closed-form physics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "platform/bench/wave_experiments.h"
 #include "real_names.h"
@@ -38,10 +41,24 @@ TYPED_TEST(WavesTest, ABoxSloshesAtItsFirstMode) {
 }
 
 TYPED_TEST(WavesTest, ARippleInAShallowTrayTravelsAtSqrtGd) {
-  const WaveKnobs k;
-  const auto r = waves_lab::Ripple_Speed<TypeParam>(30, 20, 1, k);
-  std::printf("ripple d 1: %.3f cm/s (sqrt(g d) %.3f)\n", r.measured_cm_s, r.analytic_cm_s);
-  EXPECT_NEAR(r.measured_cm_s / r.analytic_cm_s, 1.0, 0.05);
+  // The front (the zero crossing between the ring's crest and trough) at the wall 15 cm away:
+  // within 5 % from 16 cells across the tray. Between two probes on the way the grid's
+  // dispersion shows (the front slows as the pulse spreads): within 5 % at 32 cells.
+  for (int grid : {16, 32}) {
+    WaveKnobs k;
+    k.grid = grid;
+    const auto r = waves_lab::Ripple_Speed<TypeParam>(30, 20, 1, k);
+    std::printf("ripple d 1, %d cells: wall %.3f cm/s, probes %.3f (sqrt(g d) %.3f)\n", grid,
+                r.measured_cm_s, r.probes_cm_s, r.analytic_cm_s);
+    EXPECT_NEAR(r.measured_cm_s / r.analytic_cm_s, 1.0, 0.05) << grid;
+    if (grid == 32) EXPECT_NEAR(r.probes_cm_s / r.analytic_cm_s, 1.0, 0.05);
+  }
+  WaveKnobs k;
+  k.grid = 32;
+  const auto deeper = waves_lab::Ripple_Speed<TypeParam>(40, 20, 2, k);  // another depth
+  std::printf("ripple d 2, 32 cells: wall %.3f cm/s, probes %.3f (sqrt(g d) %.3f)\n",
+              deeper.measured_cm_s, deeper.probes_cm_s, deeper.analytic_cm_s);
+  EXPECT_NEAR(deeper.measured_cm_s / deeper.analytic_cm_s, 1.0, 0.05);
 }
 
 TYPED_TEST(WavesTest, AStirredGlassHasTheRankineDip) {
@@ -52,6 +69,103 @@ TYPED_TEST(WavesTest, AStirredGlassHasTheRankineDip) {
   EXPECT_GT(r.omega, 1.0);
   EXPECT_NEAR(r.dip / r.rankine_dip, 1.0, 0.05);
   EXPECT_LT(std::fabs(r.omega_after), std::fabs(r.omega));
+}
+
+}  // namespace
+}  // namespace shizuku
+
+namespace shizuku {
+namespace {
+
+// A nearly full glass shaken as hard as a track can (2 cm jumps every 50 ms, 30 degree
+// tilts back and forth) for 5 s, then left alone: 10^5 steps at the finest grid.
+constexpr const char* kHardShake = R"(
+[scene]
+features = waves
+wave_grid = 32
+[container glass]
+shape = cylinder
+radius = 4
+height = 10
+wall = 0.3
+position = 0 5.3 0
+volume = 477.5221
+movable = yes
+[track glass]
+0     0 5.3 0    0 0 0
+)";
+
+template <class R>
+struct Shaken {
+  SceneDesc desc{};
+  std::vector<unsigned char> buffer;
+  World<R> world;
+};
+
+template <class R>
+void RunHardShake(int hz, int64_t steps) {
+  static Shaken<R> s;
+  std::string text = kHardShake;
+  char line[96];
+  for (int i = 1; i <= 100; ++i) {  // 5 s of jumps
+    std::snprintf(line, sizeof line, "%.2f %d 5.3 %d %d %d 0\n", i * 0.05, (i % 2) ? 2 : -2,
+                  (i % 3) - 1, (i % 2) ? 30 : -30, (i % 4 < 2) ? 15 : -15);
+    text += line;
+  }
+  text += "5.1 0 5.3 0 0 0 0\n";
+  SceneStatus st{};
+  ASSERT_TRUE(Scene_Parse(text.c_str(), text.size(), "shake.scene", &s.desc, &st)) << st.message;
+  s.desc.step_hz = hz;
+  s.buffer.assign(World<R>::BufferBytes(s.desc) + 64, 0);
+  World<R>& w = s.world;
+  ASSERT_EQ(w.Init(s.desc, s.buffer.data(), s.buffer.size()), WorldError::kOk);
+  const WaveField<R>& f = *w.surface(0);
+  const int64_t shaking = 6 * hz;  // the track ends at 5.1 s
+  double at_rest_start = -1, late_max = 0;
+  for (int64_t step = 0; step < steps; ++step) {
+    w.Step();
+    ASSERT_EQ(w.Ledger().error_ul, 0) << "step " << step;
+    // The mean displacement over the wet cells is exactly zero.
+    int64_t sum = 0;
+    for (int k = 0; k < f.n * f.n; ++k) sum += f.wet[k] ? f.u[k] : 0;
+    ASSERT_EQ(sum, 0) << "step " << step;
+    const ContainerState<R>& c = w.container(0);
+    if (step < shaking || step % 97 == 0) {
+      const WaveFigures<R> fig = WaveField_Figures(f);
+      ASSERT_TRUE(std::isfinite(ToDouble(fig.rms)) && std::isfinite(ToDouble(c.level)))
+          << "step " << step;
+      // No cell shows liquid above the rim's plane.
+      const Vec3<R> axis = c.rotation.c1;
+      const Vec3<R> rim = c.pose.position + axis * c.half_height;
+      for (int k = 0; k < f.n * f.n && ToDouble(axis.y) > 0.1; ++k) {
+        if (!f.wet[k]) continue;
+        const double x = ToDouble(f.centre.x) + (k % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
+        const double z = ToDouble(f.centre.z) + (k / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
+        const double y = ToDouble(f.centre.y) + f.u[k] / static_cast<double>(1 << kWaveUnitShift);
+        const double above = ToDouble(axis.x) * (x - ToDouble(rim.x)) +
+                             ToDouble(axis.y) * (y - ToDouble(rim.y)) +
+                             ToDouble(axis.z) * (z - ToDouble(rim.z));
+        ASSERT_LE(above, 0.01) << "step " << step << " cell " << k;
+      }
+    }
+    // At rest the waves' envelope only falls: the largest RMS from 40 s after the shaking on
+    // is no more than the largest between 20 and 40 s (the RMS itself swings as energy moves
+    // between the surface's height and its flow).
+    const double rms = ToDouble(WaveField_Figures(f).rms);
+    if (step >= shaking + 20 * hz && step < shaking + 40 * hz) at_rest_start = std::max(at_rest_start, rms);
+    if (step >= shaking + 40 * hz) late_max = std::max(late_max, rms);
+  }
+  EXPECT_GT(f.spilled_ul, 0) << "a full glass shaken hard spills";
+  EXPECT_GT(w.Ledger().ground_ul, 0);
+  EXPECT_LE(late_max, at_rest_start + 1e-9) << "no growth at rest";
+  EXPECT_TRUE(f.asleep) << "at rest in the end: no work";
+  EXPECT_LT(ToDouble(WaveField_Figures(f).rms), 1e-3) << "at rest in the end (10 µm)";
+  std::printf("%d Hz: spilled %lld uL, largest rms 20-40 s after the shaking %.6f cm, %d sub-steps\n", hz,
+              static_cast<long long>(f.spilled_ul), at_rest_start, f.substeps);
+}
+
+TYPED_TEST(WavesTest, HardShakingAtEveryStepRateStaysFiniteExactAndComesToRest) {
+  for (int hz : {30, 60, 240}) RunHardShake<TypeParam>(hz, 100000);
 }
 
 }  // namespace

@@ -125,7 +125,11 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
     const int64_t v0 = p.entry_volume_ul;
     const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
     Transfer(w, self, target, moved);
-    if (target.IsContainer()) Impact(w, target.index, corner, motion * FromInt<R>(w.step_hz_), moved);
+    // The landing excites the surface at the particle's centre (its landing point), the
+    // ring's corners only share its volume out.
+    if (target.IsContainer()) {
+      Impact(w, target.index, p.position, motion * FromInt<R>(w.step_hz_), moved);
+    }
   }
   return first_contact;
 }

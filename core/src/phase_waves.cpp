@@ -42,6 +42,14 @@ R SurfaceReach(const ContainerState<R>& c) {
   return Max(ex, ez);
 }
 
+// A flux damped over one sub-step, always towards rest (at least one unit), so that the
+// waves come to rest exactly.
+template <class R>
+int32_t Damped(int32_t q, R damp) {
+  const int32_t d = q - MulUnits(q, damp);
+  return d != q ? d : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;
+}
+
 template <class R>
 bool Moved(const Vec3<R>& a, const Vec3<R>& b, R tolerance) {
   return Abs(a.x - b.x) > tolerance || Abs(a.y - b.y) > tolerance || Abs(a.z - b.z) > tolerance;
@@ -165,8 +173,6 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
   if ((w.features_ & kFeatureWaves) == 0) return;
   WaveField<R>* f = w.containers_[index].surface;
   if (f == nullptr || f->wet_count == 0 || ul <= 0) return;
-  const int k = CellAt(*f, point.x, point.z);
-  if (k < 0 || !f->wet[k]) return;
   // The landing's downward momentum V w, shared with the liquid under the cell (a column of
   // the cell's area and of its depth, at least a cell deep), becomes the surface's downward
   // speed there, a fraction impact_factor of it making waves (the rest goes into splashes
@@ -174,18 +180,32 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
   // made. A crater never goes deeper than half the depth or half a cell: a stream that keeps
   // landing holds a dip of that depth and sends ripples out from it.
   const R deep = Max(f->depth, f->cell);
-  if (f->u[k] <= -ToUnits(Min(f->depth, f->cell) * Lit<R>(0.5))) return;
   const R down = Min(Max(R(), -velocity.y), FromInt<R>(kMaxSpeedCmS));
   const R column = f->cell * f->cell * deep;
   const R volume = FromMicrolitres<R>(ul);
   const R speed = down * (volume / (volume + column)) * w.params_.impact_factor;
-  const int32_t each = ToUnits(speed * w.dt_ / FromInt<R>(f->substeps) / FromInt<R>(4));
-  if (each == 0) return;
-  const int n = f->n, i = k % n;
-  if (i + 1 < n && f->kx[k] > R()) f->qx[k] = ClampUnits(int64_t{f->qx[k]} + each);
-  if (i > 0 && f->kx[k - 1] > R()) f->qx[k - 1] = ClampUnits(int64_t{f->qx[k - 1]} - each);
-  if (k + n < n * n && f->kz[k] > R()) f->qz[k] = ClampUnits(int64_t{f->qz[k]} + each);
-  if (k >= n && f->kz[k - n] > R()) f->qz[k - n] = ClampUnits(int64_t{f->qz[k - n]} - each);
+  const R kick = speed * w.dt_ / FromInt<R>(f->substeps) / FromInt<R>(4);
+  // Shared among the four cells round the landing point by their bilinear weights, so that
+  // the ring starts where the liquid landed, not at a cell's centre.
+  const int n = f->n;
+  const R half = FromInt<R>(n) * Lit<R>(0.5) - Lit<R>(0.5);
+  const R fi = (point.x - f->centre.x) / f->cell + half, fj = (point.z - f->centre.z) / f->cell + half;
+  const int i0 = waves_detail::FloorInt(fi), j0 = waves_detail::FloorInt(fj);
+  const R ti = fi - FromInt<R>(i0), tj = fj - FromInt<R>(j0), one = FromInt<R>(1);
+  for (int dj = 0; dj < 2; ++dj) {
+    for (int di = 0; di < 2; ++di) {
+      const int i = i0 + di, j = j0 + dj;
+      if (i < 0 || j < 0 || i >= n || j >= n) continue;
+      const int c = j * n + i;
+      if (!f->wet[c] || f->u[c] <= -ToUnits(Min(f->depth, f->cell) * Lit<R>(0.5))) continue;
+      const int32_t each = ToUnits(kick * (di ? ti : one - ti) * (dj ? tj : one - tj));
+      if (each == 0) continue;
+      if (i + 1 < n && f->kx[c] > R()) f->qx[c] = ClampUnits(int64_t{f->qx[c]} + each);
+      if (i > 0 && f->kx[c - 1] > R()) f->qx[c - 1] = ClampUnits(int64_t{f->qx[c - 1]} - each);
+      if (j + 1 < n && f->kz[c] > R()) f->qz[c] = ClampUnits(int64_t{f->qz[c]} + each);
+      if (j > 0 && f->kz[c - n] > R()) f->qz[c - n] = ClampUnits(int64_t{f->qz[c - n]} - each);
+    }
+  }
   f->asleep = false;
 }
 
@@ -224,14 +244,25 @@ void WorldPhases<R>::Waves(W& w) {
     const Vec3<R> arm = f.centre_local;
     const Vec3<R> v_surface = SatAdd(
         c.velocity, SatScale(c.rotation * arm - c.previous_rotation * arm, FromInt<R>(w.step_hz_)));
-    const Vec3<R> accel = SatScale(SatSub(v_surface, f.surface_velocity), FromInt<R>(w.step_hz_));
+    // A velocity change is felt as an acceleration of at most 10 g: a jump (a track's key,
+    // an input pose far from the last) is spread over the next steps rather than cut, so
+    // every step rate feels the same impulse.
+    f.pending_dv = SatAdd(f.pending_dv, SatSub(v_surface, f.surface_velocity));
     f.surface_velocity = v_surface;
     int32_t ox = 0, oz = 0;
     if ((w.features_ & kFeatureWaves) != 0 && g > zero) {
-      const R one = FromInt<R>(1);
-      ox = ToUnits(Clamp(accel.x / g, -one, one) * f.cell);
-      oz = ToUnits(Clamp(accel.z / g, -one, one) * f.cell);
+      const R most = g * FromInt<R>(10) * w.dt_;  // the largest change felt in one step
+      const R dvx = Clamp(f.pending_dv.x, -most, most), dvz = Clamp(f.pending_dv.z, -most, most);
+      f.pending_dv.x -= dvx;
+      f.pending_dv.z -= dvz;
+      f.pending_dv.y = zero;
+      // -a / g of the surface's tilt, a = dv / dt, times the cell: dv step_hz cell / g.
+      const R per = FromInt<R>(w.step_hz_) * f.cell / g;
+      ox = ToUnits(dvx * per);
+      oz = ToUnits(dvz * per);
       if (ox != 0 || oz != 0) f.asleep = false;
+    } else {
+      f.pending_dv = Vec3_Zero<R>();
     }
     if (f.asleep) continue;
 
@@ -250,17 +281,13 @@ void WorldPhases<R>::Waves(W& w) {
         const int32_t wk = f.u[k] - (ref != nullptr ? ref[k] : 0);
         if (f.kx[k] > zero) {
           const int32_t slope = wk - (f.u[k + 1] - (ref != nullptr ? ref[k + 1] : 0)) - ox;
-          int32_t q = ClampUnits(int64_t{f.qx[k]} + MulUnits(slope, f.kx[k]));
-          const int32_t damped = q - MulUnits(q, damp);
-          q = damped != q ? damped : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;  // always towards rest
+          const int32_t q = ClampUnits(int64_t{Damped(f.qx[k], damp)} + MulUnits(slope, f.kx[k]));
           f.qx[k] = q;
           moving |= q;
         }
         if (f.kz[k] > zero) {
           const int32_t slope = wk - (f.u[k + n] - (ref != nullptr ? ref[k + n] : 0)) - oz;
-          int32_t q = ClampUnits(int64_t{f.qz[k]} + MulUnits(slope, f.kz[k]));
-          const int32_t damped = q - MulUnits(q, damp);
-          q = damped != q ? damped : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;
+          const int32_t q = ClampUnits(int64_t{Damped(f.qz[k], damp)} + MulUnits(slope, f.kz[k]));
           f.qz[k] = q;
           moving |= q;
         }
@@ -286,30 +313,67 @@ void WorldPhases<R>::Waves(W& w) {
       const Vec3<R> rim = c.pose.position + axis * c.half_height;
       const R gx = -axis.x / axis.y, gz = -axis.z / axis.y;  // dy_rim / dx, dy_rim / dz
       const R gap0 = rim.y - f.centre.y + gx * (f.centre.x - rim.x) + gz * (f.centre.z - rim.z);
-      int64_t removed = 0;
+      // The liquid above the rim leaves; what is left keeps the field's zero mean, which
+      // (once the level has fallen by what left) raises every cell by the same S. So S is the
+      // rise at which exactly S x wet units lie above the rim: Over(S) = sum of
+      // max(0, u + S - gap) = S wet, found by bisection (Over(S) - S wet falls as S grows),
+      // and every cell ends at min(u + S, gap), with the last units of rounding put into
+      // cells below the rim: the sum is kept exactly, and no cell is above its rim.
+      auto gap_at = [&](int k) {
+        return ToUnits(gap0 + gx * CellOffset(f, k % n) + gz * CellOffset(f, k / n));
+      };
+      auto over_at = [&](int64_t rise) {
+        int64_t total = 0;
+        for (int k = 0; k < cells; ++k) {
+          if (!f.wet[k]) continue;
+          const int64_t top = gap_at(k);
+          const int64_t o = f.u[k] + rise - (top > 0 ? top : 0);
+          if (o > 0) total += o;
+        }
+        return total;
+      };
+      int64_t removed = over_at(0);
       int32_t worst = 0;
       int worst_cell = -1;
-      for (int j = 0; j < n; ++j) {
-        const R oz_cm = CellOffset(f, j);
-        for (int i = 0; i < n; ++i) {
-          const int k = j * n + i;
+      if (removed > 0) {
+        int64_t lo = 0, hi = removed / f.wet_count + 1;  // Over(lo) >= lo wet, Over(hi) < hi wet
+        while (over_at(hi) >= hi * f.wet_count) hi *= 2;
+        while (hi - lo > 1) {
+          const int64_t mid = lo + (hi - lo) / 2;
+          (over_at(mid) >= mid * f.wet_count ? lo : hi) = mid;
+        }
+        const int64_t rise = lo;
+        removed = 0;
+        int64_t kept = 0;  // the sum of the new u - old u, to bring back to zero
+        for (int k = 0; k < cells; ++k) {
           if (!f.wet[k]) continue;
-          const int32_t gap = ToUnits(gap0 + gx * CellOffset(f, i) + gz * oz_cm);
-          const int32_t over = f.u[k] - (gap > 0 ? gap : 0);
-          if (over > 0) {
-            f.u[k] -= over;
-            removed += over;
-            if (over > worst) worst = over, worst_cell = k;
+          const int64_t top = gap_at(k) > 0 ? gap_at(k) : 0;
+          const int64_t raised = f.u[k] + rise;
+          if (raised > top) {
+            removed += raised - top;
+            if (raised - top > worst) worst = static_cast<int32_t>(raised - top), worst_cell = k;
           }
-          const int64_t wave = int64_t{f.u[k]} - (ref != nullptr ? ref[k] : 0);
-          const int64_t mag = wave < 0 ? -wave : wave;
-          if (mag > f.max_abs) f.max_abs = mag;
+          const int64_t now = raised > top ? top : raised;
+          kept += now - f.u[k];
+          f.u[k] = ClampUnits(now);
+        }
+        // kept = rise wet - Over(rise) is -(fewer than the cells below the rim): one unit
+        // more in as many of them brings the sum back exactly.
+        for (int k = 0; k < cells && kept < 0; ++k) {
+          if (!f.wet[k] || f.u[k] >= (gap_at(k) > 0 ? gap_at(k) : 0)) continue;
+          f.u[k] += 1;
+          ++kept;
         }
       }
-      if (removed > 0) {
+      for (int k = 0; k < cells; ++k) {
+        if (!f.wet[k]) continue;
+        const int64_t wave = int64_t{f.u[k]} - (ref != nullptr ? ref[k] : 0);
+        const int64_t mag = wave < 0 ? -wave : wave;
+        if (mag > f.max_abs) f.max_abs = mag;
+      }
+      if (removed > 0 && worst_cell >= 0) {
         // The crest's liquid leaves the container (exact µL, through the overflow phase);
-        // the field keeps its zero mean, and the level drops by what left.
-        Rebalance(f, -removed);
+        // the level drops by what left.
         const R cm3 = FromUnits<R>(removed) * f.cell * f.cell;
         int64_t ul = ToMicrolitres(cm3);
         if (ul > c.volume_ul) ul = c.volume_ul;

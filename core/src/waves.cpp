@@ -59,18 +59,23 @@ WaveFigures<R> WaveField_Figures(const WaveField<R>& f) {
     const double wv = static_cast<double>(f.u[k] - (f.ref != nullptr ? f.ref[k] : 0));
     sum2 += wv * wv;
   }
-  out.rms = Lit<R>(__builtin_sqrt(sum2 / f.wet_count) / 65536.0);
-  // At the inner wall on the +x side: the last wet cell of the centre's row.
-  const int j = n / 2;  // the row just above the centre (n is even: the centre is a corner)
+  out.rms = Lit<R>(__builtin_sqrt(sum2 / f.wet_count) / static_cast<double>(1 << kWaveUnitShift));
+  // At the inner wall on the +x side of the centre: the last wet cell of the two rows next
+  // to the centre, extrapolated half a cell out to the wall with the wall's zero slope
+  // (u = A + B (x - wall)^2 through the last two cells: u_wall = (9 u_last - u_before) / 8).
+  const int j = n / 2;  // the rows j - 1 and j meet at the centre (n is even)
   int last = -1;
   for (int i = n / 2; i < n; ++i) {
-    if (f.wet[j * n + i]) last = i;
-    else if (last >= 0) break;
+    if (f.wet[j * n + i] && f.wet[(j - 1) * n + i]) {
+      last = i;
+    } else if (last >= 0) {
+      break;
+    }
   }
   if (last >= 0) {
-    const int k0 = (j - 1) * n + last, k1 = j * n + last;
-    const int64_t a = f.wet[k0] ? f.u[k0] : f.u[k1];
-    out.at_x_wall = FromUnits<R>((a + f.u[k1]) / 2);
+    auto row = [&](int i) { return int64_t{f.u[j * n + i]} + f.u[(j - 1) * n + i]; };
+    const int64_t at = last > n / 2 ? (9 * row(last) - row(last - 1)) / 8 : row(last);
+    out.at_x_wall = FromUnits<R>(at / 2);
   }
   return out;
 }

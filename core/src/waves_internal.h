@@ -10,14 +10,14 @@
 namespace shizuku {
 namespace waves_detail {
 
-/// |u| and |q| stay within 2^29 units (8192 cm), so u - q never wraps 32 bits.
+/// |u| and |q| stay within 2^29 units (512 cm), so u - q never wraps 32 bits.
 constexpr int64_t kUnitLimit = int64_t{1} << 29;
 
 inline int32_t ClampUnits(int64_t v) {
   return static_cast<int32_t>(v > kUnitLimit ? kUnitLimit : v < -kUnitLimit ? -kUnitLimit : v);
 }
 
-/// cm as the field's units (1/65536 cm), rounded to nearest and saturated.
+/// cm as the field's units (2^-20 cm), rounded to nearest and saturated.
 template <class R>
 int32_t ToUnits(R cm) {
   const R s = cm * FromInt<R>(int64_t{1} << kWaveUnitShift);
@@ -27,7 +27,7 @@ int32_t ToUnits(R cm) {
 }
 template <>
 inline int32_t ToUnits<Fixed>(Fixed cm) {
-  return ClampUnits(cm.raw());
+  return ClampUnits(int64_t{cm.raw()} * (int64_t{1} << (kWaveUnitShift - Fixed::kFracBits)));
 }
 
 /// The field's units as cm.
@@ -37,7 +37,8 @@ R FromUnits(int64_t units) {
 }
 template <>
 inline Fixed FromUnits<Fixed>(int64_t units) {
-  return Fixed::FromRaw(ClampUnits(units));
+  constexpr int kShift = kWaveUnitShift - Fixed::kFracBits;
+  return Fixed::FromRaw(ClampUnits((ClampUnits(units) + (1 << (kShift - 1))) >> kShift));
 }
 
 /// units x k, rounded to nearest (k a plain factor, |k| <= 2).

@@ -162,6 +162,24 @@ SloshResult Slosh_Box(double length, double width, double depth, const WaveKnobs
   return Shake<R>(std::string(head) + ShakeTrack("tank", y, hz, 0.1, 1.0), 1.0, hz, k);
 }
 
+// The time (s, from the first sample) of a ring's front in a signal: the zero crossing that
+// follows its leading crest (the first excursion beyond a tenth of the largest |value|).
+double FrontTime(const std::vector<double>& v, double dt) {
+  double peak = 0;
+  for (double x : v) peak = std::max(peak, std::fabs(x));
+  size_t i = 0;
+  while (i < v.size() && std::fabs(v[i]) < 0.1 * peak) ++i;
+  if (i >= v.size()) return 0;
+  const bool positive = v[i] > 0;
+  for (++i; i < v.size(); ++i) {
+    if ((v[i] > 0) != positive) {
+      const double a = v[i - 1], b = v[i];
+      return (static_cast<double>(i - 1) + a / (a - b)) * dt;
+    }
+  }
+  return 0;
+}
+
 template <class R>
 RippleResult Ripple_Speed(double length, double width, double depth, const WaveKnobs& k) {
   RippleResult out{};
@@ -178,27 +196,23 @@ RippleResult Ripple_Speed(double length, double width, double depth, const WaveK
   World<R>& w = run.world;
   const int64_t before = w.container(0).volume_ul;
   int landed = -1;
-  std::vector<double> signal;
-  for (int s = 0; s < 3 * k.step_hz; ++s) {
+  const double near_x = length / 6, far_x = length * 5 / 12;
+  std::vector<double> wall, near, far;
+  // Long enough for the front to reach the wall once, not for its reflection to come back.
+  const int samples = static_cast<int>(1.5 * (length / 2) / out.analytic_cm_s * k.step_hz) + 2;
+  for (int s = 0; s < 4 * k.step_hz && static_cast<int>(wall.size()) < samples; ++s) {
     w.Step();
     if (landed < 0 && w.container(0).volume_ul > before) landed = s;
-    if (landed >= 0) signal.push_back(ToDouble(run.Figures(0).at_x_wall));
+    if (landed < 0) continue;
+    const WaveField<R>& f = *w.surface(0);
+    wall.push_back(ToDouble(run.Figures(0).at_x_wall));
+    near.push_back(ToDouble(WaveField_HeightAt(f, Lit<R>(near_x), R())));
+    far.push_back(ToDouble(WaveField_HeightAt(f, Lit<R>(far_x), R())));
   }
-  if (landed < 0 || signal.empty()) return out;
-  // The arrival: |wave_x| first above a tenth of its largest value in the first crossing time.
-  const size_t window = std::min(signal.size(), static_cast<size_t>(
-      2.0 * (length / 2) / out.analytic_cm_s * k.step_hz));
-  double peak = 0;
-  for (size_t i = 0; i < window; ++i) peak = std::max(peak, std::fabs(signal[i]));
-  for (size_t i = 1; i < window && peak > 0; ++i) {
-    const double a = std::fabs(signal[i - 1]), b = std::fabs(signal[i]);
-    if (b >= 0.1 * peak) {
-      const double frac = b > a ? (0.1 * peak - a) / (b - a) : 0;
-      const double t = (static_cast<double>(i - 1) + frac) / k.step_hz;
-      out.measured_cm_s = t > 0 ? (length / 2) / t : 0;
-      break;
-    }
-  }
+  const double dt = 1.0 / k.step_hz;
+  const double t_wall = FrontTime(wall, dt), t_near = FrontTime(near, dt), t_far = FrontTime(far, dt);
+  out.measured_cm_s = t_wall > 0 ? (length / 2) / t_wall : 0;
+  out.probes_cm_s = t_far > t_near ? (far_x - near_x) / (t_far - t_near) : 0;
   return out;
 }
 

@@ -47,10 +47,13 @@ SloshResult Slosh_Box(double length, double width, double depth, const WaveKnobs
 
 struct RippleResult {
   double measured_cm_s;  ///< distance from the landing to the +x wall over the arrival time
+  double probes_cm_s;    ///< between two points at 1/3 and 5/6 of the way to the wall
   double analytic_cm_s;  ///< sqrt(g d)
 };
-/// A drop lands at the centre of a `length` x `width` tray holding `depth` cm; its ripple's
-/// arrival at the +x wall (wave_x first beyond a threshold) gives the speed.
+/// A drop lands at the centre of a `length` x `width` tray holding `depth` cm. A landing
+/// pushes the liquid down and out: a ring of a crest followed by a trough, whose front (the
+/// zero crossing between them) travels at the wave speed; its arrival at the +x wall
+/// (wave_x) gives the speed, and so do its times at two points on the way.
 template <class R>
 RippleResult Ripple_Speed(double length, double width, double depth, const WaveKnobs& k);
 

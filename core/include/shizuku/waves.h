@@ -15,7 +15,7 @@
 //   u_a -= q_f;   u_b += q_f
 //
 // with k_f = (c_f dt_s / cell)^2, the squared Courant number of the face. u and q are
-// integers (1/65536 cm) in every scalar type, so each flux leaves one cell exactly as it
+// integers (2^-20 cm, 0.01 µm) in every scalar type, so each flux leaves one cell exactly as it
 // enters the other: the mean displacement over the wet cells is exactly zero at every step,
 // and waves never change a container's volume (the µL ledger does not see them). The wave
 // speed c_f comes from the dispersion relation for the face's local depth d,
@@ -33,8 +33,11 @@
 
 namespace shizuku {
 
-/// Displacements and fluxes are integers in 1/65536 cm (Q16.16 cm) in every scalar type.
-constexpr int kWaveUnitShift = 16;
+/// Displacements and fluxes are integers in 2^-20 cm in every scalar type: fine enough that
+/// rounding a sub-step's flux does not speed up the smallest ripples (at 2^-16 cm a flux of
+/// half a unit rounded to one made micrometre waves run 40 % fast), and within 2^29 units
+/// (512 cm) of range.
+constexpr int kWaveUnitShift = 20;
 
 /// One container's surface (World<R>::surface). Read-only outside the core.
 template <class R>
@@ -45,8 +48,8 @@ struct WaveField {
                         ///< vortex's axis): cell (i, j) is centred at x = centre.x + (i + 1/2
                         ///< - n/2) cell, z likewise with j
   Vec3<R> centre_local; ///< the same point in the container's frame (cm)
-  int32_t* u;           ///< n*n displacements, index j*n + i (Q16.16 cm)
-  int32_t* qx;          ///< flux from cell (i, j) to (i+1, j), per sub-step (Q16.16 cm)
+  int32_t* u;           ///< n*n displacements, index j*n + i (2^-20 cm)
+  int32_t* qx;          ///< flux from cell (i, j) to (i+1, j), per sub-step (2^-20 cm)
   int32_t* qz;          ///< flux from cell (i, j) to (i, j+1)
   R* kx;                ///< squared Courant number of each +x face (0: closed)
   R* kz;                ///< the same for each +z face
@@ -60,6 +63,7 @@ struct WaveField {
   Mat3<R> built_rotation;  ///< the rotation the mask and coefficients were built for
   R built_level;           ///< cm, the level they were built for
   Vec3<R> surface_velocity;  ///< cm/s, the resting surface's centre at the previous step
+  Vec3<R> pending_dv;        ///< cm/s of its change not yet felt (at most 10 g a step)
   bool asleep;          ///< every u and q is zero and nothing excites it: no work
   // Pressure under bodies crossing the surface this step (phase_vortex.cpp): cell k's
   // equilibrium is raised by bump_units (ahead of a body) or lowered (behind it).
@@ -73,7 +77,7 @@ struct WaveField {
   R dip;                ///< cm, the vortex's surface at its axis below the resting level
   R radius;             ///< cm, the radius of a disc of the wet cells' area
   // Figures over the run.
-  int64_t max_abs;      ///< the largest |u - ref| so far (Q16.16 cm)
+  int64_t max_abs;      ///< the largest |u - ref| so far (2^-20 cm)
   int64_t spilled_ul;   ///< µL that crests have spilled over the rim so far
   // A crest above the rim this step (emitted by the overflow phase): µL, where, how fast.
   int64_t spill_ul;
