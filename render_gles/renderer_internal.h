@@ -1,0 +1,127 @@
+// The renderer's private parts, shared by its files (not installed, not for callers):
+//   renderer.cpp            Renderer_Draw: the draw order, the opaque and translucent passes
+//   renderer_create.cpp     Renderer_Create/Destroy, the static and dynamic buffers
+//   renderer_programs.cpp   the GLSL ES 1.00 sources and program building
+//   renderer_containers.cpp the containers back to front: glass, liquid, rim
+//   renderer_hud.cpp        the heads-up text
+#pragma once
+
+#include <GLES2/gl2.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "render_gles/render_geometry.h"
+#include "render_gles/renderer.h"
+
+namespace shizuku {
+namespace render_detail {
+
+constexpr uint32_t kStaticVertices = 1u << 17;
+constexpr uint32_t kStaticIndices = 1u << 19;
+constexpr float kTapRadius = 0.6f;           // cm, the tap's pipe
+constexpr float kTapRise = 3.0f;             // cm, the vertical pipe above the outflow point
+constexpr float kTapArm = 6.0f;              // cm, the arm (pointing away from the scene's middle)
+constexpr float kPuddleDepth = 0.4f;         // cm: the puddle's area is its volume / this depth
+constexpr float kTableBelowGround = -0.05f;  // cm: the table top, a hair below ground_y
+
+struct Material {
+  float specular, shininess, fresnel;
+};
+constexpr Material kMatTable{0.05f, 8, 0};
+constexpr Material kMatMetal{0.6f, 30, 0.1f};
+constexpr Material kMatGlass{0.5f, 60, 0.55f};
+constexpr Material kMatLiquid{0.45f, 50, 0.25f};
+constexpr Material kMatRim{0.3f, 20, 0.2f};
+
+// A range of the static buffers: vertices from `base`, indices [first, first + count).
+struct Part {
+  uint32_t base, first, count;
+};
+
+struct ContainerParts {
+  ContainerGeom geom;
+  Part outer, inner, rim;
+};
+
+// A lit program's locations. Both lit programs bind a_position to 0 and a_normal to 1.
+struct LitProgram {
+  GLuint id;
+  GLint model, view_proj, color, eye, light, material, flip;
+};
+constexpr GLuint kAttribPosition = 0, kAttribNormal = 1;
+
+// The text program's locations.
+struct TextProgram {
+  GLuint id;
+  GLint position, uv, screen, font, color;
+};
+
+}  // namespace render_detail
+
+struct Renderer {
+  Camera camera;
+  RenderLayers layers;
+  RenderStats stats;
+  RenderPalette palette;
+  int container_count;
+  int source_count;
+  float ground_y;
+  render_detail::ContainerParts containers[kMaxContainers];
+  render_detail::Part table, puddle;
+  render_detail::Part tap_pipe[kMaxSources], tap_knob[kMaxSources];
+
+  render_detail::LitProgram pixel_lit, vertex_lit;
+  render_detail::LitProgram* lit;  // the one in use
+  render_detail::TextProgram text;
+  GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
+  GLuint font_texture;
+  GLuint bound_vbo;
+  uint32_t envelope_vertices, envelope_indices;  // capacities of the falling liquid's buffers
+  MeshVertex* envelope_cpu;
+  uint16_t* envelope_cpu_indices;
+  float min_tap_y;  // the lowest point of any tap
+  bool time_falling_pass;
+
+  // CPU side of the dynamic buffers and scratch, allocated once with the renderer.
+  LiquidSolid solids[kMaxContainers];
+  LiquidClipScratch clip_scratch;
+  MeshVertex liquid[kRenderLiquidVertices];
+  // Container i's liquid: vertices [first, first + count) of `liquid`.
+  uint32_t liquid_first[kMaxContainers], liquid_count[kMaxContainers];
+  float text_vertices[kRenderHudChars * 16];
+  MeshVertex static_vertices[render_detail::kStaticVertices];
+  uint16_t static_indices[render_detail::kStaticIndices];
+};
+
+namespace render_detail {
+
+inline float E6(Dec d) {
+  return static_cast<float>(static_cast<double>(d.e6) / 1e6);
+}
+
+// renderer_programs.cpp: the programs. False, with a one-line reason in `error`, when a
+// shader does not compile or link.
+bool Programs_Build(Renderer* r, char* error, size_t n);
+void Programs_Destroy(Renderer* r);
+
+// renderer.cpp: shared drawing helpers.
+void BindMesh(Renderer* r, GLuint vbo, uint32_t base);
+void SetMaterial(Renderer* r, const float* rgba, float alpha, const Material& m);
+void UseLit(Renderer* r, LitProgram* p);  // switches programs (no-op if in use)
+void SetFlip(Renderer* r, bool back);     // back faces lit as seen (vertex-lit program)
+void SetModel(Renderer* r, const M4& m);
+void DrawPart(Renderer* r, const Part& p);
+M4 ContainerModel(const RenderContainer& c);
+
+// renderer_containers.cpp: every container's liquid into the dynamic buffer, then the
+// containers from the farthest to the nearest.
+void Containers_Upload(Renderer* r, const RenderFrame& f);
+void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward);
+
+// renderer_hud.cpp: the text's buffers and font (false: out of memory), and its pass.
+bool Hud_Build(Renderer* r);
+void Hud_Draw(Renderer* r, const char* text, int width, int height);
+
+}  // namespace render_detail
+}  // namespace shizuku
