@@ -1,5 +1,7 @@
 # Tests of the programs' outside (CONTRACT.md): options, exit statuses, the JSON report.
 # Target programs run through CMAKE_CROSSCOMPILING_EMULATOR in cross builds.
+# The report's writers (platform/sim/report_json.cpp) are unit-tested too (test_common.cpp).
+target_link_libraries(shizuku_tests PRIVATE shizuku_report)
 set(_emu "${CMAKE_CROSSCOMPILING_EMULATOR}")
 function(shizuku_program_test name)
   cmake_parse_arguments(T "" "PROGRAM;RC;STDOUT;STDERR;STDERR_LINES" "ARGS;JSON_KEYS;JSON_EQUALS" ${ARGN})
@@ -121,3 +123,176 @@ foreach(scene ${_hostile})
 endforeach()
 shizuku_program_test(sim_ambiguous_option PROGRAM shizuku-sim ARGS --p lab RC 2
   STDERR "ambiguous option '--p' \\(--print, --particles-per-ml\\)" STDERR_LINES 1)
+# shizuku-bench waves --quick: every wave knob in every scalar type and lab with and without
+# waves (about 10 s natively; not under an emulator, where it would take minutes).
+if(NOT CMAKE_CROSSCOMPILING)
+  shizuku_program_test(bench_waves_quick PROGRAM shizuku-bench
+    ARGS waves --quick --rounds 1 --csv ${CMAKE_CURRENT_BINARY_DIR}/waves.csv
+    --svg ${CMAKE_CURRENT_BINARY_DIR}/waves.svg
+    STDOUT "ledger error at the end 0 uL at most; every wave figure finite: yes.*lab world with waves \\(fixed\\): [0-9]+ bytes")
+endif()
+
+# ---- Surfaces (waves, vortex) and rods in the report and the trace (CONTRACT.md) ----------------
+# A check script of this file's own, written at configure time: runs a program, then checks
+# JSON numbers against bounds (ABOVE/BELOW "key>number"), keys that must be missing (ABSENT:
+# a path, or a bare word that must not appear at all), and a --trace CSV: its exact header
+# (TRACE_HEADER), a column's value on the last row (LAST "col>number", "col<number") and
+# somewhere in the run (ANY "col>number", "col<number").
+set(_surface_check ${CMAKE_CURRENT_BINARY_DIR}/surface_check.cmake)
+file(WRITE ${_surface_check} [==[
+foreach(v ARGS EMULATOR ABOVE BELOW ABSENT LAST ANY)
+  string(REPLACE "|" ";" ${v} "${${v}}")
+endforeach()
+execute_process(COMMAND ${EMULATOR} ${PROGRAM} ${ARGS}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
+if(NOT rc STREQUAL "0")
+  message(FATAL_ERROR "exit status ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+macro(compare pair)
+  string(REGEX MATCH "^([^<>]*)([<>])(.*)$" _ "${pair}")
+  set(_key "${CMAKE_MATCH_1}")
+  set(_op "${CMAKE_MATCH_2}")
+  set(_bound "${CMAKE_MATCH_3}")
+endmacro()
+foreach(pair IN LISTS ABOVE BELOW)
+  compare("${pair}")
+  string(REPLACE "." ";" parts "${_key}")
+  string(JSON value ERROR_VARIABLE json_error GET "${out}" ${parts})
+  if(json_error)
+    message(FATAL_ERROR "JSON '${_key}' missing: ${json_error}\n${out}")
+  endif()
+  if((_op STREQUAL ">" AND NOT value GREATER _bound) OR (_op STREQUAL "<" AND NOT value LESS _bound))
+    message(FATAL_ERROR "JSON '${_key}' is ${value}, expected ${_op} ${_bound}\n${out}")
+  endif()
+endforeach()
+foreach(key IN LISTS ABSENT)
+  if(key MATCHES "\\.")
+    string(REPLACE "." ";" parts "${key}")
+    string(JSON value ERROR_VARIABLE json_error GET "${out}" ${parts})
+    if(NOT json_error)
+      message(FATAL_ERROR "JSON '${key}' is there (${value}), expected none\n${out}")
+    endif()
+  else()
+    string(FIND "${out}" "${key}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "'${key}' appears in the output, expected nowhere\n${out}")
+    endif()
+  endif()
+endforeach()
+if(DEFINED TRACE)
+  file(STRINGS ${TRACE} rows)
+  list(GET rows 0 header)
+  if(DEFINED TRACE_HEADER AND NOT header STREQUAL TRACE_HEADER)
+    message(FATAL_ERROR "trace header is\n${header}\nexpected\n${TRACE_HEADER}")
+  endif()
+  string(REPLACE "," ";" columns "${header}")
+  list(LENGTH columns width)
+  list(POP_FRONT rows)
+  list(GET rows -1 last_row)
+  macro(cell row name out_var)
+    list(FIND columns "${name}" _col)
+    if(_col EQUAL -1)
+      message(FATAL_ERROR "trace has no column '${name}': ${header}")
+    endif()
+    string(REPLACE "," ";" _cells "${row}")
+    list(LENGTH _cells _n)
+    if(NOT _n EQUAL width)
+      message(FATAL_ERROR "trace row has ${_n} cells, the header ${width}: ${row}")
+    endif()
+    list(GET _cells ${_col} ${out_var})
+  endmacro()
+  foreach(pair IN LISTS LAST)
+    compare("${pair}")
+    cell("${last_row}" "${_key}" value)
+    if((_op STREQUAL ">" AND NOT value GREATER _bound) OR (_op STREQUAL "<" AND NOT value LESS _bound))
+      message(FATAL_ERROR "trace '${_key}' ends at ${value}, expected ${_op} ${_bound}")
+    endif()
+  endforeach()
+  foreach(pair IN LISTS ANY)
+    compare("${pair}")
+    set(found FALSE)
+    foreach(row IN LISTS rows)
+      cell("${row}" "${_key}" value)
+      if((_op STREQUAL ">" AND value GREATER _bound) OR (_op STREQUAL "<" AND value LESS _bound))
+        set(found TRUE)
+        break()
+      endif()
+    endforeach()
+    if(NOT found)
+      message(FATAL_ERROR "trace '${_key}' is never ${_op} ${_bound}")
+    endif()
+  endforeach()
+endif()
+]==])
+function(shizuku_surface_test name)
+  cmake_parse_arguments(T "" "PROGRAM;TRACE;TRACE_HEADER" "ARGS;ABOVE;BELOW;ABSENT;LAST;ANY" ${ARGN})
+  set(defs -DPROGRAM=$<TARGET_FILE:${T_PROGRAM}> "-DEMULATOR=${emu_joined}")
+  foreach(v ARGS ABOVE BELOW ABSENT LAST ANY)
+    string(REPLACE ";" "|" joined "${T_${v}}")
+    list(APPEND defs "-D${v}=${joined}")
+  endforeach()
+  if(T_TRACE)
+    list(APPEND defs "-DTRACE=${T_TRACE}" "-DTRACE_HEADER=${T_TRACE_HEADER}")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${_surface_check})
+  set_tests_properties(${name} PROPERTIES LABELS programs TIMEOUT 600)
+endfunction()
+
+set(_surface_keys wave_rms_mm wave_max_mm vortex_omega_rad_s vortex_core_cm vortex_dip_mm)
+list(TRANSFORM _surface_keys PREPEND containers.glass.surface. OUTPUT_VARIABLE _glass_surface)
+set(_old_columns "falling_ul,droplets_ul,flows_ul,ground_ul,emitted_ul,error_ul,key_particles,segments")
+# stir: the rod spins the glass up (a vortex slower than the rod's 12.6 rad/s, a dip at the
+# centre); the rod is reported; the whole run in each scalar type.
+foreach(real fixed float double)
+  shizuku_program_test(sim_stir_json_${real} PROGRAM shizuku-sim ARGS stir --json --real ${real}
+    JSON_KEYS ${_glass_surface} rods.stirrer.position
+    JSON_EQUALS "volume_ul.error=0" "scene=stir")
+endforeach()
+shizuku_surface_test(sim_stir_surface PROGRAM shizuku-sim ARGS stir --json --seconds 5
+  ABOVE "containers.glass.surface.vortex_omega_rad_s>1" "containers.glass.surface.vortex_core_cm>0"
+        "containers.glass.surface.vortex_dip_mm>0" "containers.glass.surface.wave_max_mm>0"
+        "rods.stirrer.position.1>8.79"
+  BELOW "containers.glass.surface.vortex_omega_rad_s<12.6" "rods.stirrer.position.1<8.81")
+shizuku_surface_test(sim_stir_trace PROGRAM shizuku-sim
+  ARGS stir --seconds 4 --trace ${CMAKE_CURRENT_BINARY_DIR}/stir-trace.csv
+  TRACE ${CMAKE_CURRENT_BINARY_DIR}/stir-trace.csv
+  TRACE_HEADER "step,time_s,glass_ul,${_old_columns},glass.wave_x_mm,glass.wave_rms_mm,glass.vortex_omega_rad_s,glass.vortex_core_cm,glass.vortex_dip_mm"
+  LAST "glass.vortex_omega_rad_s>1" "glass.vortex_dip_mm>0" "glass.vortex_core_cm>0" "error_ul<1")
+# slosh: waves only (no vortex fields in the trace, zeros in the report), no rods.
+shizuku_program_test(sim_slosh_json PROGRAM shizuku-sim ARGS slosh --json
+  JSON_KEYS ${_glass_surface}
+  JSON_EQUALS "volume_ul.error=0" "scene=slosh")
+shizuku_surface_test(sim_slosh_surface PROGRAM shizuku-sim ARGS slosh --json --seconds 2
+  ABOVE "containers.glass.surface.wave_rms_mm>0" "containers.glass.surface.wave_max_mm>0.5"
+        "containers.glass.surface.vortex_omega_rad_s>-0.000001"
+        "containers.glass.surface.vortex_dip_mm>-0.000001"
+  BELOW "containers.glass.surface.vortex_omega_rad_s<0.000001"
+        "containers.glass.surface.vortex_dip_mm<0.000001"
+  ABSENT rods)
+shizuku_surface_test(sim_slosh_trace PROGRAM shizuku-sim
+  ARGS slosh --seconds 2 --trace ${CMAKE_CURRENT_BINARY_DIR}/slosh-trace.csv
+  TRACE ${CMAKE_CURRENT_BINARY_DIR}/slosh-trace.csv
+  TRACE_HEADER "step,time_s,glass_ul,${_old_columns},glass.wave_x_mm,glass.wave_rms_mm"
+  ANY "glass.wave_x_mm>0.1" "glass.wave_x_mm<-0.1" "glass.wave_rms_mm>0.1")
+# tap-cup: no waves, no vortex, no rods: the report and the trace as before.
+shizuku_surface_test(sim_tap_cup_no_surface PROGRAM shizuku-sim ARGS tap-cup --json
+  ABSENT containers.cup.surface rods surface wave_ vortex_)
+shizuku_surface_test(sim_tap_cup_trace_as_before PROGRAM shizuku-sim
+  ARGS tap-cup --seconds 1 --trace ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace-old.csv
+  TRACE ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace-old.csv
+  TRACE_HEADER "step,time_s,cup_ul,${_old_columns}")
+
+# The demo moves a rod from an input log (`rod I ...` lines) and refuses a rod that is not
+# there, noting it once; written here, at configure time.
+if(SHIZUKU_WITH_GLES)
+  set(_rod_logs ${CMAKE_CURRENT_BINARY_DIR}/logs)
+  file(WRITE ${_rod_logs}/stir-rod.log "# shizuku input log 1\n# scene stir real fixed step_hz 60\n10 rod 0 1.000000 9.000000 -0.500000 0.000000 0.000000 0.000000\n30 rod 0 -1.500000 9.500000 0.500000 0.000000 0.000000 0.000000\n60 end\n")
+  file(WRITE ${_rod_logs}/stir-no-rod.log "# shizuku input log 1\n# scene stir real fixed step_hz 60\n10 rod 5 1.000000 9.000000 -0.500000 0.000000 0.000000 0.000000\n11 rod 5 1.000000 9.000000 -0.500000 0.000000 0.000000 0.000000\n20 end\n")
+  shizuku_program_test(demo_replays_rod_commands PROGRAM shizuku-demo
+    ARGS stir --input ${_rod_logs}/stir-rod.log --bench --size 64x48
+    STDOUT "60 steps.*rod stirrer at -1.50 9.50 0.50.*volume error 0 uL")
+  shizuku_program_test(demo_rod_commands_for_no_such_rod PROGRAM shizuku-demo
+    ARGS stir --input ${_rod_logs}/stir-no-rod.log --bench --size 64x48
+    STDOUT "rod stirrer at .*input: 2 pose \\(2 rod\\) and 0 tap commands skipped"
+    STDERR "rod 5 cannot be moved by input \\(no such rod" STDERR_LINES 1)
+endif()

@@ -1,8 +1,11 @@
 // platform/common: the command-line helpers (cli.h), the statistics (stats.h) and PNG files
-// (png_write.h; tests/png_check.py decodes what these tests write with Python's zlib).
+// (png_write.h; tests/png_check.py decodes what these tests write with Python's zlib); and the
+// programs' shared report code: shizuku-sim's report (platform/sim/report_json.h,
+// report_world.h) and trace (sim_trace.h) with the surface and rod fields of CONTRACT.md.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -13,6 +16,11 @@
 #include "platform/common/png_write.h"
 #include "platform/common/scene_load.h"
 #include "platform/common/stats.h"
+#include "platform/sim/report_json.h"
+#include "platform/sim/report_world.h"
+#include "platform/sim/sim_trace.h"
+#include "shizuku/waves.h"
+#include "shizuku/world.h"
 
 namespace shizuku {
 namespace {
@@ -317,6 +325,242 @@ TEST(Png, WritesTheFilesThePythonDecoderChecks) {
     ASSERT_EQ(fwrite(rgb.data(), 1, rgb.size(), f), rgb.size());
     ASSERT_EQ(fclose(f), 0);
   }
+}
+
+// ---- shizuku-sim's report and trace ------------------------------------------------------
+
+// A report with every field set, as a run of a scene without waves, vortex or rods fills it.
+RunReport PlainReport() {
+  RunReport r{};
+  snprintf(r.scene, sizeof r.scene, "demo");
+  r.model = "key";
+  r.real = "fixed";
+  r.steps = 120, r.seconds = 2, r.step_hz = 60;
+  r.emitted_ul = 1000, r.initial_ul = 2000, r.flows_ul = 0, r.falling_ul = 5, r.droplets_ul = 6;
+  r.ground_ul = 7, r.error_ul = 0;
+  r.container_count = 2;
+  snprintf(r.containers[0].name, sizeof r.containers[0].name, "cup");
+  r.containers[0].volume_ul = 1500, r.containers[0].level_cm = 1.25;
+  r.containers[0].max_volume_ul = 3000;
+  r.containers[0].outflow_point[0] = 1, r.containers[0].outflow_point[1] = 2.5;
+  r.containers[0].outflow_point[2] = -3;
+  snprintf(r.containers[1].name, sizeof r.containers[1].name, "jug");
+  r.containers[1].volume_ul = 1482, r.containers[1].level_cm = -0.5;
+  r.containers[1].max_volume_ul = 9000;
+  r.peak_key_particles = 3, r.peak_segments = 2, r.peak_droplets = 1, r.droplets_created = 4;
+  r.particle_pool_full = 0, r.segment_pool_full = 1, r.droplet_pool_full = 2;
+  r.memory_world_bytes = 4096, r.state_hash = 0x0123456789abcdefULL;
+  r.step_us_median = 3.5, r.step_us_p99 = 7.25;
+  r.envelope_steps = 10, r.envelope_ratio_mean = 0.95, r.envelope_ratio_min = 0.9;
+  r.envelope_ratio_max = 1.0;
+  return r;
+}
+
+std::string JsonOf(const RunReport& r) {
+  char* text = nullptr;
+  size_t size = 0;
+  FILE* f = open_memstream(&text, &size);
+  Report_WriteJson(f, r);
+  fclose(f);
+  std::string s(text, size);
+  free(text);
+  return s;
+}
+
+TEST(Report, WithoutSurfacesOrRodsItIsTheReportOfBeforeByteForByte) {
+  // The writer's output before surfaces and rods existed (git 94b6c95), for the same report.
+  const char* before =
+      "{\"scene\": \"demo\", \"model\": \"key\", \"real\": \"fixed\", \"steps\": 120, "
+      "\"seconds\": 2.000000, \"step_hz\": 60,\n"
+      "  \"volume_ul\": {\"emitted\": 1000, \"initial\": 2000, \"containers\": {\"cup\": 1500, "
+      "\"jug\": 1482}, \"flows\": 0, \"falling\": 5, \"droplets\": 6, \"ground\": 7, "
+      "\"error\": 0},\n"
+      "  \"containers\": {\n"
+      "    \"cup\": {\"volume_ul\": 1500, \"level_cm\": 1.25000, \"max_volume_ul\": 3000, "
+      "\"outflow_point\": [1.00000, 2.50000, -3.00000]},\n"
+      "    \"jug\": {\"volume_ul\": 1482, \"level_cm\": -0.50000, \"max_volume_ul\": 9000, "
+      "\"outflow_point\": [0.00000, 0.00000, 0.00000]}\n"
+      "  },\n"
+      "  \"peak\": {\"key_particles\": 3, \"segments\": 2, \"droplets\": 1},\n"
+      "  \"droplets_created\": 4,\n"
+      "  \"degraded\": {\"particle_pool_full\": 0, \"segment_pool_full\": 1, "
+      "\"droplet_pool_full\": 2},\n"
+      "  \"memory_bytes\": {\"world\": 4096},\n"
+      "  \"state_hash\": \"0123456789abcdef\",\n"
+      "  \"step_us\": {\"median\": 3.500, \"p99\": 7.250},\n"
+      "  \"envelope\": {\"steps\": 10, \"volume_ratio\": {\"mean\": 0.9500, \"min\": 0.9000, "
+      "\"max\": 1.0000}}\n"
+      "}\n";
+  EXPECT_EQ(JsonOf(PlainReport()), before);
+}
+
+TEST(Report, SurfaceAndRodsAreWrittenWithTheContractsNames) {
+  RunReport r = PlainReport();
+  r.containers[1].has_surface = true;
+  r.containers[1].surface = SurfaceReport{0.25, 3.5, 4.125, 2.5, 0.75};
+  r.rod_count = 1;
+  snprintf(r.rods[0].name, sizeof r.rods[0].name, "stirrer");
+  r.rods[0].position[0] = 2, r.rods[0].position[1] = 8.8, r.rods[0].position[2] = -1;
+  const std::string json = JsonOf(r);
+  EXPECT_NE(json.find("\"outflow_point\": [0.00000, 0.00000, 0.00000],\n      \"surface\": "
+                      "{\"wave_rms_mm\": 0.2500, \"wave_max_mm\": 3.5000, \"vortex_omega_rad_s\": "
+                      "4.12500, \"vortex_core_cm\": 2.50000, \"vortex_dip_mm\": 0.7500}}\n  },\n"),
+            std::string::npos)
+      << json;
+  EXPECT_EQ(json.find("surface"), json.rfind("surface")) << "only the jug has one";
+  EXPECT_NE(json.find("  },\n  \"rods\": {\n    \"stirrer\": {\"position\": [2.00000, 8.80000, "
+                      "-1.00000]}\n  },\n  \"peak\""),
+            std::string::npos)
+      << json;
+}
+
+alignas(16) unsigned char g_world[1 << 20];
+
+// What the program fills besides the world's figures.
+RunReport NamedReport() {
+  RunReport r{};
+  r.model = "key";
+  r.real = "fixed";
+  return r;
+}
+
+// A built-in scene's world, stepped `steps` times.
+template <class R>
+void RunBuiltin(World<R>* w, const char* name, int steps) {
+  static SceneDesc desc;
+  ASSERT_TRUE(Scene_LoadBuiltin(name, &desc, nullptr)) << name;
+  ASSERT_LE(World<R>::BufferBytes(desc), sizeof g_world);
+  ASSERT_EQ(w->Init(desc, g_world, sizeof g_world), WorldError::kOk);
+  for (int k = 0; k < steps; ++k) w->Step();
+}
+
+TEST(Report, StirReportsTheVortexAndTheRodSloshTheWavesTapCupNeither) {
+  static World<Fixed> w;
+  static RunReport r;
+  // stir, after 4 s of stirring: the glass spins, its surface dips in the middle.
+  RunBuiltin(&w, "stir", 240);
+  r = NamedReport();
+  Report_FromWorld(w, &r);
+  ASSERT_EQ(r.container_count, 1);
+  ASSERT_TRUE(r.containers[0].has_surface);
+  const WaveFigures<Fixed> f = WaveField_Figures(*w.surface(0));
+  const SurfaceReport& s = r.containers[0].surface;
+  EXPECT_EQ(s.wave_rms_mm, ToDouble(f.rms) * 10);
+  EXPECT_EQ(s.wave_max_mm, ToDouble(f.max) * 10);
+  EXPECT_EQ(s.vortex_omega_rad_s, ToDouble(f.omega));
+  EXPECT_EQ(s.vortex_core_cm, ToDouble(f.core));
+  EXPECT_EQ(s.vortex_dip_mm, ToDouble(f.dip) * 10);
+  EXPECT_GT(s.vortex_omega_rad_s, 1.0);  // the rod circles at 2 turns/s (12.6 rad/s)
+  EXPECT_LT(s.vortex_omega_rad_s, 12.6);
+  EXPECT_GT(s.vortex_core_cm, 0.0);
+  EXPECT_GT(s.vortex_dip_mm, 0.0);
+  EXPECT_GE(s.wave_max_mm, s.wave_rms_mm);
+  ASSERT_EQ(r.rod_count, 1);
+  EXPECT_STREQ(r.rods[0].name, "stirrer");
+  EXPECT_EQ(r.rods[0].position[0], ToDouble(w.rod(0).pose.position.x));
+  EXPECT_EQ(r.rods[0].position[1], ToDouble(w.rod(0).pose.position.y));
+  EXPECT_EQ(r.rods[0].position[2], ToDouble(w.rod(0).pose.position.z));
+  std::string json = JsonOf(r);
+  for (const char* key : {"\"surface\": {", "\"wave_rms_mm\": ", "\"wave_max_mm\": ",
+                          "\"vortex_omega_rad_s\": ", "\"vortex_core_cm\": ", "\"vortex_dip_mm\": ",
+                          "\"rods\": {", "\"stirrer\": {\"position\": ["}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key << " in\n" << json;
+  }
+
+  // slosh, shaken for 1.2 s: waves, no vortex, no rods.
+  RunBuiltin(&w, "slosh", 72);
+  r = NamedReport();
+  Report_FromWorld(w, &r);
+  ASSERT_TRUE(r.containers[0].has_surface);
+  EXPECT_GT(r.containers[0].surface.wave_rms_mm, 0.0);
+  EXPECT_GT(r.containers[0].surface.wave_max_mm, 0.0);
+  EXPECT_EQ(r.containers[0].surface.vortex_omega_rad_s, 0.0);
+  EXPECT_EQ(r.containers[0].surface.vortex_dip_mm, 0.0);
+  EXPECT_EQ(r.rod_count, 0);
+  json = JsonOf(r);
+  EXPECT_NE(json.find("\"surface\": {\"wave_rms_mm\": "), std::string::npos) << json;
+  EXPECT_EQ(json.find("\"rods\""), std::string::npos) << json;
+
+  // tap-cup: no features, no rods: nothing new.
+  RunBuiltin(&w, "tap-cup", 60);
+  r = NamedReport();
+  Report_FromWorld(w, &r);
+  EXPECT_FALSE(r.containers[0].has_surface);
+  EXPECT_EQ(r.rod_count, 0);
+  json = JsonOf(r);
+  for (const char* key : {"surface", "wave_", "vortex_", "rods"}) {
+    EXPECT_EQ(json.find(key), std::string::npos) << key << " in\n" << json;
+  }
+}
+
+// The trace of `steps` steps of a built-in scene: its lines.
+std::vector<std::string> TraceOf(const char* name, int steps) {
+  static World<Fixed> w;
+  RunBuiltin(&w, name, 0);
+  char* text = nullptr;
+  size_t size = 0;
+  FILE* f = open_memstream(&text, &size);
+  Trace_WriteHeader(f, w);
+  Trace_WriteRow(f, w);
+  for (int k = 0; k < steps; ++k) {
+    w.Step();
+    Trace_WriteRow(f, w);
+  }
+  fclose(f);
+  std::vector<std::string> lines;
+  std::string all(text, size);
+  free(text);
+  for (size_t at = 0; at < all.size();) {
+    const size_t nl = all.find('\n', at);
+    lines.push_back(all.substr(at, nl - at));
+    at = nl + 1;
+  }
+  return lines;
+}
+
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t at = 0;
+  for (size_t comma; (comma = line.find(',', at)) != std::string::npos; at = comma + 1) {
+    cells.push_back(line.substr(at, comma - at));
+  }
+  cells.push_back(line.substr(at));
+  return cells;
+}
+
+TEST(Trace, TheSurfaceColumnsComeAfterTheOldOnesWithTheContractsDottedNames) {
+  const std::string old =
+      "step,time_s,glass_ul,falling_ul,droplets_ul,flows_ul,ground_ul,emitted_ul,error_ul,"
+      "key_particles,segments";
+  // stir: waves and vortex.
+  std::vector<std::string> lines = TraceOf("stir", 240);
+  ASSERT_EQ(lines.size(), 242u);
+  EXPECT_EQ(lines[0], old +
+                          ",glass.wave_x_mm,glass.wave_rms_mm,glass.vortex_omega_rad_s,"
+                          "glass.vortex_core_cm,glass.vortex_dip_mm");
+  const size_t n = Cells(lines[0]).size();
+  std::vector<std::string> last = Cells(lines.back());
+  ASSERT_EQ(last.size(), n);
+  EXPECT_GT(atof(last[n - 3].c_str()), 1.0) << lines.back();  // omega, rad/s
+  EXPECT_GT(atof(last[n - 1].c_str()), 0.0) << lines.back();  // dip, mm
+  // slosh: waves only; the wall's displacement swings both ways while it is shaken.
+  lines = TraceOf("slosh", 72);
+  EXPECT_EQ(lines[0], old + ",glass.wave_x_mm,glass.wave_rms_mm");
+  double lo = 0, hi = 0;
+  for (size_t k = 1; k < lines.size(); ++k) {
+    const std::vector<std::string> c = Cells(lines[k]);
+    ASSERT_EQ(c.size(), 13u) << lines[k];
+    lo = std::min(lo, atof(c[11].c_str()));
+    hi = std::max(hi, atof(c[11].c_str()));
+  }
+  EXPECT_LT(lo, -0.1);
+  EXPECT_GT(hi, 0.1);
+  // tap-cup: the trace of before, column for column.
+  lines = TraceOf("tap-cup", 10);
+  EXPECT_EQ(lines[0],
+            "step,time_s,cup_ul,falling_ul,droplets_ul,flows_ul,ground_ul,emitted_ul,error_ul,"
+            "key_particles,segments");
+  EXPECT_EQ(Cells(lines[5]).size(), 11u);
 }
 
 }  // namespace

@@ -995,7 +995,9 @@ TEST(InputLog, AReplayGivesTheLiveRunsStateHash) {
   int64_t step = 0;
   const int64_t end = 300;
   for (; step < end; ++step) {
-    std::vector<InputRecord> now;
+    // (A fixed array, not a vector: GCC 12 saw a false -Wfree-nonheap-object in this loop.)
+    InputRecord now[4];
+    int now_count = 0;
     InputRecord r;
     Control_Sync(&c, live);
     if (step == 30) {
@@ -1005,15 +1007,16 @@ TEST(InputLog, AReplayGivesTheLiveRunsStateHash) {
         Control_Drag(&c,
                      RayFrom(eye[0], eye[1], eye[2], static_cast<double>(step - 30) * 0.2, 4.7, 0),
                      &r)) {
-      now.push_back(r);
+      now[now_count++] = r;
     }
-    if (step >= 100 && step < 130 && Control_Tilt(&c, 1.5, -0.5, &r)) now.push_back(r);
+    if (step >= 100 && step < 130 && Control_Tilt(&c, 1.5, -0.5, &r)) now[now_count++] = r;
     if (step == 200) {
       r = InputRecord{};
       r.kind = InputKind::kReset;
-      now.push_back(r);
+      now[now_count++] = r;
     }
-    for (InputRecord& x : now) {
+    for (int k = 0; k < now_count; ++k) {
+      InputRecord& x = now[k];
       x.step = step;
       InputLogWriter_Write(&w, x);
       if (x.kind == InputKind::kReset) {
@@ -1058,6 +1061,225 @@ TEST(InputLog, AReplayGivesTheLiveRunsStateHash) {
   InputLogReader_Close(&rd);
   EXPECT_EQ(replay.steps(), live.steps());
   EXPECT_EQ(replay.StateHash(), live.StateHash());
+  unlink(path.c_str());
+#endif
+}
+
+// ---- Rods: selected after the containers, moved like them ------------------------------------
+
+constexpr char kRodScene[] = R"([scene]
+name     = rods
+features = waves vortex
+[container cup]
+shape    = cylinder
+radius   = 3
+height   = 8
+wall     = 0.2
+position = -15 4.2 0
+movable  = yes
+[container glass]
+shape    = cylinder
+radius   = 4
+height   = 12
+wall     = 0.3
+position = 0 6.3 0
+volume   = 400
+[rod stirrer]
+radius   = 0.4
+length   = 16
+position = 2 8.8 0
+movable  = yes
+[rod post]
+radius   = 0.3
+length   = 10
+position = 20 5 0
+)";
+
+TEST(InputLog, RodLinesRoundTripAndPoseLinesAreAsBefore) {
+  InputRecord r{};
+  r.step = 40;
+  r.kind = InputKind::kRodPose;
+  r.index = 1;
+  r.pos_e6[0] = 2000000, r.pos_e6[1] = 8800000, r.pos_e6[2] = -1500000;
+  r.deg_e6[0] = 15000000, r.deg_e6[1] = 0, r.deg_e6[2] = -90000000;
+  char line[256], error[128];
+  ASSERT_TRUE(InputLog_Format(r, line, sizeof line));
+  EXPECT_STREQ(line, "40 rod 1 2.000000 8.800000 -1.500000 15.000000 0.000000 -90.000000");
+  InputRecord back{};
+  ASSERT_EQ(InputLog_Parse(line, &back, error, sizeof error), 1) << error;
+  EXPECT_EQ(back.kind, InputKind::kRodPose);
+  EXPECT_EQ(back.step, 40);
+  EXPECT_EQ(back.index, 1);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(back.pos_e6[k], r.pos_e6[k]);
+    EXPECT_EQ(back.deg_e6[k], r.deg_e6[k]);
+  }
+  // The container's command is unchanged, word for word.
+  r.kind = InputKind::kPose;
+  ASSERT_TRUE(InputLog_Format(r, line, sizeof line));
+  EXPECT_STREQ(line, "40 pose 1 2.000000 8.800000 -1.500000 15.000000 0.000000 -90.000000");
+  ASSERT_EQ(InputLog_Parse(line, &back, error, sizeof error), 1) << error;
+  EXPECT_EQ(back.kind, InputKind::kPose);
+  // Errors name the command.
+  EXPECT_EQ(InputLog_Parse("8 rod x 0 0 0 0 0 0", &back, error, sizeof error), -1);
+  EXPECT_STREQ(error, "rod: 'x' is not a rod index");
+  EXPECT_EQ(InputLog_Parse("8 pose x 0 0 0 0 0 0", &back, error, sizeof error), -1);
+  EXPECT_STREQ(error, "pose: 'x' is not a container index");
+  EXPECT_EQ(InputLog_Parse("8 rod 0 0 0 0 0 0", &back, error, sizeof error), -1);
+  EXPECT_STREQ(error, "rod: '' is not a number");
+  EXPECT_EQ(InputLog_Parse("8 rod 0 0 20000 0 0 0 0", &back, error, sizeof error), -1);
+  EXPECT_STREQ(error, "rod: 20000 is out of range (-10000..10000 cm)");
+  EXPECT_EQ(InputLog_Parse("8 rod 0 0 0 0 0 0 0 extra", &back, error, sizeof error), -1);
+}
+
+TEST(Control, RodsAreSelectedAfterTheContainersAndMovedLikeThem) {
+  static SceneDesc desc;
+  SceneStatus status;
+  ASSERT_TRUE(Scene_Parse(kRodScene, sizeof kRodScene - 1, "rods.scene", &desc, &status))
+      << status.message;
+  Control c;
+  Control_Init(&c, desc);
+  EXPECT_EQ(c.container_count, 2);
+  EXPECT_EQ(c.rod_count, 2);
+  EXPECT_EQ(c.object_count, 4);
+  EXPECT_FALSE(Control_IsRod(&c, 1));
+  EXPECT_TRUE(Control_IsRod(&c, 2));
+  // Tab: the cup, the stirrer (object 2), the cup again; the glass and the post do not move.
+  EXPECT_EQ(c.selected, 0);
+  EXPECT_STREQ(Control_SelectedName(&c, desc), "cup");
+  Control_CycleSelection(&c);
+  EXPECT_EQ(c.selected, 2);
+  EXPECT_STREQ(Control_SelectedName(&c, desc), "stirrer");
+  Control_CycleSelection(&c);
+  EXPECT_EQ(c.selected, 0);
+  // Picking: the stirrer by a ray within 1 cm of its axis, even inside the glass's sphere;
+  // not 2 cm from it (through the glass, which does not move); the cup; never the post.
+  const double eye[3] = {0, 20, 100};
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 2, 10, 0)), 2);
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 2.8, 3, 0)), 2);
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 0, 6.3, 0)), -1);
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 2, 18.5, 0)), -1);  // above its top
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], -15, 4.2, 0)), 0);
+  EXPECT_EQ(Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 20, 5, 0)), -1);
+  // A drag of the stirrer (as PressAt does: pick, select, begin) gives `rod 0` commands.
+  c.selected = Control_Pick(&c, RayFrom(eye[0], eye[1], eye[2], 2, 10, 0));
+  const double view[3] = {0, -0.2, -1};
+  ASSERT_TRUE(Control_BeginDrag(&c, RayFrom(eye[0], eye[1], eye[2], 2, 10, 0), view));
+  InputRecord r;
+  ASSERT_TRUE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], 3, 11, 0), &r));
+  EXPECT_EQ(r.kind, InputKind::kRodPose);
+  EXPECT_EQ(r.index, 0);
+  EXPECT_EQ(r.pos_e6[0], 3000000);
+  EXPECT_EQ(r.pos_e6[1], 9800000);
+  EXPECT_EQ(r.pos_e6[2], 0);
+  // Pushed into the table, it stands on it: its foot (8 cm below its centre) at y = 0.
+  ASSERT_TRUE(Control_Drag(&c, RayFrom(eye[0], eye[1], eye[2], 3, -30, 0), &r));
+  EXPECT_EQ(r.pos_e6[1], 8000000);
+  Control_EndDrag(&c);
+  // Lying down (tilted 90 degrees) it rests on its side: its centre a radius above the table.
+  ASSERT_TRUE(Control_Tilt(&c, 90, 0, &r));
+  EXPECT_EQ(r.kind, InputKind::kRodPose);
+  EXPECT_EQ(r.deg_e6[0], 90000000);
+  const double low[3] = {3, -5, 0}, lying[3] = {90, 0, 0};
+  ASSERT_TRUE(Control_SetPose(&c, 2, low, lying, &r));  // the tracker's way
+  EXPECT_NEAR(static_cast<double>(r.pos_e6[1]) / 1e6, 0.4, 1e-6);
+  EXPECT_FALSE(Control_SetPose(&c, 3, low, lying, &r));  // the post is not movable
+  EXPECT_FALSE(Control_SetPose(&c, 4, low, lying, &r));  // no such object
+
+  // The world takes the commands: the stirrer moves, the post and unknown rods refuse.
+  static World<Fixed> w;
+  static std::vector<unsigned char> buffer;
+  buffer.assign(World<Fixed>::BufferBytes(desc), 0);
+  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  const double upright[3] = {0, 0, 0}, at[3] = {1.5, 9, -0.5};
+  ASSERT_TRUE(Control_SetPose(&c, 2, at, upright, &r));
+  ASSERT_TRUE(Input_Apply(&w, r));
+  w.Step();
+  EXPECT_NEAR(ToDouble(w.rod(0).pose.position.x), 1.5, 1e-4);
+  EXPECT_NEAR(ToDouble(w.rod(0).pose.position.y), 9.0, 1e-4);
+  EXPECT_NEAR(ToDouble(w.rod(0).pose.position.z), -0.5, 1e-4);
+  InputRecord other = r;
+  other.index = 1;  // the post
+  EXPECT_FALSE(Input_Apply(&w, other));
+  other.index = 7;
+  EXPECT_FALSE(Input_Apply(&w, other));
+  other.kind = InputKind::kPose;  // the same numbers as a container's: container 7
+  EXPECT_FALSE(Input_Apply(&w, other));
+  // Sync leaves the held stirrer alone and copies the rest; a reset lets go of it.
+  c.pos[2][0] = 99;
+  c.pos[3][0] = 99;
+  Control_Sync(&c, w);
+  EXPECT_EQ(c.pos[2][0], 99);
+  EXPECT_NEAR(c.pos[3][0], 20, 1e-4);
+  Control_Reset(&c);
+  EXPECT_EQ(c.selected, 2);  // the selection stays
+  Control_Sync(&c, w);
+  EXPECT_NEAR(c.pos[2][0], 1.5, 1e-4);
+}
+
+TEST(InputLog, AReplayOfARodStirredByHandGivesTheLiveRunsStateHash) {
+#if !defined(SHIZUKU_HAVE_SET_POSE)
+  GTEST_SKIP() << "the core has no input path";
+#else
+  // stir with the rod moved by hand instead of its track: the tracker's way (Control_SetPose
+  // of the selected object) from step 20, a circle of 1.5 cm at one turn a second.
+  static SceneDesc desc;
+  ASSERT_TRUE(Scene_LoadBuiltin("stir", &desc, nullptr));
+  const std::string path = TempPath("rod.log");
+  static World<Fixed> live, replay, untouched;
+  ASSERT_EQ(live.Init(desc, g_live, sizeof g_live), WorldError::kOk);
+  Control c;
+  Control_Init(&c, desc);
+  ASSERT_EQ(c.selected, 1);  // the glass does not move: the stirrer is selected
+  InputLogWriter w;
+  char error[256];
+  ASSERT_TRUE(InputLogWriter_Open(&w, path.c_str(), "scene stir real fixed", error, sizeof error));
+  const int64_t end = 240;
+  for (int64_t step = 0; step < end; ++step) {
+    Control_Sync(&c, live);
+    InputRecord r;
+    if (step >= 20) {
+      const double a = 2 * 3.14159265358979 * static_cast<double>(step) / 60;
+      const double pos[3] = {1.5 * std::cos(a), 8.8, -1.5 * std::sin(a)}, ang[3] = {0, 0, 0};
+      ASSERT_TRUE(Control_SetPose(&c, c.selected, pos, ang, &r));
+      ASSERT_EQ(r.kind, InputKind::kRodPose);
+      r.step = step;
+      InputLogWriter_Write(&w, r);
+      ASSERT_TRUE(Input_Apply(&live, r));
+    }
+    live.Step();
+  }
+  InputRecord e{};
+  e.kind = InputKind::kEnd;
+  e.step = end;
+  InputLogWriter_Write(&w, e);
+  ASSERT_TRUE(InputLogWriter_Close(&w));
+  EXPECT_EQ(w.records, 221u);
+
+  InputLogReader rd;
+  ASSERT_TRUE(InputLogReader_Open(&rd, path.c_str(), error, sizeof error)) << error;
+  ASSERT_EQ(rd.end_step, end);
+  ASSERT_EQ(replay.Init(desc, g_replay, sizeof g_replay), WorldError::kOk);
+  for (int64_t s = 0; s < rd.end_step; ++s) {
+    InputRecord r;
+    while (InputLogReader_Next(&rd, s, &r)) {
+      if (r.kind != InputKind::kEnd) {
+        ASSERT_TRUE(Input_Apply(&replay, r));
+      }
+    }
+    ASSERT_FALSE(rd.failed) << rd.error;
+    replay.Step();
+  }
+  InputLogReader_Close(&rd);
+  EXPECT_EQ(replay.StateHash(), live.StateHash());
+  EXPECT_EQ(ToDouble(replay.rod(0).pose.position.x), ToDouble(live.rod(0).pose.position.x));
+  // The hand's circle is not the track's: the rod and the liquid went elsewhere.
+  ASSERT_EQ(untouched.Init(desc, g_replay, sizeof g_replay), WorldError::kOk);
+  for (int64_t s = 0; s < end; ++s) untouched.Step();
+  EXPECT_NE(untouched.StateHash(), live.StateHash());
+  EXPECT_NEAR(
+      std::hypot(ToDouble(live.rod(0).pose.position.x), ToDouble(live.rod(0).pose.position.z)), 1.5,
+      1e-3);
   unlink(path.c_str());
 #endif
 }

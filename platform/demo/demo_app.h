@@ -61,9 +61,10 @@ struct DemoApp {
   int frame_index;      ///< frames made in this run
   StepClock clock{60, kMaxStepsPerFrame};
   int64_t start_ns, frame_start_ns;
-  /// Pose and tap commands the world refused (no such container or tap, not movable): each
-  /// kind noted once when it first happens, and counted for the end of the run.
-  uint64_t skipped_poses, skipped_taps;
+  /// Pose, rod and tap commands the world refused (no such container, rod or tap, not
+  /// movable): each kind noted once when it first happens, and counted for the end of the
+  /// run (skipped_poses counts the rod poses too; skipped_rod_poses those alone).
+  uint64_t skipped_poses, skipped_taps, skipped_rod_poses;
   int status;  ///< the exit status so far
 };
 

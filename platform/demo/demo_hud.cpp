@@ -26,6 +26,10 @@ const char* Hud_Build(HudText* hud, const HudFacts& f, const World<R>& w) {
                   static_cast<double>(c.volume_ul) / 1000.0,
                   !f.headless && i == f.selected ? "  <" : "");
   }
+  for (int k = 0; k < w.rod_count() && n > 0 && static_cast<size_t>(n) < cap; ++k) {
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "%-10.10s     rod%s\n", w.rod(k).name,
+                  !f.headless && f.container_count + k == f.selected ? "  <" : "");
+  }
   const VolumeLedger l = w.Ledger();
   if (n > 0 && static_cast<size_t>(n) < cap) {
     n += snprintf(t + n, cap - static_cast<size_t>(n), "falling %.1f mL  table %.1f mL",

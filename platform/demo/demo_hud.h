@@ -1,6 +1,7 @@
 // The heads-up text: scene, time, scalar type and model; the frame rate and step time (or,
 // headless, the step number: frames are seconds of simulation apart, and timings would make
-// two runs' PNG files differ); the volume in each container; falling and spilled volume.
+// two runs' PNG files differ); the volume in each container; each stirring rod (a window
+// marks the selected container or rod with "<"); falling and spilled volume.
 #pragma once
 
 #include <cstdint>
@@ -16,10 +17,11 @@ struct HudFacts {
   bool replay;
   int64_t step;  ///< steps since the program started
   int step_hz;
-  double fps;       ///< smoothed
-  double frame_ms;  ///< median
-  double step_us;   ///< median
-  int selected;     ///< the container marked "<"; -1: none
+  double fps;           ///< smoothed
+  double frame_ms;      ///< median
+  double step_us;       ///< median
+  int selected;         ///< the object marked "<" (Control's index); -1: none
+  int container_count;  ///< objects from here on are rods (rod selected - container_count)
 };
 
 struct HudText {

@@ -43,15 +43,26 @@ template <class R>
 bool Apply(DemoApp* a, World<R>* w, const InputRecord& r) {
   switch (r.kind) {
     case InputKind::kPose:
+    case InputKind::kRodPose:
     case InputKind::kTap: {
       if (Input_Apply(w, r)) return true;
-      const bool pose = r.kind == InputKind::kPose;
-      uint64_t* skipped = pose ? &a->skipped_poses : &a->skipped_taps;
-      if ((*skipped)++ == 0) {
-        fprintf(stderr, "shizuku-demo: %s %d %s (such commands are skipped and counted)\n",
-                pose ? "container" : "tap", r.index,
-                pose ? "cannot be moved by input (no such container, or not movable)"
-                     : "cannot be opened or closed by input (no such tap)");
+      // Each kind noted the first time, all counted (rod poses with the poses).
+      const char* what = "container";
+      const char* why = "cannot be moved by input (no such container, or not movable)";
+      bool first = a->skipped_poses - a->skipped_rod_poses == 0;
+      if (r.kind == InputKind::kRodPose) {
+        what = "rod";
+        why = "cannot be moved by input (no such rod, or not movable)";
+        first = a->skipped_rod_poses++ == 0;
+      } else if (r.kind == InputKind::kTap) {
+        what = "tap";
+        why = "cannot be opened or closed by input (no such tap)";
+        first = a->skipped_taps == 0;
+      }
+      ++*(r.kind == InputKind::kTap ? &a->skipped_taps : &a->skipped_poses);
+      if (first) {
+        fprintf(stderr, "shizuku-demo: %s %d %s (such commands are skipped and counted)\n", what,
+                r.index, why);
       }
       return true;
     }
@@ -99,7 +110,10 @@ void Draw(DemoApp* a, World<R>* w) {
   const int64_t t0 = MonotonicNs();
   RenderFrame_FromWorld(*w, &a->mesh, &a->puddle, &a->frame, Renderer_Camera(a->renderer));
   a->stats.falling_ns[1] += MonotonicNs() - t0;
-  a->frame.selected = a->headless ? -1 : a->input.control.selected;
+  // The renderer highlights a container's rim; a selected rod is named by the heads-up text.
+  const Control& control = a->input.control;
+  const bool container = control.selected >= 0 && !Control_IsRod(&control, control.selected);
+  a->frame.selected = a->headless || !container ? -1 : control.selected;
   a->frame.hud = nullptr;
   if (a->input.hud) {
     if (!a->headless) DemoStats_RefreshHud(&a->stats, MonotonicNs());
@@ -111,7 +125,8 @@ void Draw(DemoApp* a, World<R>* w) {
                          a->stats.fps_smooth,
                          a->stats.hud_frame_ms,
                          a->stats.hud_step_us,
-                         a->input.control.selected};
+                         a->input.control.selected,
+                         a->input.control.container_count};
     a->frame.hud = Hud_Build(&a->hud, facts, *w);
   }
   Renderer_Draw(a->renderer, a->frame, a->display->width, a->display->height);
@@ -143,6 +158,11 @@ void PrintRun(DemoApp* a, const World<R>& w) {
            static_cast<double>(c.volume_ul) / 1000.0, ToDouble(c.pose.position.x),
            ToDouble(c.pose.position.y), ToDouble(c.pose.position.z));
   }
+  for (int k = 0; k < w.rod_count(); ++k) {
+    const RodState<R>& r = w.rod(k);
+    printf("rod %s at %.2f %.2f %.2f\n", r.name, ToDouble(r.pose.position.x),
+           ToDouble(r.pose.position.y), ToDouble(r.pose.position.z));
+  }
   printf("volume error %lld uL\n", static_cast<long long>(w.Ledger().error_ul));
   if (a->stats.frames_dropping > 0) {
     printf(
@@ -152,7 +172,14 @@ void PrintRun(DemoApp* a, const World<R>& w) {
         Renderer_EnvelopeBuffer(a->renderer).vertex_capacity);
   }
   printf("state_hash %016llx\n", static_cast<unsigned long long>(w.StateHash()));
-  if (a->skipped_poses > 0 || a->skipped_taps > 0) {
+  if (a->skipped_rod_poses > 0) {
+    printf(
+        "input: %llu pose (%llu rod) and %llu tap commands skipped (no such container, rod or "
+        "tap, or not movable)\n",
+        static_cast<unsigned long long>(a->skipped_poses),
+        static_cast<unsigned long long>(a->skipped_rod_poses),
+        static_cast<unsigned long long>(a->skipped_taps));
+  } else if (a->skipped_poses > 0 || a->skipped_taps > 0) {
     printf(
         "input: %llu pose and %llu tap commands skipped (no such container or tap, or not "
         "movable)\n",

@@ -36,7 +36,7 @@ double WrapDegrees(double a) {
   return std::remainder(a, 360.0);  // exact, in [-180, 180]
 }
 
-// The pose command for container i's present pose, after keeping it above the table; the
+// The pose (or rod) command for object i's present pose, after keeping it above the table; the
 // control then works on from exactly the numbers it sent.
 bool Emit(Control* c, int i, InputRecord* out) {
   // Inside what a log may hold (a steep drag ray, a large tracker scale can reach far).
@@ -44,8 +44,9 @@ bool Emit(Control* c, int i, InputRecord* out) {
     c->pos[i][k] = std::fmax(-kInputLogMaxCm, std::fmin(kInputLogMaxCm, c->pos[i][k]));
   }
   InputRecord r{};
-  r.kind = InputKind::kPose;
-  r.index = i;
+  const bool rod = Control_IsRod(c, i);
+  r.kind = rod ? InputKind::kRodPose : InputKind::kPose;
+  r.index = rod ? i - c->container_count : i;
   // The angles as sent first, then the height for them; then the position as sent, a
   // millionth of a cm up if its rounding took the lowest point under the table.
   for (int k = 0; k < 3; ++k) {
@@ -128,16 +129,73 @@ void Control_Init(Control* c, const SceneDesc& scene) {
     c->ang[i][2] = E6(d.heading);
     if (c->selected < 0 && d.movable) c->selected = i;
   }
+  // The rods after the containers: solid cylinders (no wall), their end discs as rings.
+  c->rod_count = scene.rod_count;
+  c->object_count = scene.container_count + scene.rod_count;
+  for (int k = 0; k < scene.rod_count; ++k) {
+    const RodDesc& d = scene.rods[k];
+    const int i = scene.container_count + k;
+    c->movable[i] = d.movable;
+    c->shape[i] = Shape::kCylinder;
+    c->wall[i] = 0;
+    const double half_length = E6(d.length) / 2, radius = E6(d.radius);
+    c->ring_count[i] = 2;
+    c->ring_y[i][0] = -half_length, c->ring_y[i][1] = half_length;
+    c->ring_r[i][0] = c->ring_r[i][1] = radius;
+    c->radius[i] = std::hypot(half_length, radius);
+    c->pos[i][0] = E6(d.position.x);
+    c->pos[i][1] = E6(d.position.y);
+    c->pos[i][2] = E6(d.position.z);
+    c->ang[i][0] = E6(d.theta);
+    c->ang[i][1] = E6(d.phi);
+    c->ang[i][2] = E6(d.heading);
+    if (c->selected < 0 && d.movable) c->selected = i;
+  }
 }
 
 void Control_Reset(Control* c) {
-  for (int i = 0; i < c->container_count; ++i) c->held[i] = false;
+  for (int i = 0; i < c->object_count; ++i) c->held[i] = false;
   c->dragging = false;
 }
+
+namespace {
+
+// The rod i under the ray: the ray's parameter at its closest approach to the rod's axis
+// (a segment), or -1 if it passes farther than the pick distance.
+double RodHit(const Control* c, int i, const ControlRay& ray) {
+  const double up[3] = {0, 1, 0};
+  double a[3];
+  Rotate(c->ang[i], up, a);
+  const double half = c->ring_y[i][1];
+  const double reach = std::fmax(kRodPickCm, c->ring_r[i][0]);
+  // Closest points of the ray o + t d and the axis p + s a, s within +-half.
+  const double w[3] = {ray.origin[0] - c->pos[i][0], ray.origin[1] - c->pos[i][1],
+                       ray.origin[2] - c->pos[i][2]};
+  const double b = Dot(ray.dir, a), dd = Dot(ray.dir, w), e = Dot(a, w);
+  const double denom = 1 - b * b;  // |d| = |a| = 1
+  double s = denom > 1e-12 ? (e - b * dd) / denom : 0;
+  s = std::fmax(-half, std::fmin(half, s));
+  // The ray's nearest point to that axis point.
+  const double q[3] = {c->pos[i][0] + a[0] * s - ray.origin[0],
+                       c->pos[i][1] + a[1] * s - ray.origin[1],
+                       c->pos[i][2] + a[2] * s - ray.origin[2]};
+  const double t = Dot(q, ray.dir);
+  if (!(t > 0)) return -1;
+  const double d2 = Dot(q, q) - t * t;
+  return d2 <= reach * reach ? t : -1;
+}
+
+}  // namespace
 
 int Control_Pick(const Control* c, const ControlRay& ray) {
   int best = -1;
   double best_t = 1e300;
+  for (int i = c->container_count; i < c->object_count; ++i) {
+    if (!c->movable[i]) continue;
+    const double t = RodHit(c, i, ray);
+    if (t > 0 && t < best_t) best_t = t, best = i;
+  }
+  if (best >= 0) return best;
   for (int i = 0; i < c->container_count; ++i) {
     if (!c->movable[i]) continue;
     const double oc[3] = {c->pos[i][0] - ray.origin[0], c->pos[i][1] - ray.origin[1],
@@ -150,13 +208,23 @@ int Control_Pick(const Control* c, const ControlRay& ray) {
 }
 
 void Control_CycleSelection(Control* c) {
-  for (int k = 1; k <= c->container_count; ++k) {
-    const int i = ((c->selected < 0 ? -1 : c->selected) + k) % c->container_count;
+  for (int k = 1; k <= c->object_count; ++k) {
+    const int i = ((c->selected < 0 ? -1 : c->selected) + k) % c->object_count;
     if (c->movable[i]) {
       c->selected = i;
       return;
     }
   }
+}
+
+const char* Control_SelectedName(const Control* c, const SceneDesc& scene) {
+  const int i = c->selected;
+  if (i < 0 || i >= c->object_count) return "";
+  if (Control_IsRod(c, i)) {
+    const int k = i - c->container_count;
+    return k < scene.rod_count ? scene.rods[k].name : "";
+  }
+  return i < scene.container_count ? scene.containers[i].name : "";
 }
 
 namespace {
@@ -212,7 +280,7 @@ bool Control_Tilt(Control* c, double dtheta, double dphi, InputRecord* out) {
 
 bool Control_SetPose(Control* c, int i, const double pos[3], const double ang[3],
                      InputRecord* out) {
-  if (i < 0 || i >= c->container_count || !c->movable[i]) return false;
+  if (i < 0 || i >= c->object_count || !c->movable[i]) return false;
   for (int k = 0; k < 3; ++k) c->pos[i][k] = pos[k], c->ang[i][k] = WrapDegrees(ang[k]);
   return Emit(c, i, out);
 }

@@ -65,12 +65,14 @@ bool InputLog_Format(const InputRecord& r, char* line, size_t n) {
   int len = 0;
   const long long step = static_cast<long long>(r.step);
   switch (r.kind) {
-    case InputKind::kPose: {
+    case InputKind::kPose:
+    case InputKind::kRodPose: {
       char v[6][32];
       for (int k = 0; k < 3; ++k) InputLog_FormatE6(r.pos_e6[k], v[k], sizeof v[k]);
       for (int k = 0; k < 3; ++k) InputLog_FormatE6(r.deg_e6[k], v[3 + k], sizeof v[3 + k]);
-      len = snprintf(line, n, "%lld pose %d %s %s %s %s %s %s", step, r.index, v[0], v[1], v[2],
-                     v[3], v[4], v[5]);
+      len = snprintf(line, n, "%lld %s %d %s %s %s %s %s %s", step,
+                     r.kind == InputKind::kPose ? "pose" : "rod", r.index, v[0], v[1], v[2], v[3],
+                     v[4], v[5]);
       break;
     }
     case InputKind::kTap:
@@ -105,11 +107,13 @@ int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
   }
   s = Word(s, w, sizeof w);
   int64_t v = 0;
-  if (strcmp(w, "pose") == 0) {
-    r.kind = InputKind::kPose;
+  if (strcmp(w, "pose") == 0 || strcmp(w, "rod") == 0) {
+    const bool rod = strcmp(w, "rod") == 0;
+    const char* what = rod ? "rod" : "pose";
+    r.kind = rod ? InputKind::kRodPose : InputKind::kPose;
     s = Word(s, w, sizeof w);
     if (!ParseInt(w, 0, 255, &v)) {
-      snprintf(error, n, "pose: '%s' is not a container index", w);
+      snprintf(error, n, "%s: '%s' is not a %s index", what, w, rod ? "rod" : "container");
       return -1;
     }
     r.index = static_cast<int>(v);
@@ -117,14 +121,14 @@ int InputLog_Parse(const char* line, InputRecord* out, char* error, size_t n) {
       s = Word(s, w, sizeof w);
       int64_t* dst = k < 3 ? &r.pos_e6[k] : &r.deg_e6[k - 3];
       if (!InputLog_ParseE6(w, dst)) {
-        snprintf(error, n, "pose: '%s' is not a number", w);
+        snprintf(error, n, "%s: '%s' is not a number", what, w);
         return -1;
       }
       // As a scene's own numbers: positions within 10000 cm, angles within 3600 degrees.
       const int64_t limit =
           static_cast<int64_t>((k < 3 ? kInputLogMaxCm : kInputLogMaxDegrees) * 1e6);
       if (*dst > limit || *dst < -limit) {
-        snprintf(error, n, "pose: %s is out of range (%s)", w,
+        snprintf(error, n, "%s: %s is out of range (%s)", what, w,
                  k < 3 ? "-10000..10000 cm" : "-3600..3600 degrees");
         return -1;
       }

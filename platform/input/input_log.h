@@ -12,11 +12,14 @@
 //   200 reset
 //   210 splash off
 //   220 model conventional
+//   240 rod 0 2.000000 8.800000 0.000000 0.000000 0.000000 0.000000
 //   900 end
 //
 // `pose I X Y Z THETA PHI PSI`: container I (0-based, scene order) takes that pose (cm,
 // degrees; CONTRACT.md's angles) through World::SetContainerPose. `tap I open|closed`:
-// World::SetSourceOpen. `reset`: the world is rebuilt from the scene. `splash on|off`: the
+// World::SetSourceOpen. `rod I X Y Z THETA PHI PSI`: rod I (0-based, the scene's `[rod]`
+// order) takes that pose through World::SetRodPose (logs from before rods have no such line
+// and replay as they did). `reset`: the world is rebuilt from the scene. `splash on|off`: the
 // scene's splash feature for the next reset. `model key|conventional`: the world is rebuilt
 // with that model. `end`: the run's last step count. Steps count
 // from the program's start and keep counting across resets. Lines are in step order.
@@ -28,14 +31,15 @@
 
 namespace shizuku {
 
-enum class InputKind : uint8_t { kPose, kTap, kReset, kSplash, kModel, kEnd };
+/// kRodPose came last, after the others: their values are unchanged.
+enum class InputKind : uint8_t { kPose, kTap, kReset, kSplash, kModel, kEnd, kRodPose };
 
 struct InputRecord {
   int64_t step;  ///< applied before this step (counted from the program's start)
   InputKind kind;
-  int index;          ///< container (kPose) or source (kTap)
-  int64_t pos_e6[3];  ///< kPose: cm x 10^6
-  int64_t deg_e6[3];  ///< kPose: theta, phi, psi in degrees x 10^6
+  int index;          ///< container (kPose), rod (kRodPose) or source (kTap)
+  int64_t pos_e6[3];  ///< kPose, kRodPose: cm x 10^6
+  int64_t deg_e6[3];  ///< kPose, kRodPose: theta, phi, psi in degrees x 10^6
   bool on;            ///< kTap: open; kSplash: on; kModel: conventional (else key)
 };
 

@@ -68,9 +68,38 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
       if (k > 0) fputs(", ", out);
       WriteNumber(out, c.outflow_point[k], 5);
     }
-    fputs("]}", out);
+    fputc(']', out);
+    if (c.has_surface) {
+      const SurfaceReport& f = c.surface;
+      fputs(",\n      \"surface\": {\"wave_rms_mm\": ", out);
+      WriteNumber(out, f.wave_rms_mm, 4);
+      fputs(", \"wave_max_mm\": ", out);
+      WriteNumber(out, f.wave_max_mm, 4);
+      fputs(", \"vortex_omega_rad_s\": ", out);
+      WriteNumber(out, f.vortex_omega_rad_s, 5);
+      fputs(", \"vortex_core_cm\": ", out);
+      WriteNumber(out, f.vortex_core_cm, 5);
+      fputs(", \"vortex_dip_mm\": ", out);
+      WriteNumber(out, f.vortex_dip_mm, 4);
+      fputc('}', out);
+    }
+    fputc('}', out);
   }
   fputs(r.container_count > 0 ? "\n  },\n" : "},\n", out);
+  if (r.rod_count > 0) {
+    fputs("  \"rods\": {", out);
+    for (int i = 0; i < r.rod_count; ++i) {
+      fputs(i > 0 ? ",\n    " : "\n    ", out);
+      WriteString(out, r.rods[i].name);
+      fputs(": {\"position\": [", out);
+      for (int k = 0; k < 3; ++k) {
+        if (k > 0) fputs(", ", out);
+        WriteNumber(out, r.rods[i].position[k], 5);
+      }
+      fputs("]}", out);
+    }
+    fputs("\n  },\n", out);
+  }
   fprintf(out, "  \"peak\": {\"key_particles\": %d, \"segments\": %d, \"droplets\": %d},\n",
           r.peak_key_particles, r.peak_segments, r.peak_droplets);
   fprintf(out, "  \"droplets_created\": %" PRId64 ",\n", r.droplets_created);
@@ -103,6 +132,20 @@ void Report_WriteText(FILE* out, const RunReport& r) {
             c.name, static_cast<double>(c.volume_ul) / 1000.0, c.level_cm,
             static_cast<double>(c.max_volume_ul) / 1000.0, c.outflow_point[0], c.outflow_point[1],
             c.outflow_point[2]);
+  }
+  for (int i = 0; i < r.container_count; ++i) {
+    const ContainerReport& c = r.containers[i];
+    if (!c.has_surface) continue;
+    const SurfaceReport& f = c.surface;
+    fprintf(out,
+            "  %-12s surface: waves rms %.3f mm, max %.3f mm; vortex %.3f rad/s, core %.3f cm, "
+            "dip %.3f mm\n",
+            c.name, f.wave_rms_mm, f.wave_max_mm, f.vortex_omega_rad_s, f.vortex_core_cm,
+            f.vortex_dip_mm);
+  }
+  for (int i = 0; i < r.rod_count; ++i) {
+    fprintf(out, "  rod %-8s at (%.3f, %.3f, %.3f)\n", r.rods[i].name, r.rods[i].position[0],
+            r.rods[i].position[1], r.rods[i].position[2]);
   }
   fprintf(out,
           "  emitted %.3f mL, initial %.3f mL, falling %.3f mL, droplets %.3f mL, ground %.3f "

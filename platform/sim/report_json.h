@@ -9,12 +9,29 @@
 
 namespace shizuku {
 
+/// A container's surface (CONTRACT.md `containers.NAME.surface`), with `waves` or `vortex`.
+struct SurfaceReport {
+  double wave_rms_mm;         ///< RMS of the waves over the wet cells, now
+  double wave_max_mm;         ///< the largest displacement over the run
+  double vortex_omega_rad_s;  ///< the vortex's angular speed (0 without `vortex`)
+  double vortex_core_cm;      ///< its core radius
+  double vortex_dip_mm;       ///< the centre's depth below the resting level
+};
+
 struct ContainerReport {
   char name[kNameCapacity];
   int64_t volume_ul;
   double level_cm;          ///< resting level above the centre C (H)
   int64_t max_volume_ul;    ///< V_m at the present tilt
   double outflow_point[3];  ///< F, world cm
+  bool has_surface;         ///< the scene has `waves` or `vortex`: `surface` is written
+  SurfaceReport surface;
+};
+
+/// A stirring rod: where it is at the end.
+struct RodReport {
+  char name[kNameCapacity];
+  double position[3];  ///< cm, the centre of its axis
 };
 
 struct RunReport {
@@ -27,6 +44,8 @@ struct RunReport {
   int64_t emitted_ul, initial_ul, flows_ul, falling_ul, droplets_ul, ground_ul, error_ul;
   int container_count;
   ContainerReport containers[kMaxContainers];
+  int rod_count;  ///< 0: no `rods` object (the report is as before rods)
+  RodReport rods[kMaxRods];
   int peak_key_particles, peak_segments, peak_droplets;
   int64_t droplets_created;
   uint32_t particle_pool_full, segment_pool_full, droplet_pool_full;
@@ -38,7 +57,9 @@ struct RunReport {
   double envelope_ratio_mean, envelope_ratio_min, envelope_ratio_max;
 };
 
-/// Writes the report as one JSON object followed by a newline.
+/// Writes the report as one JSON object followed by a newline. `containers.NAME.surface`
+/// only for a container with has_surface, `rods` only with rod_count > 0: a scene without
+/// waves, vortex or rods gives the report it gave before they existed, byte for byte.
 void Report_WriteJson(FILE* out, const RunReport& r);
 /// Writes a short human-readable summary.
 void Report_WriteText(FILE* out, const RunReport& r);

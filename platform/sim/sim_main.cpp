@@ -9,7 +9,9 @@
 #include "platform/common/scene_load.h"
 #include "platform/common/stats.h"
 #include "platform/sim/report_json.h"
+#include "platform/sim/report_world.h"
 #include "platform/sim/sim_options.h"
+#include "platform/sim/sim_trace.h"
 #include "shizuku/envelope.h"
 #include "shizuku/world.h"
 
@@ -55,41 +57,10 @@ void MeasureEnvelope(const World<R>& w) {
   if (ratio > g_envelope.max) g_envelope.max = ratio;
 }
 
+// The world's figures, then what this program measured (step times, the envelope).
 template <class R>
 void FillReport(const World<R>& w, RunReport* r) {
-  const VolumeLedger l = w.Ledger();
-  r->steps = w.steps();
-  r->seconds = static_cast<double>(w.time_us()) / 1e6;
-  r->step_hz = w.step_hz();
-  r->emitted_ul = l.emitted_ul;
-  r->initial_ul = l.initial_ul;
-  r->flows_ul = l.flows_ul;
-  r->falling_ul = l.falling_ul;
-  r->droplets_ul = l.droplets_ul;
-  r->ground_ul = l.ground_ul;
-  r->error_ul = l.error_ul;
-  r->container_count = w.container_count();
-  for (int i = 0; i < w.container_count(); ++i) {
-    const ContainerState<R>& c = w.container(i);
-    ContainerReport& cr = r->containers[i];
-    snprintf(cr.name, sizeof cr.name, "%s", c.name);
-    cr.volume_ul = c.volume_ul;
-    cr.level_cm = ToDouble(c.level);
-    cr.max_volume_ul = c.max_volume_ul;
-    cr.outflow_point[0] = ToDouble(c.outflow_world.x);
-    cr.outflow_point[1] = ToDouble(c.outflow_world.y);
-    cr.outflow_point[2] = ToDouble(c.outflow_world.z);
-  }
-  r->peak_key_particles = w.particles().peak();
-  r->peak_segments = w.segments().peak();
-  r->peak_droplets = w.droplets().peak();
-  r->droplets_created = w.droplets_created();
-  const DegradeCounters d = w.degrade();
-  r->particle_pool_full = d.particle_pool_full;
-  r->segment_pool_full = d.segment_pool_full;
-  r->droplet_pool_full = d.droplet_pool_full;
-  r->memory_world_bytes = w.memory_bytes();
-  r->state_hash = w.StateHash();
+  Report_FromWorld(w, r);
   r->step_us_median = g_step_ns.median() / 1000.0;
   r->step_us_p99 = g_step_ns.p99() / 1000.0;
   r->envelope_steps = g_envelope.steps;
@@ -97,28 +68,6 @@ void FillReport(const World<R>& w, RunReport* r) {
       g_envelope.steps > 0 ? g_envelope.sum / static_cast<double>(g_envelope.steps) : 0.0;
   r->envelope_ratio_min = g_envelope.steps > 0 ? g_envelope.min : 0.0;
   r->envelope_ratio_max = g_envelope.max;
-}
-
-template <class R>
-void WriteTraceHeader(FILE* f, const World<R>& w) {
-  fputs("step,time_s", f);
-  for (int i = 0; i < w.container_count(); ++i) fprintf(f, ",%s_ul", w.container(i).name);
-  fputs(",falling_ul,droplets_ul,flows_ul,ground_ul,emitted_ul,error_ul,key_particles,segments\n",
-        f);
-}
-
-template <class R>
-void WriteTraceRow(FILE* f, const World<R>& w) {
-  const VolumeLedger l = w.Ledger();
-  fprintf(f, "%lld,%.6f", static_cast<long long>(w.steps()),
-          static_cast<double>(w.time_us()) / 1e6);
-  for (int i = 0; i < w.container_count(); ++i) {
-    fprintf(f, ",%lld", static_cast<long long>(w.container(i).volume_ul));
-  }
-  fprintf(f, ",%lld,%lld,%lld,%lld,%lld,%lld,%d,%d\n", static_cast<long long>(l.falling_ul),
-          static_cast<long long>(l.droplets_ul), static_cast<long long>(l.flows_ul),
-          static_cast<long long>(l.ground_ul), static_cast<long long>(l.emitted_ul),
-          static_cast<long long>(l.error_ul), w.particles().count(), w.segments().count());
 }
 
 template <class R>
@@ -134,8 +83,8 @@ int Run(const SceneDesc& desc, const SimOptions& o, RunReport* report) {
   if (o.trace != nullptr) {
     trace = fopen(o.trace, "w");
     if (trace == nullptr) Fail("--trace: cannot write '%s': %s", o.trace, strerror(errno));
-    WriteTraceHeader(trace, world);
-    WriteTraceRow(trace, world);
+    Trace_WriteHeader(trace, world);
+    Trace_WriteRow(trace, world);
   }
   const double seconds = o.seconds >= 0 ? o.seconds : static_cast<double>(desc.duration.e6) / 1e6;
   const int64_t steps = static_cast<int64_t>(seconds * desc.step_hz + 0.5);
@@ -144,7 +93,7 @@ int Run(const SceneDesc& desc, const SimOptions& o, RunReport* report) {
     world.Step();
     g_step_ns.Add(static_cast<double>(MonotonicNs() - t0));
     MeasureEnvelope(world);
-    if (trace != nullptr) WriteTraceRow(trace, world);
+    if (trace != nullptr) Trace_WriteRow(trace, world);
   }
   if (trace != nullptr && fclose(trace) != 0) Fail("--trace: cannot write '%s'", o.trace);
   FillReport(world, report);
