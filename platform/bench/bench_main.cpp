@@ -30,6 +30,10 @@ constexpr Command kCommands[] = {
     {"knobs", shizuku::bench::RunKnobs,
      "knobs [--csv FILE] [--svg FILE] [--real fixed|float|double] [--rounds N] [--quick]\n"
      "      cost against error of each quality knob, Pareto plot"},
+    {"waves", shizuku::bench::RunWaves,
+     "waves [--csv FILE] [--svg FILE] [--rounds N] [--quick]\n"
+     "      surface waves: each knob's cost against the closed-form errors, fixed/float/double;\n"
+     "      lab with and without waves"},
     {"memory", shizuku::bench::RunMemory,
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
     {"all", shizuku::bench::RunAll,

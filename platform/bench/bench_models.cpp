@@ -444,11 +444,9 @@ void Memory(const Options&, Report* report) {
   target("tap-cup world (fixed)", tap_cup_bytes, 4 * 1024);
 }
 
-namespace {
-
-int RunOne(int argc, char** argv, const char* command, const char* allowed, const char* usage,
-           void (*bench)(const Options&, Report*), const char* default_csv = nullptr,
-           const char* default_svg = nullptr) {
+int RunBench(int argc, char** argv, const char* command, const char* allowed, const char* usage,
+             void (*bench)(const Options&, Report*), const char* default_csv,
+             const char* default_svg) {
   Options o;
   ParseOptions(argc, argv, allowed, command, usage, &o);
   if (o.csv == nullptr) o.csv = default_csv;
@@ -473,26 +471,24 @@ int RunOne(int argc, char** argv, const char* command, const char* allowed, cons
   return csv == (o.csv != nullptr) && svg == (o.svg != nullptr) ? 0 : 1;
 }
 
-}  // namespace
-
 int RunModels(int argc, char** argv) {
-  return RunOne(argc, argv, "models", "--csv --real --rounds --quick", kModelsUsage, Models);
+  return RunBench(argc, argv, "models", "--csv --real --rounds --quick", kModelsUsage, Models);
 }
 
 int RunMemory(int argc, char** argv) {
-  return RunOne(argc, argv, "memory", "--csv", "memory [--csv FILE]", Memory);
+  return RunBench(argc, argv, "memory", "--csv", "memory [--csv FILE]", Memory);
 }
 
 int RunScalars(int argc, char** argv) {
-  return RunOne(argc, argv, "scalars", "--csv --rounds --quick",
-                "scalars [--csv FILE] [--rounds N] [--quick]", Scalars);
+  return RunBench(argc, argv, "scalars", "--csv --rounds --quick",
+                  "scalars [--csv FILE] [--rounds N] [--quick]", Scalars);
 }
 
 int RunKnobs(int argc, char** argv) {
-  return RunOne(argc, argv, "knobs", "--csv --svg --real --rounds --quick",
-                "knobs [--csv FILE] [--svg FILE] [--real fixed|float|double] [--rounds N] "
-                "[--quick]",
-                Knobs, "docs/data/knobs.csv", "docs/data/knobs.svg");
+  return RunBench(argc, argv, "knobs", "--csv --svg --real --rounds --quick",
+                  "knobs [--csv FILE] [--svg FILE] [--real fixed|float|double] [--rounds N] "
+                  "[--quick]",
+                  Knobs, "docs/data/knobs.csv", "docs/data/knobs.svg");
 }
 
 int RunAll(int argc, char** argv) {

@@ -9,6 +9,10 @@
 //       reference (bench_scalars.cpp)
 //   shizuku-bench knobs   [--csv FILE] [--svg FILE] [--real T] [--rounds N] [--quick]
 //       cost against error of each quality knob, with a Pareto plot (bench_knobs.cpp)
+//   shizuku-bench waves   [--csv FILE] [--svg FILE] [--rounds N] [--quick]
+//       the surface waves' knobs (grid, Courant bound, decay, step rate): cost against the
+//       errors of closed-form experiments, Fixed/float/double side by side; waves' cost on
+//       lab (bench_waves.cpp)
 //   shizuku-bench memory  [--csv FILE]
 //       bytes of every built-in scene's world per scalar type and capacity profile
 //   shizuku-bench all     [--out DIR] [--quick]
@@ -32,6 +36,7 @@ int RunModels(int argc, char** argv);
 int RunScalars(int argc, char** argv);
 int RunKnobs(int argc, char** argv);
 int RunMemory(int argc, char** argv);
+int RunWaves(int argc, char** argv);
 int RunAll(int argc, char** argv);
 
 /// One of the targets with the measured value beside it.
@@ -55,6 +60,15 @@ void Models(const Options& o, Report* report);
 void Scalars(const Options& o, Report* report);
 void Knobs(const Options& o, Report* report);
 void Memory(const Options& o, Report* report);
+void Waves(const Options& o, Report* report);
+
+/// A subcommand's run: parses argv for the flags in `allowed`, checks the output paths
+/// (--csv, --svg, or the defaults given), prints the command line and the machine, runs
+/// `bench`, prints its time and writes its files. Exit status: 0, or 1 if a file could not
+/// be written (2 and a message for bad options or paths).
+int RunBench(int argc, char** argv, const char* command, const char* allowed, const char* usage,
+             void (*bench)(const Options&, Report*), const char* default_csv = nullptr,
+             const char* default_svg = nullptr);
 
 /// Rounds of a timed comparison: --rounds, or 3 with --quick.
 inline int RoundsOf(const Options& o) {
