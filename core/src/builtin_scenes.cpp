@@ -2,6 +2,8 @@
 // as any file, so they are also worked examples of the format. Shared by the programs, the
 // tests and the benchmarks. Every container stands on the table (y = 0) or is held above
 // what it would fall into; a resting container's centre is C.y = inner height / 2 + wall.
+#include "builtin_scenes.h"
+
 #include <cstddef>
 
 #include "shizuku/scene.h"
@@ -262,274 +264,13 @@ position = -13 6.5 0        # C.y = 12/2 + 0.5
 6.0    0 30 0   0      0 0
 )";
 
-// Surface waves (thesis 2.4.1): a glass shaken sideways near its first sloshing mode and
-// released; its surface rocks at that mode and dies down.
-constexpr char kSlosh[] = R"(# slosh: a glass shaken sideways and released.
-#
-# The glass (r 4, h 12) holds 8 cm of water (402 mL). Its first sloshing mode is
-# omega^2 = (1.8412 g / a) tanh(1.8412 h / a): 3.38 Hz. The track shakes it 2 mm each way at
-# that frequency for 1.2 s, then holds it still: the surface rocks on at its own frequency and
-# the waves die down (1/e in about 3 s).
-
-[scene]
-name     = slosh
-duration = 6
-features = waves
-
-[container glass]
-shape    = cylinder
-radius   = 4
-height   = 12
-wall     = 0.3
-position = 0 6.3 0          # on the table: C.y = 12/2 + 0.3
-volume   = 402.1239
-movable  = yes
-
-[track glass]               # t x y z theta phi psi: 8 keys per period of 3.379 Hz
-0.0000   0.0000 6.3 0  0 0 0
-0.0370   0.1414 6.3 0  0 0 0
-0.0740   0.2000 6.3 0  0 0 0
-0.1110   0.1414 6.3 0  0 0 0
-0.1480   0.0000 6.3 0  0 0 0
-0.1849  -0.1414 6.3 0  0 0 0
-0.2219  -0.2000 6.3 0  0 0 0
-0.2589  -0.1414 6.3 0  0 0 0
-0.2959  -0.0000 6.3 0  0 0 0
-0.3329   0.1414 6.3 0  0 0 0
-0.3699   0.2000 6.3 0  0 0 0
-0.4069   0.1414 6.3 0  0 0 0
-0.4439   0.0000 6.3 0  0 0 0
-0.4809  -0.1414 6.3 0  0 0 0
-0.5179  -0.2000 6.3 0  0 0 0
-0.5548  -0.1414 6.3 0  0 0 0
-0.5918  -0.0000 6.3 0  0 0 0
-0.6288   0.1414 6.3 0  0 0 0
-0.6658   0.2000 6.3 0  0 0 0
-0.7028   0.1414 6.3 0  0 0 0
-0.7398   0.0000 6.3 0  0 0 0
-0.7768  -0.1414 6.3 0  0 0 0
-0.8138  -0.2000 6.3 0  0 0 0
-0.8508  -0.1414 6.3 0  0 0 0
-0.8878  -0.0000 6.3 0  0 0 0
-0.9247   0.1414 6.3 0  0 0 0
-0.9617   0.2000 6.3 0  0 0 0
-0.9987   0.1414 6.3 0  0 0 0
-1.0357   0.0000 6.3 0  0 0 0
-1.0727  -0.1414 6.3 0  0 0 0
-1.1097  -0.2000 6.3 0  0 0 0
-1.1467  -0.1414 6.3 0  0 0 0
-1.1837   0.0000 6.3 0  0 0 0
-)";
-
-// Ripples: drops fall into a shallow tray; their rings travel at sqrt(g d) and reflect off
-// the walls.
-constexpr char kRipple[] = R"(# ripple: drops into a shallow tray.
-#
-# The tray (30 x 20 cm) holds 1 cm of water: waves travel at sqrt(g d) = 31 cm/s, so a ring
-# from the centre reaches the long walls' middle (10 cm) after 0.32 s and the short walls
-# (15 cm) after 0.48 s. A tap 8 cm above drops about 0.7 mL every second.
-
-[scene]
-name     = ripple
-duration = 5
-features = waves
-
-[container tray]
-shape    = box
-size     = 30 4 20
-wall     = 0.5
-position = 0 2.5 0          # on the table: C.y = 4/2 + 0.5
-volume   = 600
-
-[source drip]
-position = 3 9.5 -2
-rate     = 40
-open     = 0.5-0.51 1.5-1.51 2.5-2.51 3.5-3.51
-)";
-
-// The stirred vortex (thesis 2.4.1, figs 2.11 and 2.12): a rod circling in a glass spins the
-// liquid up; the surface takes the Rankine vortex's dip; when the rod stops, the spin decays.
-constexpr char kStir[] = R"(# stir: a rod stirring a glass.
-#
-# The glass (r 4, h 12) holds 8 cm of water. A rod (r 0.4) circles 2 cm from the axis at
-# 2 turns/s for 6 s, its foot 5 mm above the bottom, then stops: its drag spins the liquid up
-# (a Rankine vortex with its core at the rod's orbit), and the bottom's Ekman layer spins it
-# down again.
-
-[scene]
-name     = stir
-duration = 10
-features = waves vortex
-
-[container glass]
-shape    = cylinder
-radius   = 4
-height   = 12
-wall     = 0.3
-position = 0 6.3 0
-volume   = 402.1239
-
-[rod stirrer]
-radius   = 0.4
-length   = 16
-position = 2 8.8 0          # its foot at y = 0.8, 5 mm above the inner bottom
-movable  = yes
-
-[track stirrer]             # 12 keys per turn, counter-clockwise seen from above
-0       2.0000 8.8 -0.0000  0 0 0
-0.04167  1.7321 8.8 -1.0000  0 0 0
-0.08333  1.0000 8.8 -1.7321  0 0 0
-0.125   0.0000 8.8 -2.0000  0 0 0
-0.1667 -1.0000 8.8 -1.7321  0 0 0
-0.2083 -1.7321 8.8 -1.0000  0 0 0
-0.25   -2.0000 8.8 -0.0000  0 0 0
-0.2917 -1.7321 8.8  1.0000  0 0 0
-0.3333 -1.0000 8.8  1.7321  0 0 0
-0.375  -0.0000 8.8  2.0000  0 0 0
-0.4167  1.0000 8.8  1.7321  0 0 0
-0.4583  1.7321 8.8  1.0000  0 0 0
-0.5     2.0000 8.8  0.0000  0 0 0
-0.5417  1.7321 8.8 -1.0000  0 0 0
-0.5833  1.0000 8.8 -1.7321  0 0 0
-0.625   0.0000 8.8 -2.0000  0 0 0
-0.6667 -1.0000 8.8 -1.7321  0 0 0
-0.7083 -1.7321 8.8 -1.0000  0 0 0
-0.75   -2.0000 8.8 -0.0000  0 0 0
-0.7917 -1.7321 8.8  1.0000  0 0 0
-0.8333 -1.0000 8.8  1.7321  0 0 0
-0.875  -0.0000 8.8  2.0000  0 0 0
-0.9167  1.0000 8.8  1.7321  0 0 0
-0.9583  1.7321 8.8  1.0000  0 0 0
-1       2.0000 8.8  0.0000  0 0 0
-1.042   1.7321 8.8 -1.0000  0 0 0
-1.083   1.0000 8.8 -1.7321  0 0 0
-1.125   0.0000 8.8 -2.0000  0 0 0
-1.167  -1.0000 8.8 -1.7321  0 0 0
-1.208  -1.7321 8.8 -1.0000  0 0 0
-1.25   -2.0000 8.8 -0.0000  0 0 0
-1.292  -1.7321 8.8  1.0000  0 0 0
-1.333  -1.0000 8.8  1.7321  0 0 0
-1.375  -0.0000 8.8  2.0000  0 0 0
-1.417   1.0000 8.8  1.7321  0 0 0
-1.458   1.7321 8.8  1.0000  0 0 0
-1.5     2.0000 8.8  0.0000  0 0 0
-1.542   1.7321 8.8 -1.0000  0 0 0
-1.583   1.0000 8.8 -1.7321  0 0 0
-1.625  -0.0000 8.8 -2.0000  0 0 0
-1.667  -1.0000 8.8 -1.7321  0 0 0
-1.708  -1.7321 8.8 -1.0000  0 0 0
-1.75   -2.0000 8.8 -0.0000  0 0 0
-1.792  -1.7321 8.8  1.0000  0 0 0
-1.833  -1.0000 8.8  1.7321  0 0 0
-1.875  -0.0000 8.8  2.0000  0 0 0
-1.917   1.0000 8.8  1.7321  0 0 0
-1.958   1.7321 8.8  1.0000  0 0 0
-2       2.0000 8.8  0.0000  0 0 0
-2.042   1.7321 8.8 -1.0000  0 0 0
-2.083   1.0000 8.8 -1.7321  0 0 0
-2.125  -0.0000 8.8 -2.0000  0 0 0
-2.167  -1.0000 8.8 -1.7321  0 0 0
-2.208  -1.7321 8.8 -1.0000  0 0 0
-2.25   -2.0000 8.8 -0.0000  0 0 0
-2.292  -1.7321 8.8  1.0000  0 0 0
-2.333  -1.0000 8.8  1.7321  0 0 0
-2.375  -0.0000 8.8  2.0000  0 0 0
-2.417   1.0000 8.8  1.7321  0 0 0
-2.458   1.7321 8.8  1.0000  0 0 0
-2.5     2.0000 8.8  0.0000  0 0 0
-2.542   1.7321 8.8 -1.0000  0 0 0
-2.583   1.0000 8.8 -1.7321  0 0 0
-2.625  -0.0000 8.8 -2.0000  0 0 0
-2.667  -1.0000 8.8 -1.7321  0 0 0
-2.708  -1.7321 8.8 -1.0000  0 0 0
-2.75   -2.0000 8.8 -0.0000  0 0 0
-2.792  -1.7321 8.8  1.0000  0 0 0
-2.833  -1.0000 8.8  1.7321  0 0 0
-2.875  -0.0000 8.8  2.0000  0 0 0
-2.917   1.0000 8.8  1.7321  0 0 0
-2.958   1.7321 8.8  1.0000  0 0 0
-3       2.0000 8.8  0.0000  0 0 0
-3.042   1.7321 8.8 -1.0000  0 0 0
-3.083   1.0000 8.8 -1.7321  0 0 0
-3.125  -0.0000 8.8 -2.0000  0 0 0
-3.167  -1.0000 8.8 -1.7321  0 0 0
-3.208  -1.7321 8.8 -1.0000  0 0 0
-3.25   -2.0000 8.8  0.0000  0 0 0
-3.292  -1.7321 8.8  1.0000  0 0 0
-3.333  -1.0000 8.8  1.7321  0 0 0
-3.375  -0.0000 8.8  2.0000  0 0 0
-3.417   1.0000 8.8  1.7321  0 0 0
-3.458   1.7321 8.8  1.0000  0 0 0
-3.5     2.0000 8.8  0.0000  0 0 0
-3.542   1.7321 8.8 -1.0000  0 0 0
-3.583   1.0000 8.8 -1.7321  0 0 0
-3.625  -0.0000 8.8 -2.0000  0 0 0
-3.667  -1.0000 8.8 -1.7321  0 0 0
-3.708  -1.7321 8.8 -1.0000  0 0 0
-3.75   -2.0000 8.8 -0.0000  0 0 0
-3.792  -1.7321 8.8  1.0000  0 0 0
-3.833  -1.0000 8.8  1.7321  0 0 0
-3.875  -0.0000 8.8  2.0000  0 0 0
-3.917   1.0000 8.8  1.7321  0 0 0
-3.958   1.7321 8.8  1.0000  0 0 0
-4       2.0000 8.8  0.0000  0 0 0
-4.042   1.7321 8.8 -1.0000  0 0 0
-4.083   1.0000 8.8 -1.7321  0 0 0
-4.125   0.0000 8.8 -2.0000  0 0 0
-4.167  -1.0000 8.8 -1.7321  0 0 0
-4.208  -1.7321 8.8 -1.0000  0 0 0
-4.25   -2.0000 8.8  0.0000  0 0 0
-4.292  -1.7321 8.8  1.0000  0 0 0
-4.333  -1.0000 8.8  1.7321  0 0 0
-4.375  -0.0000 8.8  2.0000  0 0 0
-4.417   1.0000 8.8  1.7321  0 0 0
-4.458   1.7321 8.8  1.0000  0 0 0
-4.5     2.0000 8.8  0.0000  0 0 0
-4.542   1.7321 8.8 -1.0000  0 0 0
-4.583   1.0000 8.8 -1.7321  0 0 0
-4.625   0.0000 8.8 -2.0000  0 0 0
-4.667  -1.0000 8.8 -1.7321  0 0 0
-4.708  -1.7321 8.8 -1.0000  0 0 0
-4.75   -2.0000 8.8 -0.0000  0 0 0
-4.792  -1.7321 8.8  1.0000  0 0 0
-4.833  -1.0000 8.8  1.7321  0 0 0
-4.875  -0.0000 8.8  2.0000  0 0 0
-4.917   1.0000 8.8  1.7321  0 0 0
-4.958   1.7321 8.8  1.0000  0 0 0
-5       2.0000 8.8  0.0000  0 0 0
-5.042   1.7321 8.8 -1.0000  0 0 0
-5.083   1.0000 8.8 -1.7321  0 0 0
-5.125   0.0000 8.8 -2.0000  0 0 0
-5.167  -1.0000 8.8 -1.7321  0 0 0
-5.208  -1.7321 8.8 -1.0000  0 0 0
-5.25   -2.0000 8.8  0.0000  0 0 0
-5.292  -1.7321 8.8  1.0000  0 0 0
-5.333  -1.0000 8.8  1.7321  0 0 0
-5.375  -0.0000 8.8  2.0000  0 0 0
-5.417   1.0000 8.8  1.7321  0 0 0
-5.458   1.7321 8.8  1.0000  0 0 0
-5.5     2.0000 8.8  0.0000  0 0 0
-5.542   1.7321 8.8 -1.0000  0 0 0
-5.583   1.0000 8.8 -1.7321  0 0 0
-5.625   0.0000 8.8 -2.0000  0 0 0
-5.667  -1.0000 8.8 -1.7321  0 0 0
-5.708  -1.7321 8.8 -1.0000  0 0 0
-5.75   -2.0000 8.8 -0.0000  0 0 0
-5.792  -1.7321 8.8  1.0000  0 0 0
-5.833  -1.0000 8.8  1.7321  0 0 0
-5.875   0.0000 8.8  2.0000  0 0 0
-5.917   1.0000 8.8  1.7321  0 0 0
-5.958   1.7321 8.8  1.0000  0 0 0
-6       2.0000 8.8  0.0000  0 0 0
-)";
-
 struct Builtin {
   const char* name;
   const char* text;
   size_t length;
 };
 
-constexpr Builtin kBuiltins[] = {
+const Builtin kBuiltins[] = {
     {"lab", kLab, sizeof kLab - 1},
     {"tap-cup", kTapCup, sizeof kTapCup - 1},
     {"spill-tilt", kSpillTilt, sizeof kSpillTilt - 1},
@@ -537,9 +278,9 @@ constexpr Builtin kBuiltins[] = {
     {"pause-tap", kPauseTap, sizeof kPauseTap - 1},
     {"trickle", kTrickle, sizeof kTrickle - 1},
     {"heavy-pour", kHeavyPour, sizeof kHeavyPour - 1},
-    {"slosh", kSlosh, sizeof kSlosh - 1},
-    {"ripple", kRipple, sizeof kRipple - 1},
-    {"stir", kStir, sizeof kStir - 1},
+    {"slosh", builtin::kSlosh, builtin::kSloshLength},
+    {"ripple", builtin::kRipple, builtin::kRippleLength},
+    {"stir", builtin::kStir, builtin::kStirLength},
 };
 constexpr int kBuiltinCount = static_cast<int>(sizeof kBuiltins / sizeof kBuiltins[0]);
 

@@ -88,9 +88,9 @@ void WorldPhases<R>::UpdateTrack(const W& w, Body* c) {
   c->velocity = Vec3FromE6<R>(vel);
 }
 
-#define SHIZUKU_X(R)                                            \
-  template void WorldPhases<R>::Tracks(World<R>&);              \
-  template int64_t WorldPhases<R>::ScriptTime(const World<R>&); \
+#define SHIZUKU_X(R)                                                              \
+  template void WorldPhases<R>::Tracks(World<R>&);                                \
+  template int64_t WorldPhases<R>::ScriptTime(const World<R>&);                   \
   template void WorldPhases<R>::UpdateTrack(const World<R>&, ContainerState<R>*); \
   template void WorldPhases<R>::UpdateTrack(const World<R>&, RodState<R>*);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)

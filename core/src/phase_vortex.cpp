@@ -55,8 +55,8 @@ void ZeroSum(const WaveField<R>& f, int32_t* a) {
 // where `open(index)` holds; `own` where none is near. `shift_i` and `shift_j` place the
 // values: 0 at the cells' centres (u), 1/2 on the +x faces (qx) or the +z faces (qz).
 template <class R, class Open>
-int32_t SampleAt(const WaveField<R>& f, const int32_t* a, Open open, R x, R z, R shift_i,
-                 R shift_j, int32_t own) {
+int32_t SampleAt(const WaveField<R>& f, const int32_t* a, Open open, R x, R z, R shift_i, R shift_j,
+                 int32_t own) {
   const R half = FromInt<R>(f.n) * Lit<R>(0.5) - Lit<R>(0.5);
   const R fi = x / f.cell + half - shift_i, fj = z / f.cell + half - shift_j;
   const int i0 = waves_detail::FloorInt(fi), j0 = waves_detail::FloorInt(fj);
@@ -129,8 +129,8 @@ void WorldPhases<R>::Stir(W& w) {
       if (k < 0 || !f.wet[k]) continue;
       const R bottom = ci.pose.position.y - ci.half_height - ci.geometry.wall;
       const R immersed = Clamp(surface_y - bottom, zero, Max(f.depth, zero));
-      stirrers[count++] = {at, {ci.velocity.x, zero, ci.velocity.z},
-                           ci.opening_radius + ci.geometry.wall, immersed};
+      stirrers[count++] = {
+          at, {ci.velocity.x, zero, ci.velocity.z}, ci.opening_radius + ci.geometry.wall, immersed};
     }
 
     // Waves: a body moving through the liquid raises its surface ahead of it by the
@@ -195,43 +195,43 @@ void WorldPhases<R>::Stir(W& w) {
     if (!(f.core > zero)) f.core = radius * Lit<R>(0.5);
 
     // The Rankine surface as g z / Omega^2 = s(r) (cm^2): (r^2 - 2 a^2) / 2 inside the core,
-  // -a^4 / (2 r^2) outside; its mean over the wet cells, and the dip at the axis below that
-  // mean, (mean + a^2) Omega^2 / g. Omega is kept so that the dip stays above the bottom
-  // (90 % of the depth under the axis).
-  const R core = f.core, core2 = core * core, half = Lit<R>(0.5);
-  int32_t* ref_new = f.scratch;
-  R sum{};
-  for (int j = 0; j < n; ++j) {
-    const R oz = CellOffset(f, j);
-    for (int i = 0; i < n; ++i) {
-      if (!f.wet[j * n + i]) continue;
-      const R ox = CellOffset(f, i);
-      const R r2 = ox * ox + oz * oz;
-      sum += r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
-    }
-  }
-  const R mean = sum / FromInt<R>(f.wet_count);
-  const R dip1 = g > zero ? (mean + core2) / g : zero;  // per Omega^2
-  if (dip1 > zero) {
-    const R most = Sqrt(Lit<R>(0.9) * depth / dip1);
-    f.omega = Clamp(f.omega, -most, most);
-  }
-  const R scale = g > zero ? f.omega * f.omega / g : zero;  // Omega^2 / g
-  f.dip = scale * (mean + core2);
-  for (int j = 0; j < n; ++j) {
-    const R oz = CellOffset(f, j);
-    for (int i = 0; i < n; ++i) {
-      const int k = j * n + i;
-      if (!f.wet[k]) {
-        ref_new[k] = 0;
-        continue;
+    // -a^4 / (2 r^2) outside; its mean over the wet cells, and the dip at the axis below that
+    // mean, (mean + a^2) Omega^2 / g. Omega is kept so that the dip stays above the bottom
+    // (90 % of the depth under the axis).
+    const R core = f.core, core2 = core * core, half = Lit<R>(0.5);
+    int32_t* ref_new = f.scratch;
+    R sum{};
+    for (int j = 0; j < n; ++j) {
+      const R oz = CellOffset(f, j);
+      for (int i = 0; i < n; ++i) {
+        if (!f.wet[j * n + i]) continue;
+        const R ox = CellOffset(f, i);
+        const R r2 = ox * ox + oz * oz;
+        sum += r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
       }
-      const R ox = CellOffset(f, i);
-      const R r2 = ox * ox + oz * oz;
-      const R s1 = r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
-      ref_new[k] = ToUnits(scale * (s1 - mean));
     }
-  }
+    const R mean = sum / FromInt<R>(f.wet_count);
+    const R dip1 = g > zero ? (mean + core2) / g : zero;  // per Omega^2
+    if (dip1 > zero) {
+      const R most = Sqrt(Lit<R>(0.9) * depth / dip1);
+      f.omega = Clamp(f.omega, -most, most);
+    }
+    const R scale = g > zero ? f.omega * f.omega / g : zero;  // Omega^2 / g
+    f.dip = scale * (mean + core2);
+    for (int j = 0; j < n; ++j) {
+      const R oz = CellOffset(f, j);
+      for (int i = 0; i < n; ++i) {
+        const int k = j * n + i;
+        if (!f.wet[k]) {
+          ref_new[k] = 0;
+          continue;
+        }
+        const R ox = CellOffset(f, i);
+        const R r2 = ox * ox + oz * oz;
+        const R s1 = r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
+        ref_new[k] = ToUnits(scale * (s1 - mean));
+      }
+    }
     ZeroSum(f, ref_new);
     // The surface follows the vortex (u - ref, the waves, is kept) ...
     bool changed = false;
@@ -263,7 +263,8 @@ void WorldPhases<R>::Stir(W& w) {
     // The angle turned in a step at (x, z), and its cosine and sine (series: |phi| <= 1/2).
     auto rotate = [&](R x, R z, R* cs, R* sn) {
       const R r2 = x * x + z * z;
-      const R phi = Clamp(r2 < core2 ? turn : turn * (core2 / Max(r2, f.cell * f.cell)), -limit, limit);
+      const R phi =
+          Clamp(r2 < core2 ? turn : turn * (core2 / Max(r2, f.cell * f.cell)), -limit, limit);
       *cs = one - phi * phi * Lit<R>(0.5);
       *sn = phi - phi * phi * phi / FromInt<R>(6);
     };

@@ -104,12 +104,12 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
     const R oz = CellOffset(f, j);
     for (int i = 0; i < n; ++i) {
       const R ox = CellOffset(f, i);
-      const Vec3<R> local = f.centre_local + Vec3<R>{m.c0.x * ox + m.c0.z * oz,
-                                                     m.c1.x * ox + m.c1.z * oz,
-                                                     m.c2.x * ox + m.c2.z * oz};
+      const Vec3<R> local =
+          f.centre_local +
+          Vec3<R>{m.c0.x * ox + m.c0.z * oz, m.c1.x * ox + m.c1.z * oz, m.c2.x * ox + m.c2.z * oz};
       const int k = j * n + i;
-      const bool inside = c.volume_ul > 0 &&
-                          Container_Contains(c.geometry, Container_FromCm(c.geometry, local));
+      const bool inside =
+          c.volume_ul > 0 && Container_Contains(c.geometry, Container_FromCm(c.geometry, local));
       R d = deepest;
       if (up.y > Lit<R>(0.05)) d = Min(deepest, (local.y + c.half_height) / up.y);
       f.wet[k] = inside && d > zero ? 1 : 0;
@@ -139,22 +139,29 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
     depth[k] = Tanh(f.wavenumber * depth[k]) / f.wavenumber;
     longest = Max(longest, depth[k]);
   }
+  // A round section drawn in square cells: the staircase wall lowers the first mode's
+  // frequency by about 0.19 cell / a (measured against the exact disc at 8, 16 and 32 cells
+  // across: 5 %, 2.4 %, 1.2 % low); the wave speed is raised by as much to cancel it.
+  const R boost =
+      c.shape == Shape::kBox ? FromInt<R>(1) : FromInt<R>(1) + Lit<R>(0.19) * f.cell / f.radius;
   // Sub-steps: the fastest cell's Courant number c dt_s / cell within wave_courant.
-  const R c_max = Sqrt(g * longest);
+  const R c_max = Sqrt(g * longest) * boost;
   const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.7));
   const R needed = c_max * w.dt_ / (f.cell * courant);
   int sub = 1;
   while (sub < kMaxSubsteps && FromInt<R>(sub) < needed) ++sub;
   f.substeps = sub;
   const R step_over_cell = w.dt_ / FromInt<R>(sub) / f.cell;
-  const R factor = g * step_over_cell * step_over_cell;
+  const R factor = g * step_over_cell * step_over_cell * boost * boost;
   const R limit = courant * courant;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const int k = j * n + i;
       R kx{}, kzv{};
-      if (f.wet[k] && i + 1 < n && f.wet[k + 1]) kx = Min(limit, factor * Min(depth[k], depth[k + 1]));
-      if (f.wet[k] && j + 1 < n && f.wet[k + n]) kzv = Min(limit, factor * Min(depth[k], depth[k + n]));
+      if (f.wet[k] && i + 1 < n && f.wet[k + 1])
+        kx = Min(limit, factor * Min(depth[k], depth[k + 1]));
+      if (f.wet[k] && j + 1 < n && f.wet[k + n])
+        kzv = Min(limit, factor * Min(depth[k], depth[k + n]));
       f.kx[k] = kx;
       f.qx[k] = kx > zero ? f.qx[k] : 0;
       depth[k] = kzv;  // f.kz[k]: the scratch depth of cell k is no longer needed
@@ -179,17 +186,22 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
   // and turbulence); the cell's four faces carry it out to its neighbours, so no volume is
   // made. A crater never goes deeper than half the depth or half a cell: a stream that keeps
   // landing holds a dip of that depth and sends ripples out from it.
+  // A layer thinner than a cell carries a landing's momentum off as a sheet (a hydraulic
+  // jump), not as waves: the kick falls with its depth, and below a quarter cell there is none.
+  if (!(f->depth > f->cell * Lit<R>(0.25))) return;
   const R deep = Max(f->depth, f->cell);
   const R down = Min(Max(R(), -velocity.y), FromInt<R>(kMaxSpeedCmS));
   const R column = f->cell * f->cell * deep;
   const R volume = FromMicrolitres<R>(ul);
-  const R speed = down * (volume / (volume + column)) * w.params_.impact_factor;
+  const R speed = down * (volume / (volume + column)) * w.params_.impact_factor *
+                  Min(FromInt<R>(1), f->depth / f->cell);
   const R kick = speed * w.dt_ / FromInt<R>(f->substeps) / FromInt<R>(4);
   // Shared among the four cells round the landing point by their bilinear weights, so that
   // the ring starts where the liquid landed, not at a cell's centre.
   const int n = f->n;
   const R half = FromInt<R>(n) * Lit<R>(0.5) - Lit<R>(0.5);
-  const R fi = (point.x - f->centre.x) / f->cell + half, fj = (point.z - f->centre.z) / f->cell + half;
+  const R fi = (point.x - f->centre.x) / f->cell + half,
+          fj = (point.z - f->centre.z) / f->cell + half;
   const int i0 = waves_detail::FloorInt(fi), j0 = waves_detail::FloorInt(fj);
   const R ti = fi - FromInt<R>(i0), tj = fj - FromInt<R>(j0), one = FromInt<R>(1);
   for (int dj = 0; dj < 2; ++dj) {
@@ -304,7 +316,8 @@ void WorldPhases<R>::Waves(W& w) {
         }
       }
     }
-    if (moving == 0 && ox == 0 && oz == 0 && f.bumps == 0) f.asleep = true;  // at rest until excited again
+    if (moving == 0 && ox == 0 && oz == 0 && f.bumps == 0)
+      f.asleep = true;  // at rest until excited again
 
     // Crests above the rim spill (the overflow phase emits them), and no cell shows liquid
     // above the rim. The rim's plane over the grid: y_rim(x, z) from its centre and axis.
@@ -319,6 +332,14 @@ void WorldPhases<R>::Waves(W& w) {
       // max(0, u + S - gap) = S wet, found by bisection (Over(S) - S wet falls as S grows),
       // and every cell ends at min(u + S, gap), with the last units of rounding put into
       // cells below the rim: the sum is kept exactly, and no cell is above its rim.
+      // No trough below the bottom (a thin layer): the cell is held at 90 % of the depth,
+      // and what that adds is taken back from all the cells.
+      const int32_t floor = -ToUnits(f.depth * Lit<R>(0.9));
+      int64_t lifted = 0;
+      for (int k = 0; k < cells; ++k) {
+        if (f.wet[k] && f.u[k] < floor) lifted += floor - f.u[k], f.u[k] = floor;
+      }
+      Rebalance(f, lifted);
       auto gap_at = [&](int k) {
         return ToUnits(gap0 + gx * CellOffset(f, k % n) + gz * CellOffset(f, k / n));
       };
@@ -384,8 +405,7 @@ void WorldPhases<R>::Waves(W& w) {
         f.spill_point = {x, f.centre.y + gap0 + gx * CellOffset(f, wi) + gz * CellOffset(f, wj), z};
         Vec3<R> out = f.spill_point - rim;
         out.y = zero;
-        f.spill_velocity =
-            LimitSpeed(SatAdd(v_surface, Normalize(out) * w.params_.spill_speed));
+        f.spill_velocity = LimitSpeed(SatAdd(v_surface, Normalize(out) * w.params_.spill_speed));
         f.asleep = false;
       }
     }
@@ -393,9 +413,9 @@ void WorldPhases<R>::Waves(W& w) {
   (void)g;
 }
 
-#define SHIZUKU_X(R)                                                                       \
-  template void WorldPhases<R>::RefreshSurface(World<R>&, int);                            \
-  template void WorldPhases<R>::Impact(World<R>&, int, Vec3<R>, Vec3<R>, int64_t);         \
+#define SHIZUKU_X(R)                                                               \
+  template void WorldPhases<R>::RefreshSurface(World<R>&, int);                    \
+  template void WorldPhases<R>::Impact(World<R>&, int, Vec3<R>, Vec3<R>, int64_t); \
   template void WorldPhases<R>::Waves(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

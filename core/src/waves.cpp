@@ -80,8 +80,8 @@ WaveFigures<R> WaveField_Figures(const WaveField<R>& f) {
   return out;
 }
 
-#define SHIZUKU_X(R)                                                  \
-  template R WaveField_HeightAt<R>(const WaveField<R>&, R, R);         \
+#define SHIZUKU_X(R)                                           \
+  template R WaveField_HeightAt<R>(const WaveField<R>&, R, R); \
   template WaveFigures<R> WaveField_Figures<R>(const WaveField<R>&);
 SHIZUKU_X(Fixed)
 SHIZUKU_X(float)

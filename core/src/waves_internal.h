@@ -72,7 +72,9 @@ R Tanh(R x) {
 }
 
 /// The largest integer not above x (|x| < 2^30).
-inline int FloorInt(Fixed x) { return x.Floor(); }
+inline int FloorInt(Fixed x) {
+  return x.Floor();
+}
 inline int FloorInt(float x) {
   const int t = static_cast<int>(x);
   return static_cast<float>(t) > x ? t - 1 : t;

@@ -120,7 +120,8 @@ static size_t SurfaceBytes(const SceneDesc& d) {
   size_t n = Arena::BytesFor<WaveField<R>>(1);
   n += 3 * Arena::BytesFor<int32_t>(cells) + 2 * Arena::BytesFor<R>(cells);
   n += Arena::BytesFor<uint8_t>(cells);
-  if ((d.features & kFeatureVortex) != 0) n += Arena::BytesFor<int32_t>(cells) + Arena::BytesFor<int32_t>(3 * cells);
+  if ((d.features & kFeatureVortex) != 0)
+    n += Arena::BytesFor<int32_t>(cells) + Arena::BytesFor<int32_t>(3 * cells);
   return n;
 }
 
@@ -292,7 +293,8 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
         f->u[k] = f->qx[k] = f->qz[k] = 0;
         f->kx[k] = f->kz[k] = R();
         f->wet[k] = 0;
-        if (f->ref != nullptr) f->ref[k] = f->scratch[k] = f->scratch[k + cells] = f->scratch[k + 2 * cells] = 0;
+        if (f->ref != nullptr)
+          f->ref[k] = f->scratch[k] = f->scratch[k + cells] = f->scratch[k + 2 * cells] = 0;
       }
       containers_[i].surface = f;
     }

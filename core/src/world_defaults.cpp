@@ -100,7 +100,7 @@ ModelParams<R> World_DefaultParams() {
   // wall and contact-line damping; docs/model.md).
   p.wave_courant = Lit<R>(0.5);
   p.wave_decay = Lit<R>(3.0);
-  p.impact_factor = Lit<R>(0.5);
+  p.impact_factor = Lit<R>(0.15);
   p.rod_drag = Lit<R>(1.2);
   p.viscosity = Lit<R>(0.01);
   p.core_time = Lit<R>(0.5);

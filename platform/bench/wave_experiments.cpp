@@ -1,8 +1,8 @@
 // Experiments with closed-form answers on the surface waves and the vortex (wave_experiments.h).
 #include "platform/bench/wave_experiments.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -54,20 +54,28 @@ void Key(std::string* out, double t, double x, double y, double z) {
   *out += line;
 }
 
-// The frequency of a signal from its zero crossings about its mean (linear interpolation).
+// The frequency of a signal from its zero crossings about its mean (linear interpolation),
+// with hysteresis: a crossing counts once the signal has been beyond a fifth of its largest
+// excursion on the other side, so that ripples riding on the slosh add no crossings.
 double CrossingHz(const std::vector<double>& v, double dt) {
-  double mean = 0;
+  double mean = 0, peak = 0;
   for (double x : v) mean += x;
   mean /= v.empty() ? 1 : static_cast<double>(v.size());
-  double first = -1, last = -1;
-  int crossings = 0;
+  for (double x : v) peak = std::max(peak, std::fabs(x - mean));
+  const double band = 0.2 * peak;
+  double first = -1, last = -1, pending = -1;
+  int crossings = 0, side = 0;  // side: +1 or -1 once the signal has left the band
   for (size_t i = 1; i < v.size(); ++i) {
     const double a = v[i - 1] - mean, b = v[i] - mean;
-    if ((a < 0) != (b < 0) && a != b) {
-      const double t = (static_cast<double>(i - 1) + a / (a - b)) * dt;
-      if (first < 0) first = t;
-      last = t;
-      ++crossings;
+    if ((a < 0) != (b < 0) && a != b) pending = (static_cast<double>(i - 1) + a / (a - b)) * dt;
+    const int now = b > band ? 1 : b < -band ? -1 : 0;
+    if (now != 0 && now != side) {
+      if (side != 0 && pending >= 0) {
+        if (first < 0) first = pending;
+        last = pending;
+        ++crossings;
+      }
+      side = now;
     }
   }
   if (crossings < 3 || last <= first) return 0;
@@ -162,17 +170,24 @@ SloshResult Slosh_Box(double length, double width, double depth, const WaveKnobs
   return Shake<R>(std::string(head) + ShakeTrack("tank", y, hz, 0.1, 1.0), 1.0, hz, k);
 }
 
-// The time (s, from the first sample) of a ring's front in a signal: the zero crossing that
-// follows its leading crest (the first excursion beyond a tenth of the largest |value|).
+// The time (s, from the first sample) a ring's front reaches a point. A landing presses the
+// surface down and pushes the liquid aside: the ring is a crest (the crater's rim, a cell or
+// so ahead of the front) followed by a trough, and the front itself is the zero crossing
+// between them. Without a leading crest (beyond a tenth of the largest |value|) the front
+// is the trough's onset: where it first passes that tenth (linear interpolation).
 double FrontTime(const std::vector<double>& v, double dt) {
   double peak = 0;
   for (double x : v) peak = std::max(peak, std::fabs(x));
-  size_t i = 0;
-  while (i < v.size() && std::fabs(v[i]) < 0.1 * peak) ++i;
-  if (i >= v.size()) return 0;
-  const bool positive = v[i] > 0;
+  const double level = 0.1 * peak;
+  size_t i = 1;
+  while (i < v.size() && std::fabs(v[i]) < level) ++i;
+  if (i >= v.size() || peak == 0) return 0;
+  if (v[i] < 0) {
+    const double a = std::fabs(v[i - 1]), b = std::fabs(v[i]);
+    return (static_cast<double>(i - 1) + (b > a ? (level - a) / (b - a) : 0)) * dt;
+  }
   for (++i; i < v.size(); ++i) {
-    if ((v[i] > 0) != positive) {
+    if (v[i] < 0) {
       const double a = v[i - 1], b = v[i];
       return (static_cast<double>(i - 1) + a / (a - b)) * dt;
     }
@@ -210,7 +225,8 @@ RippleResult Ripple_Speed(double length, double width, double depth, const WaveK
     far.push_back(ToDouble(WaveField_HeightAt(f, Lit<R>(far_x), R())));
   }
   const double dt = 1.0 / k.step_hz;
-  const double t_wall = FrontTime(wall, dt), t_near = FrontTime(near, dt), t_far = FrontTime(far, dt);
+  const double t_wall = FrontTime(wall, dt), t_near = FrontTime(near, dt),
+               t_far = FrontTime(far, dt);
   out.measured_cm_s = t_wall > 0 ? (length / 2) / t_wall : 0;
   out.probes_cm_s = t_far > t_near ? (far_x - near_x) / (t_far - t_near) : 0;
   return out;
@@ -223,13 +239,13 @@ VortexResult Vortex_Stir(double radius, double depth, double orbit, double turns
   const double height = depth + 4, rod_length = depth + 6;
   const double rod_y = 0.3 + 0.5 + rod_length / 2;  // its foot 0.5 cm above the bottom
   char head[768];
-  std::snprintf(head, sizeof head,
-                "[scene]\nfeatures = waves vortex\n[container glass]\nshape = cylinder\n"
-                "radius = %.4f\nheight = %.4f\nwall = 0.3\nposition = 0 %.4f 0\nvolume = %.4f\n"
-                "[rod stirrer]\nradius = 0.3\nlength = %.4f\nposition = %.4f %.4f 0\nmovable = yes\n"
-                "[track stirrer]\n",
-                radius, height, height / 2 + 0.3, kPi * radius * radius * depth, rod_length,
-                orbit, rod_y);
+  std::snprintf(
+      head, sizeof head,
+      "[scene]\nfeatures = waves vortex\n[container glass]\nshape = cylinder\n"
+      "radius = %.4f\nheight = %.4f\nwall = 0.3\nposition = 0 %.4f 0\nvolume = %.4f\n"
+      "[rod stirrer]\nradius = 0.3\nlength = %.4f\nposition = %.4f %.4f 0\nmovable = yes\n"
+      "[track stirrer]\n",
+      radius, height, height / 2 + 0.3, kPi * radius * radius * depth, rod_length, orbit, rod_y);
   std::string text = head;
   const int keys = static_cast<int>(seconds * turns_per_s * 12);
   for (int i = 0; i <= keys; ++i) {
@@ -240,7 +256,13 @@ VortexResult Vortex_Stir(double radius, double depth, double orbit, double turns
   if (!run.ok) return out;
   World<R>& w = run.world;
   const int stir = static_cast<int>(seconds * k.step_hz);
-  for (int s = 0; s < stir; ++s) w.Step();
+  double surface = 0;
+  for (int s = 0; s < stir; ++s) {
+    w.Step();
+    const WaveField<R>& f = *w.surface(0);
+    if (s >= stir - k.step_hz) surface -= ToDouble(WaveField_HeightAt(f, f.centre.x, f.centre.z));
+  }
+  out.surface_dip = surface / k.step_hz;
   const WaveFigures<R> f = run.Figures(0);
   out.omega = ToDouble(f.omega);
   out.core = ToDouble(f.core);
@@ -251,10 +273,10 @@ VortexResult Vortex_Stir(double radius, double depth, double orbit, double turns
   return out;
 }
 
-#define SHIZUKU_X(R)                                                                  \
-  template SloshResult Slosh_Cylinder<R>(double, double, const WaveKnobs&);           \
-  template SloshResult Slosh_Box<R>(double, double, double, const WaveKnobs&);        \
-  template RippleResult Ripple_Speed<R>(double, double, double, const WaveKnobs&);    \
+#define SHIZUKU_X(R)                                                               \
+  template SloshResult Slosh_Cylinder<R>(double, double, const WaveKnobs&);        \
+  template SloshResult Slosh_Box<R>(double, double, double, const WaveKnobs&);     \
+  template RippleResult Ripple_Speed<R>(double, double, double, const WaveKnobs&); \
   template VortexResult Vortex_Stir<R>(double, double, double, double, double, const WaveKnobs&);
 SHIZUKU_X(Fixed)
 SHIZUKU_X(float)

@@ -15,8 +15,8 @@ namespace waves_lab {
 struct WaveKnobs {
   int grid = kWaveGridDefault;  ///< cells per side
   int step_hz = 60;
-  double courant = 0.5;         ///< ModelParams::wave_courant
-  double decay = 3.0;           ///< ModelParams::wave_decay, s
+  double courant = 0.5;  ///< ModelParams::wave_courant
+  double decay = 3.0;    ///< ModelParams::wave_decay, s
 };
 
 /// The first sloshing mode of an upright cylinder of radius a holding depth h (cm):
@@ -32,8 +32,8 @@ double Rankine_DipBelowMean(double omega, double core, double radius, double g =
 struct SloshResult {
   double measured_hz;  ///< from the zero crossings of wave_x after the shaking stops
   double analytic_hz;
-  double growth;       ///< the largest |wave_x| in the last second over that in the first
-                       ///< second after release (< 1: the waves die down)
+  double growth;  ///< the largest |wave_x| in the last second over that in the first
+                  ///< second after release (< 1: the waves die down)
   int64_t ledger_error_ul;
   bool finite;
   double seconds_per_step;  ///< wall-clock cost of one step (for the bench)
@@ -58,11 +58,13 @@ template <class R>
 RippleResult Ripple_Speed(double length, double width, double depth, const WaveKnobs& k);
 
 struct VortexResult {
-  double omega;         ///< rad/s, reported at the end of the stirring
-  double core;          ///< cm
-  double dip;           ///< cm, reported
-  double rankine_dip;   ///< cm, Rankine_DipBelowMean for that omega and core
-  double omega_after;   ///< rad/s, 4 s after the rod stopped
+  double omega;        ///< rad/s, reported at the end of the stirring
+  double core;         ///< cm
+  double dip;          ///< cm, reported
+  double rankine_dip;  ///< cm, Rankine_DipBelowMean for that omega and core
+  double surface_dip;  ///< cm, the drawn surface's depth at the axis below the resting
+                       ///< level (waves included), mean over the last second of stirring
+  double omega_after;  ///< rad/s, 4 s after the rod stopped
 };
 /// A rod of radius 0.3 cm circling at `turns_per_s` on an orbit of `orbit` cm in a glass of
 /// `radius` holding `depth` cm, for `seconds`, then stopping.

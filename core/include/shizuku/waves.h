@@ -42,29 +42,29 @@ constexpr int kWaveUnitShift = 20;
 /// One container's surface (World<R>::surface). Read-only outside the core.
 template <class R>
 struct WaveField {
-  int n;                ///< cells per side (the scene's wave_grid)
-  R cell;               ///< cm, side of a cell
-  Vec3<R> centre;       ///< world point on the resting surface at the grid's centre (the
-                        ///< vortex's axis): cell (i, j) is centred at x = centre.x + (i + 1/2
-                        ///< - n/2) cell, z likewise with j
-  Vec3<R> centre_local; ///< the same point in the container's frame (cm)
-  int32_t* u;           ///< n*n displacements, index j*n + i (2^-20 cm)
-  int32_t* qx;          ///< flux from cell (i, j) to (i+1, j), per sub-step (2^-20 cm)
-  int32_t* qz;          ///< flux from cell (i, j) to (i, j+1)
-  R* kx;                ///< squared Courant number of each +x face (0: closed)
-  R* kz;                ///< the same for each +z face
-  int32_t* ref;         ///< the vortex's surface (zero mean over the wet cells); with vortex
-  int32_t* scratch;     ///< 3 n*n, for carrying the waves round with the swirl; with vortex
-  uint8_t* wet;         ///< 1: the cell holds liquid
+  int n;                 ///< cells per side (the scene's wave_grid)
+  R cell;                ///< cm, side of a cell
+  Vec3<R> centre;        ///< world point on the resting surface at the grid's centre (the
+                         ///< vortex's axis): cell (i, j) is centred at x = centre.x + (i + 1/2
+                         ///< - n/2) cell, z likewise with j
+  Vec3<R> centre_local;  ///< the same point in the container's frame (cm)
+  int32_t* u;            ///< n*n displacements, index j*n + i (2^-20 cm)
+  int32_t* qx;           ///< flux from cell (i, j) to (i+1, j), per sub-step (2^-20 cm)
+  int32_t* qz;           ///< flux from cell (i, j) to (i, j+1)
+  R* kx;                 ///< squared Courant number of each +x face (0: closed)
+  R* kz;                 ///< the same for each +z face
+  int32_t* ref;          ///< the vortex's surface (zero mean over the wet cells); with vortex
+  int32_t* scratch;      ///< 3 n*n, for carrying the waves round with the swirl; with vortex
+  uint8_t* wet;          ///< 1: the cell holds liquid
   int wet_count;
-  int substeps;         ///< sub-steps per world step
-  R depth;              ///< cm, the liquid's depth below the grid's centre
-  R wavenumber;         ///< 1/cm, k of the first sloshing mode
-  Mat3<R> built_rotation;  ///< the rotation the mask and coefficients were built for
-  R built_level;           ///< cm, the level they were built for
+  int substeps;              ///< sub-steps per world step
+  R depth;                   ///< cm, the liquid's depth below the grid's centre
+  R wavenumber;              ///< 1/cm, k of the first sloshing mode
+  Mat3<R> built_rotation;    ///< the rotation the mask and coefficients were built for
+  R built_level;             ///< cm, the level they were built for
   Vec3<R> surface_velocity;  ///< cm/s, the resting surface's centre at the previous step
   Vec3<R> pending_dv;        ///< cm/s of its change not yet felt (at most 10 g a step)
-  bool asleep;          ///< every u and q is zero and nothing excites it: no work
+  bool asleep;               ///< every u and q is zero and nothing excites it: no work
   // Pressure under bodies crossing the surface this step (phase_vortex.cpp): cell k's
   // equilibrium is raised by bump_units (ahead of a body) or lowered (behind it).
   int bumps;
@@ -72,13 +72,13 @@ struct WaveField {
   int32_t bump_units[8];
   // The vortex (with `vortex`): angular speed and core radius of a Rankine vortex about the
   // grid's centre.
-  R omega;              ///< rad/s
-  R core;               ///< cm
-  R dip;                ///< cm, the vortex's surface at its axis below the resting level
-  R radius;             ///< cm, the radius of a disc of the wet cells' area
+  R omega;   ///< rad/s
+  R core;    ///< cm
+  R dip;     ///< cm, the vortex's surface at its axis below the resting level
+  R radius;  ///< cm, the radius of a disc of the wet cells' area
   // Figures over the run.
-  int64_t max_abs;      ///< the largest |u - ref| so far (2^-20 cm)
-  int64_t spilled_ul;   ///< µL that crests have spilled over the rim so far
+  int64_t max_abs;     ///< the largest |u - ref| so far (2^-20 cm)
+  int64_t spilled_ul;  ///< µL that crests have spilled over the rim so far
   // A crest above the rim this step (emitted by the overflow phase): µL, where, how fast.
   int64_t spill_ul;
   Vec3<R> spill_point;
@@ -93,12 +93,12 @@ R WaveField_HeightAt(const WaveField<R>& f, R x, R z);
 /// Figures of one surface, for reports and traces (cm; omega rad/s).
 template <class R>
 struct WaveFigures {
-  R rms;         ///< RMS over the wet cells of the waves (u - ref: without the vortex's dip)
-  R max;         ///< the largest |u - ref| so far
-  R at_x_wall;   ///< u at the inner wall on the world +x side of the grid's centre
-  R omega;       ///< the vortex's angular speed
-  R core;        ///< its core radius
-  R dip;         ///< the vortex's surface at its axis below the resting level (ref, >= 0)
+  R rms;        ///< RMS over the wet cells of the waves (u - ref: without the vortex's dip)
+  R max;        ///< the largest |u - ref| so far
+  R at_x_wall;  ///< u at the inner wall on the world +x side of the grid's centre
+  R omega;      ///< the vortex's angular speed
+  R core;       ///< its core radius
+  R dip;        ///< the vortex's surface at its axis below the resting level (ref, >= 0)
 };
 template <class R>
 WaveFigures<R> WaveField_Figures(const WaveField<R>& f);

@@ -91,7 +91,7 @@ struct ContainerState {
   const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
   uint16_t track_count;
   bool movable;
-  WaveField<R>* surface;       ///< into the world buffer, with `waves` or `vortex`; else null
+  WaveField<R>* surface;  ///< into the world buffer, with `waves` or `vortex`; else null
 };
 
 /// A stirring rod (`[rod NAME]`): a solid cylinder of `radius` and `length` along its local
@@ -100,15 +100,15 @@ struct ContainerState {
 template <class R>
 struct RodState {
   char name[kNameCapacity];
-  R radius, length;            ///< cm
+  R radius, length;  ///< cm
   Pose<R> pose;
-  Mat3<R> rotation;            ///< local to world
+  Mat3<R> rotation;  ///< local to world
   Mat3<R> previous_rotation;
-  Vec3<R> velocity;            ///< cm/s, of its centre
-  int8_t in_container;         ///< the container whose liquid's surface it crosses, or kNotDipped
-  Vec3<R> at_surface;          ///< where its axis crosses that surface (world, cm)
-  Vec3<R> surface_velocity;    ///< cm/s, that point's horizontal velocity
-  R immersed;                  ///< cm, its length below that surface (vertical)
+  Vec3<R> velocity;          ///< cm/s, of its centre
+  int8_t in_container;       ///< the container whose liquid's surface it crosses, or kNotDipped
+  Vec3<R> at_surface;        ///< where its axis crosses that surface (world, cm)
+  Vec3<R> surface_velocity;  ///< cm/s, that point's horizontal velocity
+  R immersed;                ///< cm, its length below that surface (vertical)
   bool input_driven;
   bool pose_pending;
   Pose<R> pending;
@@ -168,12 +168,12 @@ struct ModelParams {
   R spread;                 ///< cm: random spread R(t) of conventional particles per step
   int container_nodes;      ///< Gauss nodes per cut frustum of the container functions, 2..8
   // Surface waves and the vortex (waves.h), with `waves` or `vortex`.
-  R wave_courant;      ///< the largest Courant number c dt / cell a sub-step may have (< 0.707)
-  R wave_decay;        ///< s: waves' amplitude falls by 1/e in this time (damping)
-  R impact_factor;     ///< fraction of a landing's momentum that makes waves
-  R rod_drag;          ///< C_d of a stirring rod (a cylinder across a flow: about 1.2)
-  R viscosity;         ///< cm^2/s: the liquid's kinematic viscosity (water 0.01): spin-down
-  R core_time;         ///< s: the vortex's core radius follows the stirrer's orbit this fast
+  R wave_courant;   ///< the largest Courant number c dt / cell a sub-step may have (< 0.707)
+  R wave_decay;     ///< s: waves' amplitude falls by 1/e in this time (damping)
+  R impact_factor;  ///< fraction of a landing's momentum that makes waves
+  R rod_drag;       ///< C_d of a stirring rod (a cylinder across a flow: about 1.2)
+  R viscosity;      ///< cm^2/s: the liquid's kinematic viscosity (water 0.01): spin-down
+  R core_time;      ///< s: the vortex's core radius follows the stirrer's orbit this fast
 };
 template <class R>
 ModelParams<R> World_DefaultParams();

@@ -1,0 +1,15 @@
+// Built-in scene texts kept in files of their own (private to core/src).
+#pragma once
+
+#include <cstddef>
+
+namespace shizuku {
+namespace builtin {
+
+extern const char kSlosh[];
+extern const char kRipple[];
+extern const char kStir[];
+extern const size_t kSloshLength, kRippleLength, kStirLength;
+
+}  // namespace builtin
+}  // namespace shizuku
