@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -207,6 +208,84 @@ TYPED_TEST(WavesTest, ASceneWithoutWavesPaysNothingAndWithThemPaysTheGrid) {
   EXPECT_GE(per, cells * (3 * 4 + 2 * sizeof(R) + 1));
   EXPECT_LE(per, cells * (3 * 4 + 2 * sizeof(R) + 1) + sizeof(WaveField<R>) + 64);
   EXPECT_LE(with, 64u * 1024u) << "lab with waves within 64 KiB";
+}
+
+}  // namespace
+}  // namespace shizuku
+
+namespace shizuku {
+namespace {
+
+// Runs `text` for `seconds` and returns the largest wave RMS of container 0 (cm), checking
+// the ledger and the zero mean at every step.
+template <class R>
+double LargestRms(const char* text, double seconds) {
+  static SceneDesc desc;
+  SceneStatus st{};
+  EXPECT_TRUE(Scene_Parse(text, std::strlen(text), "t.scene", &desc, &st)) << st.message;
+  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64);
+  static World<R> w;
+  EXPECT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  double largest = 0;
+  for (int s = 0; s < static_cast<int>(seconds * desc.step_hz); ++s) {
+    w.Step();
+    EXPECT_EQ(w.Ledger().error_ul, 0);
+    const WaveField<R>& f = *w.surface(0);
+    int64_t sum = 0;
+    for (int k = 0; k < f.n * f.n; ++k) sum += f.wet[k] ? f.u[k] : 0;
+    EXPECT_EQ(sum, 0);
+    largest = std::max(largest, ToDouble(WaveField_Figures(f).rms));
+  }
+  return largest;
+}
+
+TYPED_TEST(WavesTest, FastTiltingAndALandingStreamMakeWavesWithoutVolume) {
+  // A glass tipped 20 degrees in 0.1 s and held.
+  const double tilt = LargestRms<TypeParam>(R"(
+[scene]
+features = waves
+[container glass]
+shape = cylinder
+radius = 4
+height = 12
+position = 0 6.2 0
+volume = 300
+movable = yes
+[track glass]
+0    0 6.2 0  0 0 0
+0.5  0 6.2 0  0 0 0
+0.6  0 6.2 0 20 0 0
+)", 2.0);
+  // The same glass upright under a tap: the stream's landing makes ripples.
+  const double tap = LargestRms<TypeParam>(R"(
+[scene]
+features = waves
+[container glass]
+shape = cylinder
+radius = 4
+height = 12
+position = 0 6.2 0
+volume = 300
+[source tap]
+position = 1 25 0
+rate = 40
+open = 0-1.5
+)", 2.0);
+  // Held still, nothing moves.
+  const double still = LargestRms<TypeParam>(R"(
+[scene]
+features = waves
+[container glass]
+shape = cylinder
+radius = 4
+height = 12
+position = 0 6.2 0
+volume = 300
+)", 1.0);
+  std::printf("largest rms: fast tilt %.4f cm, tap %.4f cm, still %.4f cm\n", tilt, tap, still);
+  EXPECT_GT(tilt, 0.01);
+  EXPECT_GT(tap, 0.005);
+  EXPECT_EQ(still, 0.0);
 }
 
 }  // namespace

@@ -251,9 +251,11 @@ void WorldPhases<R>::Waves(W& w) {
     f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
     if (f.wet_count == 0) continue;
 
-    // The container's own acceleration at the surface's centre (its track or input moving
-    // it, or tilting it fast) tilts the surface's equilibrium by -a / g.
-    const Vec3<R> arm = f.centre_local;
+    // The container's own acceleration (its track or input moving it, or tilting it fast)
+    // tilts the surface's equilibrium by -a / g.
+    // The liquid's body moves with the point half its depth below the surface's centre: a
+    // glass tipped fast about a point above that swings the liquid sideways.
+    const Vec3<R> arm = f.centre_local - c.up_local * (f.depth * Lit<R>(0.5));
     const Vec3<R> v_surface = SatAdd(
         c.velocity, SatScale(c.rotation * arm - c.previous_rotation * arm, FromInt<R>(w.step_hz_)));
     // A velocity change is felt as an acceleration of at most 10 g: a jump (a track's key,
