@@ -1,14 +1,16 @@
 // libFuzzer target: a world stepping a fuzzed scene under fuzzed input. The ledger must
 // balance after every step (error 0, nothing negative), and in float and double nothing
-// may become NaN or infinite. Built with SHIZUKU_FIXED_TRAP, so any wrapping Q16.16
+// may become NaN or infinite. With `waves` or `vortex`, every surface keeps its displacements
+// summing to exactly zero over its wet cells and shows no liquid above its rim. Built with SHIZUKU_FIXED_TRAP, so any wrapping Q16.16
 // operation traps too.
 //
 // Input: byte 0 chooses the scalar type (bits 0-1: Fixed, Fixed, float, double) and the pools
 // (bit 2: tiny pools, see Run); then the scene's text
 // up to the first NUL byte; then commands, one byte each with its arguments:
 //   op % 4 == 0  step 1 + op / 4 times (1..64)
-//   op % 4 == 1  pose I: container I (a byte) takes 3 positions and 3 angles (int32 each,
-//                little-endian, spread over an input log's ranges: Spread)
+//   op % 4 == 1  pose I: container I (a byte; with bit 7 set, rod I & 127) takes 3
+//                positions and 3 angles (int32 each, little-endian, spread over an input
+//                log's ranges: Spread)
 //   op % 4 == 2  tap I open|closed (bit 0 of the next byte after I)
 //   op % 4 == 3  nudge I: container I moves by 3 int8 mm and turns by 3 int8 degrees
 // Commands go through Input_Apply, the path of the demo's input and of replayed logs. A run
@@ -94,6 +96,30 @@ void CheckWorld(const World<R>& w) {
   for (uint16_t s = 1; s <= w.grains().capacity(); ++s) {
     if (w.grains().AliveAt(s)) FUZZ_CHECK(Finite(w.grains().At(s).position));
   }
+  for (int i = 0; i < w.container_count(); ++i) {
+    const WaveField<R>* f = w.surface(i);
+    if (f == nullptr) continue;
+    int64_t sum = 0;
+    for (int k = 0; k < f->n * f->n; ++k) sum += f->wet[k] ? f->u[k] : 0;
+    FUZZ_CHECK(sum == 0);
+    const WaveFigures<R> fig = WaveField_Figures(*f);
+    FUZZ_CHECK(Finite(fig.rms) && Finite(fig.omega) && Finite(fig.dip) && Finite(f->omega));
+    // No wet cell above the rim's plane (when the rim faces up), to a tenth of a millimetre.
+    const ContainerState<R>& c = w.container(i);
+    const Vec3<R> axis = c.rotation.c1;
+    if (!(ToDouble(axis.y) > 0.1)) continue;
+    const Vec3<R> rim = c.pose.position + axis * c.half_height;
+    for (int k = 0; k < f->n * f->n; ++k) {
+      if (!f->wet[k]) continue;
+      const double x = ToDouble(f->centre.x) + (k % f->n + 0.5 - f->n / 2.0) * ToDouble(f->cell);
+      const double z = ToDouble(f->centre.z) + (k / f->n + 0.5 - f->n / 2.0) * ToDouble(f->cell);
+      const double y = ToDouble(f->centre.y) + f->u[k] / static_cast<double>(1 << kWaveUnitShift);
+      const double above = ToDouble(axis.x) * (x - ToDouble(rim.x)) +
+                           ToDouble(axis.y) * (y - ToDouble(rim.y)) +
+                           ToDouble(axis.z) * (z - ToDouble(rim.z));
+      FUZZ_CHECK(above <= 0.01 + 1e-3 * (std::fabs(x) + std::fabs(z)));
+    }
+  }
 }
 
 uint16_t AtMost(uint16_t v, uint16_t cap) {
@@ -136,7 +162,8 @@ void Run(const SceneDesc& desc, bool small_pools, Reader commands) {
         continue;
       case 1: {
         if (!commands.Byte(&index)) break;
-        r.kind = InputKind::kPose;
+        r.kind = (index & 128) != 0 ? InputKind::kRodPose : InputKind::kPose;
+        index &= 127;
         int32_t v[6];
         bool all = true;
         for (int32_t& x : v) all = all && commands.Int32(&x);
