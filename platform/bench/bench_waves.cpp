@@ -10,9 +10,10 @@
 //          per step; bytes of the glass's surface (slosh's world with `waves` less without).
 //  errors  (wave_experiments.h) the first sloshing mode's frequency of a cylinder (a 4, h 8) and
 //          of a box (L 20 x 10, h 5) against linear theory, a ripple's speed in a 1 cm tray
-//          (30 x 20) against sqrt(g d), a stirred glass's dip against the Rankine vortex
-//          (Vortex_Stir(4, 8, 2, 2, 8)), and the 1/e time of the slosh's amplitude envelope
-//          against wave_decay (MeasureDecay below).
+//          (30 x 20) against sqrt(g d) (arrival at the wall; between two probes), a stirred
+//          glass's dip (reported; the drawn surface at the axis) against the Rankine vortex of
+//          its omega and core (Vortex_Stir(4, 8, 2, 2, 8)), and the `slosh` scene's frequency and
+//          the 1/e time of its amplitude envelope against wave_decay (MeasureSlosh below).
 //  lab     `lab` (which lists waves) as it is and with `waves` removed from its features, in
 //          turn (interleaved): step medians, their ratio (target <= 2x), the world's bytes with
 //          and without (target <= 64 KiB), for each scalar type.
@@ -245,11 +246,14 @@ struct Errors {
   int64_t ledger_error_ul = 0;
   bool finite = true;
   double ripple_probes_cm_s = 0;
-  SloshFit slosh;  ///< the built-in slosh's frequency and decay
+  double surface_dip_cm = 0;  ///< the drawn surface at the vortex's axis
+  SloshFit slosh;             ///< the built-in slosh's frequency and decay
 };
 
+/// (measured / ref - 1) in %; NaN when nothing was measured (an experiment gives 0 when its
+/// signal never showed what it looks for, such as a ripple's front).
 double RelPercent(double measured, double ref) {
-  return ref != 0 ? (measured / ref - 1.0) * 100.0 : 0.0;
+  return ref != 0 && measured != 0 ? (measured / ref - 1.0) * 100.0 : std::nan("");
 }
 
 template <class R>
@@ -274,6 +278,7 @@ Errors ErrorsOf(const SceneDesc& slosh, const WaveKnobs& k) {
   e.ledger_error_ul = std::max(std::llabs(c.ledger_error_ul), std::llabs(b.ledger_error_ul));
   e.finite = c.finite && b.finite;
   e.ripple_probes_cm_s = r.probes_cm_s;
+  e.surface_dip_cm = v.surface_dip;
   e.slosh = MeasureSlosh<R>(slosh, k);
   return e;
 }
@@ -376,8 +381,10 @@ const ErrorColumn kErrorColumns[] = {
      [](const Row& r) { return RelPercent(r.e.ripple_cm_s, r.e.ripple_ref); }, true},
     {"ripple speed (probes)", "ripple probes %",
      [](const Row& r) { return RelPercent(r.e.ripple_probes_cm_s, r.e.ripple_ref); }, false},
-    {"vortex dip", "vortex dip %", [](const Row& r) { return RelPercent(r.e.dip_cm, r.e.dip_ref); },
-     true},
+    {"vortex dip (reported)", "vortex dip %",
+     [](const Row& r) { return RelPercent(r.e.dip_cm, r.e.dip_ref); }, false},
+    {"vortex dip (drawn surface)", "surface dip %",
+     [](const Row& r) { return RelPercent(r.e.surface_dip_cm, r.e.dip_ref); }, true},
     {"decay 1/e time", "decay %",
      [](const Row& r) { return RelPercent(r.e.slosh.decay_s, r.k.decay); }, true},
 };
@@ -413,7 +420,7 @@ void KnobRows(const Options& o, const SceneDesc& slosh, const Knob& knob, std::v
 }
 
 std::string Signed(double v) {
-  return Fmt("%+.3g", v);
+  return std::isnan(v) ? std::string("none") : Fmt("%+.3g", v);
 }
 
 /// The scene's features as its `features` line names them.
@@ -537,18 +544,21 @@ void Waves(const Options& o, Report* report) {
   report->csv =
       "knob,setting,real,grid,step_hz,courant,decay_s,us_per_step,us_per_sim_s,substeps,"
       "surface_bytes,cylinder_hz,cylinder_ref_hz,slosh_hz,box_hz,box_ref_hz,ripple_wall_cm_s,"
-      "ripple_probes_cm_s,ripple_ref_cm_s,dip_cm,rankine_dip_cm,decay_measured_s";
+      "ripple_probes_cm_s,ripple_ref_cm_s,dip_cm,surface_dip_cm,rankine_dip_cm,decay_measured_s";
   for (const ErrorColumn& c : kErrorColumns) report->csv += "," + std::string(c.title) + " %";
   report->csv += ",cylinder_growth,box_growth,vortex_omega,vortex_core_cm,ledger_error_ul\n";
   for (const Row& r : rows) {
     report->csv += Fmt(
         "%s,%s,%s,%d,%d,%g,%g,%.6g,%.6g,%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-        "%.6g",
+        "%.6g,%.6g",
         r.knob.c_str(), r.setting.c_str(), RealText(r.real), r.k.grid, r.k.step_hz, r.k.courant,
         r.k.decay, r.us_per_step, r.us_per_second, r.substeps, r.surface_bytes, r.e.cylinder_hz,
         r.e.cylinder_ref, r.e.slosh.hz, r.e.box_hz, r.e.box_ref, r.e.ripple_cm_s,
-        r.e.ripple_probes_cm_s, r.e.ripple_ref, r.e.dip_cm, r.e.dip_ref, r.e.slosh.decay_s);
-    for (const ErrorColumn& c : kErrorColumns) report->csv += Fmt(",%.6g", c.of(r));
+        r.e.ripple_probes_cm_s, r.e.ripple_ref, r.e.dip_cm, r.e.surface_dip_cm, r.e.dip_ref,
+        r.e.slosh.decay_s);
+    for (const ErrorColumn& c : kErrorColumns) {
+      report->csv += std::isnan(c.of(r)) ? std::string(",") : Fmt(",%.6g", c.of(r));
+    }
     report->csv +=
         Fmt(",%.4g,%.4g,%.6g,%.6g,%lld\n", r.e.cylinder_growth, r.e.box_growth, r.e.vortex_omega,
             r.e.vortex_core, static_cast<long long>(r.e.ledger_error_ul));
@@ -561,8 +571,10 @@ void Waves(const Options& o, Report* report) {
       "the first sloshing mode of a cylinder (a 4, h 8: %.4f Hz; Slosh_Cylinder, and the "
       "`slosh` scene's same glass with hysteresis crossings) and of a box (L 20, h 5: %.4f Hz), "
       "a ripple's speed in a 1 cm tray against sqrt(g d) = %.2f cm/s (its arrival at the wall; "
-      "between two probes), the stirred glass's dip against the Rankine vortex of its omega "
-      "and core, and the `slosh` scene's 1/e amplitude time against wave_decay. Growth: the "
+      "between two probes), the stirred glass's dip (as reported, and the drawn surface at the "
+      "axis over the last second of stirring) against the Rankine vortex of its omega and core, "
+      "and the `slosh` scene's 1/e amplitude time against wave_decay ('none': the experiment "
+      "found nothing to time). Growth: the "
       "largest wall displacement in the third second after release over that in the first "
       "(e^(-2 / decay) = %.2f at the default). Defaults: grid %d, courant %g, decay %g s, %d Hz.\n",
       RoundsOf(o), waves_lab::Slosh_CylinderHz(4, 8), waves_lab::Slosh_BoxHz(20, 5),
@@ -604,8 +616,12 @@ void Waves(const Options& o, Report* report) {
       size_t panel = 0;
       for (const ErrorColumn& c : kErrorColumns) {
         if (!c.plotted) continue;
-        kp[panel++].points.push_back(
-            {r.setting + "/" + RealLetter(r.real), cost, std::fabs(c.of(r)), false});
+        const double e = c.of(r);
+        if (!std::isnan(e)) {  // nothing measured: no point
+          kp[panel].points.push_back(
+              {r.setting + "/" + RealLetter(r.real), cost, std::fabs(e), false});
+        }
+        ++panel;
       }
     }
     for (PlotPanel& p : kp) {
