@@ -506,9 +506,10 @@ void Lab(const Options& o, Report* report) {
              Fmt("%.3g", mean), lv.waves ? Fmt("%.2fx", ratio) : "1",
              lv.waves ? Fmt("%.2fx", mean_ratio) : "1", Fmt("%zu", bytes),
              lv.waves ? (ratio <= 2.0 ? "PASS" : "MISS") : ""});
-      report->csv +=
-          Fmt("lab,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%zu\n", RealText(kReals[r]), lv.name.c_str(),
-              median, Quantile(s, 0.99), mean, ratio, mean_ratio, bytes);
+      const std::string name =
+          lv.name.find(',') == std::string::npos ? lv.name : '"' + lv.name + '"';
+      report->csv += Fmt("lab,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%zu\n", RealText(kReals[r]),
+                         name.c_str(), median, Quantile(s, 0.99), mean, ratio, mean_ratio, bytes);
       if (v != 0) continue;  // the targets are the scene as it is
       const bool ratio_ok = ratio <= 2.0;
       report->targets.push_back(
