@@ -16,7 +16,8 @@
 //   shizuku-bench memory  [--csv FILE]
 //       bytes of every built-in scene's world per scalar type and capacity profile
 //   shizuku-bench all     [--out DIR] [--quick]
-//       everything above, CSV + SVG into DIR (default docs/data), and the targets
+//       models, scalars, knobs and memory (not waves), CSV + SVG into DIR (default
+//       docs/data), and the targets
 //
 // Every comparison runs its variants in the same process, in turn: interleaved rounds (the
 // order reversed every other round). A run is deterministic, so each step's time is taken as
