@@ -196,7 +196,8 @@ TYPED_TEST(WavesTest, ASceneWithoutWavesPaysNothingAndWithThemPaysTheGrid) {
   const size_t plain = World<R>::BufferBytes(desc);
   desc.wave_grid = kWaveGridMax;
   EXPECT_EQ(World<R>::BufferBytes(desc), plain);
-  // lab lists waves: each of its containers pays its grid, about 21 bytes a cell (Fixed).
+  // lab lists waves: each of its containers pays its grid, 21 bytes a cell in every type
+  // (a displacement, two fluxes and two Courant numbers, all int32, and a wet flag).
   ASSERT_TRUE(Scene_LoadBuiltin("lab", &desc, &st));
   const size_t with = World<R>::BufferBytes(desc);
   desc.features &= ~static_cast<uint32_t>(kFeatureWaves | kFeatureVortex);
@@ -205,8 +206,8 @@ TYPED_TEST(WavesTest, ASceneWithoutWavesPaysNothingAndWithThemPaysTheGrid) {
   const size_t per = (with - without) / static_cast<size_t>(desc.container_count);
   std::printf("lab: %zu bytes with waves, %zu without; %zu per container (%d x %d cells)\n", with,
               without, per, desc.wave_grid, desc.wave_grid);
-  EXPECT_GE(per, cells * (3 * 4 + 2 * sizeof(R) + 1));
-  EXPECT_LE(per, cells * (3 * 4 + 2 * sizeof(R) + 1) + sizeof(WaveField<R>) + 64);
+  EXPECT_GE(per, cells * (5 * 4 + 1));
+  EXPECT_LE(per, cells * (5 * 4 + 1) + sizeof(WaveField<R>) + 64);
   EXPECT_LE(with, 64u * 1024u) << "lab with waves within 64 KiB";
 }
 
@@ -255,7 +256,8 @@ movable = yes
 0    0 6.2 0  0 0 0
 0.5  0 6.2 0  0 0 0
 0.6  0 6.2 0 20 0 0
-)", 2.0);
+)",
+                                            2.0);
   // The same glass upright under a tap: the stream's landing makes ripples.
   const double tap = LargestRms<TypeParam>(R"(
 [scene]
@@ -270,7 +272,8 @@ volume = 300
 position = 1 25 0
 rate = 40
 open = 0-1.5
-)", 2.0);
+)",
+                                           2.0);
   // Held still, nothing moves.
   const double still = LargestRms<TypeParam>(R"(
 [scene]
@@ -281,7 +284,8 @@ radius = 4
 height = 12
 position = 0 6.2 0
 volume = 300
-)", 1.0);
+)",
+                                             1.0);
   std::printf("largest rms: fast tilt %.4f cm, tap %.4f cm, still %.4f cm\n", tilt, tap, still);
   EXPECT_GT(tilt, 0.01);
   EXPECT_GT(tap, 0.005);

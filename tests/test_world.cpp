@@ -165,11 +165,11 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
     uint64_t hash;
   };
   static constexpr Pin kPins[] = {
-      {"lab", UINT64_C(0x17ee9e3d8c125291)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
+      {"lab", UINT64_C(0xd948e30c98b0109e)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
-      {"slosh", UINT64_C(0x2019f2b3f5f2a3f3)},      {"ripple", UINT64_C(0xd3b8b02c5268c25f)},
-      {"stir", UINT64_C(0x617ba23f4f92c391)},
+      {"slosh", UINT64_C(0xc020312c51f6c6e7)},      {"ripple", UINT64_C(0x77763c31292c6a49)},
+      {"stir", UINT64_C(0xc90b7fd059a744b0)},
   };
   static SceneDesc desc;
   static World<Fixed> w;

@@ -32,6 +32,7 @@ seed     = 7
 duration = 12
 model    = key
 features = splash waves color
+wave_grid = 12               # the surfaces: 12 x 12 cells a container (docs/performance.md)
 
 # The beaker: carried by the track below, so it must be movable.
 [container beaker]

@@ -258,8 +258,8 @@ void WorldPhases<R>::Stir(W& w) {
     const R turn = f.omega * w.dt_;
     const R limit = Lit<R>(0.5), half_cell = f.cell * Lit<R>(0.5);
     auto wet_at = [&f](int k) { return f.wet[k] != 0; };
-    auto x_open = [&f](int k) { return f.kx[k] > R(); };
-    auto z_open = [&f](int k) { return f.kz[k] > R(); };
+    auto x_open = [&f](int k) { return f.kx[k] != 0; };
+    auto z_open = [&f](int k) { return f.kz[k] != 0; };
     // The angle turned in a step at (x, z), and its cosine and sine (series: |phi| <= 1/2).
     auto rotate = [&](R x, R z, R* cs, R* sn) {
       const R r2 = x * x + z * z;
@@ -280,7 +280,7 @@ void WorldPhases<R>::Stir(W& w) {
         f.u[k] = ClampUnits(int64_t{f.ref[k]} + SampleAt(f, wave, wet_at, ox * cs - oz * sn,
                                                          ox * sn + oz * cs, zero, zero, wave[k]));
         const R h = Lit<R>(0.5);
-        if (f.kx[k] > zero) {
+        if (f.kx[k] != 0) {
           const R x = ox + half_cell;
           rotate(x, oz, &cs, &sn);
           const R dx = x * cs - oz * sn, dz = x * sn + oz * cs;
@@ -288,7 +288,7 @@ void WorldPhases<R>::Stir(W& w) {
           const R az = FromUnits<R>(SampleAt(f, fz, z_open, dx, dz, zero, h, 0));
           f.qx[k] = ToUnits(ax * cs + az * sn);
         }
-        if (f.kz[k] > zero) {
+        if (f.kz[k] != 0) {
           const R z = oz + half_cell;
           rotate(ox, z, &cs, &sn);
           const R dx = ox * cs - z * sn, dz = ox * sn + z * cs;

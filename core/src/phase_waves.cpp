@@ -14,6 +14,7 @@ using waves_detail::FromUnits;
 using waves_detail::MulUnits;
 using waves_detail::Rebalance;
 using waves_detail::Tanh;
+using waves_detail::ToQ16;
 using waves_detail::ToUnits;
 
 namespace {
@@ -42,12 +43,84 @@ R SurfaceReach(const ContainerState<R>& c) {
   return Max(ex, ez);
 }
 
-// A flux damped over one sub-step, always towards rest (at least one unit), so that the
-// waves come to rest exactly.
-template <class R>
-int32_t Damped(int32_t q, R damp) {
-  const int32_t d = q - MulUnits(q, damp);
+// A flux damped over one sub-step (dq: the fraction lost, Q16), always towards rest (at
+// least one unit), so that the waves come to rest exactly.
+inline int32_t Damped(int32_t q, int32_t dq) {
+  const int32_t d = q - waves_detail::MulQ16(q, dq);
   return d != q ? d : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;
+}
+
+// One sub-step over the wet rows: the fluxes from the slopes (less the vortex's surface
+// `ref` when kRef, and the acceleration's tilt ox, oz), damped when kDamp; then every cell
+// takes what its four faces bring (a closed face's flux is always 0). Integers only, no
+// branch on wet or dry. Returns whether any |flux| is more than one unit; `lo` and `hi` get
+// the lowest and highest displacement (less ref) when `extremes`.
+template <bool kRef, bool kDamp, class R>
+bool SubStep(WaveField<R>& f, int32_t ox, int32_t oz, int32_t dq, bool extremes, int32_t* lo,
+             int32_t* hi) {
+  const int n = f.n;
+  int32_t* u = f.u;
+  int32_t* qx = f.qx;
+  int32_t* qz = f.qz;
+  const int32_t* ref = f.ref;
+  uint32_t moving = 0;
+  // q + k slope (rounded half up: one add and a shift), clamped; with kDamp first less its
+  // share dq, always by at least one unit towards rest.
+  auto flux = [&](int32_t q, int32_t slope, int32_t k) {
+    if (kDamp) q = Damped(q, dq);
+    // slope (units) x k (Q16) in flux units (2^kFluxFineBits finer), rounded half away from
+    // zero: a rounding biased one way would feed the waves (half up made them grow at rest).
+    constexpr int kShift = 16 - waves_detail::kFluxFineBits;
+    const int64_t p = int64_t{slope} * k;
+    const int64_t r =
+        p >= 0 ? (p + (1 << (kShift - 1))) >> kShift : -((-p + (1 << (kShift - 1))) >> kShift);
+    q = ClampUnits(int64_t{q} + r);
+    moving |= static_cast<uint32_t>(q + (1 << waves_detail::kFluxFineBits)) >
+              (2u << waves_detail::kFluxFineBits);
+    return q;
+  };
+  for (int j = f.first_row; j <= f.last_row; ++j) {
+    const int row = j * n;
+    for (int k = row; k < row + n - 1; ++k) {  // +x faces (the last cell of a row has none)
+      const int32_t slope =
+          (kRef ? (u[k] - ref[k]) - (u[k + 1] - ref[k + 1]) : u[k] - u[k + 1]) - ox;
+      qx[k] = flux(qx[k], slope, f.kx[k]);
+    }
+    if (j + 1 < n) {  // +z faces
+      for (int k = row; k < row + n; ++k) {
+        const int32_t slope =
+            (kRef ? (u[k] - ref[k]) - (u[k + n] - ref[k + n]) : u[k] - u[k + n]) - oz;
+        qz[k] = flux(qz[k], slope, f.kz[k]);
+      }
+    }
+  }
+  for (int b = 0; b < f.bumps; ++b) u[f.bump_cell[b]] += f.bump_units[b];
+  // Continuity: the rows next to the wet ones take their (zero) fluxes too, so only the wet
+  // rows and the one below change.
+  const int first = f.first_row, last = f.last_row + 1 < n ? f.last_row + 1 : f.last_row;
+  for (int j = first; j <= last; ++j) {
+    const int row = j * n;
+    const int32_t* above = j > 0 ? qz + row - n : nullptr;
+    using waves_detail::FluxMoves;
+    u[row] = ClampUnits(int64_t{u[row]} - FluxMoves(qx[row]) - FluxMoves(qz[row]) +
+                        (above ? FluxMoves(above[0]) : 0));
+    for (int i = 1; i < n; ++i) {
+      const int k = row + i;
+      u[k] = ClampUnits(int64_t{u[k]} - FluxMoves(qx[k]) - FluxMoves(qz[k]) + FluxMoves(qx[k - 1]) +
+                        (above ? FluxMoves(above[i]) : 0));
+    }
+  }
+  if (extremes) {
+    int32_t a = INT32_MAX, b = INT32_MIN;
+    for (int k = f.first_row * n; k < (f.last_row + 1) * n; ++k) {
+      if (!f.wet[k]) continue;
+      const int32_t v = kRef ? u[k] - ref[k] : u[k];
+      a = v < a ? v : a;
+      b = v > b ? v : b;
+    }
+    *lo = a, *hi = b;
+  }
+  return moving != 0;
 }
 
 template <class R>
@@ -98,7 +171,7 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   const Vec3<R> up = c.up_local;
   const Mat3<R>& m = c.rotation;
   const R deepest = (c.half_height + c.sphere_radius) * FromInt<R>(2);
-  R* depth = f.kz;  // scratch: the cells' depths, before the faces' coefficients
+  int32_t* depth = f.kz;  // scratch (units): the cells' depths, then tanh(k d) / k
   int wet = 0;
   for (int j = 0; j < n; ++j) {
     const R oz = CellOffset(f, j);
@@ -113,14 +186,16 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
       R d = deepest;
       if (up.y > Lit<R>(0.05)) d = Min(deepest, (local.y + c.half_height) / up.y);
       f.wet[k] = inside && d > zero ? 1 : 0;
-      depth[k] = f.wet[k] ? d : zero;
+      depth[k] = f.wet[k] ? ToUnits(d) : 0;
       if (f.wet[k]) ++wet;
       if (!f.wet[k]) f.u[k] = 0;
     }
   }
   f.wet_count = wet;
+  f.first_row = n - 1;
+  f.last_row = 0;
   const int below = CellAt(f, f.centre.x, f.centre.z);
-  f.depth = below >= 0 ? depth[below] : zero;
+  f.depth = below >= 0 ? FromUnits<R>(depth[below]) : zero;
   // The first sloshing mode's wavenumber: a box's pi / L along its longer side; a circular
   // section's 1.8412 / a, with a the radius of the wet cells' area.
   f.radius = Sqrt(FromInt<R>(wet > 0 ? wet : 1) * f.cell * f.cell / Lit<R>(kPi));
@@ -136,8 +211,9 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   R longest{};
   for (int k = 0; k < cells; ++k) {
     if (!f.wet[k]) continue;
-    depth[k] = Tanh(f.wavenumber * depth[k]) / f.wavenumber;
-    longest = Max(longest, depth[k]);
+    const R span = Tanh(f.wavenumber * FromUnits<R>(depth[k])) / f.wavenumber;
+    depth[k] = ToUnits(span);
+    longest = Max(longest, span);
   }
   // A round section drawn in square cells: the staircase wall lowers the first mode's
   // frequency by about 0.19 cell / a (measured against the exact disc at 8, 16 and 32 cells
@@ -146,7 +222,7 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
       c.shape == Shape::kBox ? FromInt<R>(1) : FromInt<R>(1) + Lit<R>(0.19) * f.cell / f.radius;
   // Sub-steps: the fastest cell's Courant number c dt_s / cell within wave_courant.
   const R c_max = Sqrt(g * longest) * boost;
-  const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.7));
+  const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.65));
   const R needed = c_max * w.dt_ / (f.cell * courant);
   int sub = 1;
   while (sub < kMaxSubsteps && FromInt<R>(sub) < needed) ++sub;
@@ -157,21 +233,54 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const int k = j * n + i;
-      R kx{}, kzv{};
-      if (f.wet[k] && i + 1 < n && f.wet[k + 1])
-        kx = Min(limit, factor * Min(depth[k], depth[k + 1]));
-      if (f.wet[k] && j + 1 < n && f.wet[k + n])
-        kzv = Min(limit, factor * Min(depth[k], depth[k + n]));
+      int32_t kx = 0, kzv = 0;
+      if (f.wet[k] && i + 1 < n && f.wet[k + 1]) {
+        kx = ToQ16(Min(limit, factor * FromUnits<R>(Min(depth[k], depth[k + 1]))));
+      }
+      if (f.wet[k] && j + 1 < n && f.wet[k + n]) {
+        kzv = ToQ16(Min(limit, factor * FromUnits<R>(Min(depth[k], depth[k + n]))));
+      }
       f.kx[k] = kx;
-      f.qx[k] = kx > zero ? f.qx[k] : 0;
-      depth[k] = kzv;  // f.kz[k]: the scratch depth of cell k is no longer needed
-      f.qz[k] = kzv > zero ? f.qz[k] : 0;
+      f.qx[k] = kx != 0 ? f.qx[k] : 0;
+      depth[k] = kzv;  // f.kz[k]: the scratch of cell k is no longer needed
+      f.qz[k] = kzv != 0 ? f.qz[k] : 0;
+      if (f.wet[k]) {
+        f.first_row = f.first_row < j ? f.first_row : j;
+        f.last_row = f.last_row > j ? f.last_row : j;
+      }
     }
   }
   // The displacements of cells that went dry have gone; the rest keep a zero mean.
   int64_t sum = 0;
   for (int k = 0; k < cells; ++k) sum += f.wet[k] ? f.u[k] - (f.ref != nullptr ? f.ref[k] : 0) : 0;
   Rebalance(f, sum);
+  f.asleep = false;
+}
+
+template <class R>
+void WorldPhases<R>::RefreshDepth(W& w, int index) {
+  ContainerState<R>& c = w.containers_[index];
+  WaveField<R>& f = *c.surface;
+  f.depth = Max(R(), f.depth + (c.level - f.built_level));
+  f.built_level = c.level;
+  f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
+  f.centre_local = c.rotation.TransposeMul(f.centre - c.pose.position);
+  const R g = Abs(w.gravity_.y);
+  const R span = Tanh(f.wavenumber * f.depth) / f.wavenumber;
+  const R boost =
+      c.shape == Shape::kBox ? FromInt<R>(1) : FromInt<R>(1) + Lit<R>(0.19) * f.cell / f.radius;
+  const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.65));
+  const R needed = Sqrt(g * span) * boost * w.dt_ / (f.cell * courant);
+  int sub = 1;
+  while (sub < kMaxSubsteps && FromInt<R>(sub) < needed) ++sub;
+  f.substeps = sub;
+  const R step_over_cell = w.dt_ / FromInt<R>(sub) / f.cell;
+  const int32_t k =
+      ToQ16(Min(courant * courant, g * step_over_cell * step_over_cell * boost * boost * span));
+  for (int i = 0; i < f.n * f.n; ++i) {
+    if (f.kx[i] != 0) f.kx[i] = k;
+    if (f.kz[i] != 0) f.kz[i] = k;
+  }
   f.asleep = false;
 }
 
@@ -210,12 +319,13 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
       if (i < 0 || j < 0 || i >= n || j >= n) continue;
       const int c = j * n + i;
       if (!f->wet[c] || f->u[c] <= -ToUnits(Min(f->depth, f->cell) * Lit<R>(0.5))) continue;
-      const int32_t each = ToUnits(kick * (di ? ti : one - ti) * (dj ? tj : one - tj));
+      const int32_t each = ToUnits(kick * (di ? ti : one - ti) * (dj ? tj : one - tj) *
+                                   FromInt<R>(1 << waves_detail::kFluxFineBits));
       if (each == 0) continue;
-      if (i + 1 < n && f->kx[c] > R()) f->qx[c] = ClampUnits(int64_t{f->qx[c]} + each);
-      if (i > 0 && f->kx[c - 1] > R()) f->qx[c - 1] = ClampUnits(int64_t{f->qx[c - 1]} - each);
-      if (j + 1 < n && f->kz[c] > R()) f->qz[c] = ClampUnits(int64_t{f->qz[c]} + each);
-      if (j > 0 && f->kz[c - n] > R()) f->qz[c - n] = ClampUnits(int64_t{f->qz[c - n]} - each);
+      if (i + 1 < n && f->kx[c] != 0) f->qx[c] = ClampUnits(int64_t{f->qx[c]} + each);
+      if (i > 0 && f->kx[c - 1] != 0) f->qx[c - 1] = ClampUnits(int64_t{f->qx[c - 1]} - each);
+      if (j + 1 < n && f->kz[c] != 0) f->qz[c] = ClampUnits(int64_t{f->qz[c]} + each);
+      if (j > 0 && f->kz[c - n] != 0) f->qz[c - n] = ClampUnits(int64_t{f->qz[c - n]} - each);
     }
   }
   f->asleep = false;
@@ -232,7 +342,7 @@ void WorldPhases<R>::Waves(W& w) {
     const int n = f.n, cells = n * n;
     f.spill_ul = 0;
     if (c.volume_ul <= 0) {
-      if (f.wet_count > 0 || !(f.cell > zero)) {
+      if (f.wet_count > 0) {  // emptied: nothing left to move (Init zeroed the arrays)
         for (int k = 0; k < cells; ++k) f.u[k] = f.qx[k] = f.qz[k] = 0, f.wet[k] = 0;
         f.wet_count = 0;
         f.omega = zero;
@@ -242,11 +352,21 @@ void WorldPhases<R>::Waves(W& w) {
     // Rebuild the grid when the tilt has changed by more than about half a degree, or the
     // level by a quarter of a cell.
     const R turn = Lit<R>(0.01);
-    if (!(f.cell > zero) || f.wet_count == 0 || Moved(c.rotation.c0, f.built_rotation.c0, turn) ||
-        Moved(c.rotation.c1, f.built_rotation.c1, turn) ||
-        Moved(c.rotation.c2, f.built_rotation.c2, turn) ||
-        Abs(c.level - f.built_level) > f.cell * Lit<R>(0.25)) {
+    const bool turned = !(f.cell > zero) || f.wet_count == 0 ||
+                        Moved(c.rotation.c0, f.built_rotation.c0, turn) ||
+                        Moved(c.rotation.c1, f.built_rotation.c1, turn) ||
+                        Moved(c.rotation.c2, f.built_rotation.c2, turn);
+    if (turned) {
       RefreshSurface(w, index);
+    } else if (Abs(c.level - f.built_level) > f.cell * Lit<R>(0.25)) {
+      // Only the level moved. An upright container with straight walls (a cylinder, a box)
+      // keeps its wet cells, and its depth is the same everywhere: one speed for every face.
+      if ((c.shape == Shape::kCylinder || c.shape == Shape::kBox) &&
+          c.rotation.c1.y > Lit<R>(0.9999)) {
+        RefreshDepth(w, index);
+      } else {
+        RefreshSurface(w, index);
+      }
     }
     f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
     if (f.wet_count == 0) continue;
@@ -281,45 +401,38 @@ void WorldPhases<R>::Waves(W& w) {
     if (f.asleep) continue;
 
     // Sub-steps: fluxes from the slopes (less the vortex's and the acceleration's), damped,
-    // then each flux moves its displacement from one cell to the next.
+    // then each flux moves its displacement from one cell to the next (SubStep).
     const R decay = Max(w.params_.wave_decay, Lit<R>(0.05));
-    const R damp = FromInt<R>(2) * w.dt_ / FromInt<R>(f.substeps) / decay;
+    // The damping of a sub-step: amplitude 1/e in `decay`, the fluxes losing twice that rate.
+    const int32_t dq_sub =
+        waves_detail::ToQ16(FromInt<R>(2) * w.dt_ / FromInt<R>(f.substeps) / decay);
     const int32_t* ref = f.ref;
-    int32_t moving = 0;
+    bool moving = false;
+    int32_t lowest = 0, highest = 0;
     for (int s = 0; s < f.substeps; ++s) {
-      moving = 0;
       // Pressure under bodies (Stir) raises or lowers their cells' equilibrium: the fluxes
-      // see the displacement less the bump, the volume stays where it is.
+      // see the displacement less the bump, the volume stays where it is (SubStep puts the
+      // bumps back before the fluxes move anything).
       for (int b = 0; b < f.bumps; ++b) f.u[f.bump_cell[b]] -= f.bump_units[b];
-      for (int k = 0; k < cells; ++k) {
-        const int32_t wk = f.u[k] - (ref != nullptr ? ref[k] : 0);
-        if (f.kx[k] > zero) {
-          const int32_t slope = wk - (f.u[k + 1] - (ref != nullptr ? ref[k + 1] : 0)) - ox;
-          const int32_t q = ClampUnits(int64_t{Damped(f.qx[k], damp)} + MulUnits(slope, f.kx[k]));
-          f.qx[k] = q;
-          moving |= q;
-        }
-        if (f.kz[k] > zero) {
-          const int32_t slope = wk - (f.u[k + n] - (ref != nullptr ? ref[k + n] : 0)) - oz;
-          const int32_t q = ClampUnits(int64_t{Damped(f.qz[k], damp)} + MulUnits(slope, f.kz[k]));
-          f.qz[k] = q;
-          moving |= q;
-        }
-      }
-      for (int b = 0; b < f.bumps; ++b) f.u[f.bump_cell[b]] += f.bump_units[b];
-      for (int k = 0; k < cells; ++k) {
-        if (f.qx[k] != 0) {
-          f.u[k] = ClampUnits(int64_t{f.u[k]} - f.qx[k]);
-          f.u[k + 1] = ClampUnits(int64_t{f.u[k + 1]} + f.qx[k]);
-        }
-        if (f.qz[k] != 0) {
-          f.u[k] = ClampUnits(int64_t{f.u[k]} - f.qz[k]);
-          f.u[k + n] = ClampUnits(int64_t{f.u[k + n]} + f.qz[k]);
-        }
-      }
+      const bool last = s + 1 == f.substeps;
+      // (Damping every sub-step: applied once a step instead, in the last one, the waves grew
+      // at rest, slowly, below 0.1 mm.)
+      moving = ref != nullptr ? SubStep<true, true>(f, ox, oz, dq_sub, last, &lowest, &highest)
+                              : SubStep<false, true>(f, ox, oz, dq_sub, last, &lowest, &highest);
     }
-    if (moving == 0 && ox == 0 && oz == 0 && f.bumps == 0)
-      f.asleep = true;  // at rest until excited again
+    // At rest until excited again once no flux moves more than a unit a sub-step (a
+    // rounding's dance of 0.01 µm, which would otherwise keep the field awake forever), or
+    // once the waves are below a micrometre from crest to trough: the fluxes stop, and what
+    // is left stands still (invisible) until something excites the surface again.
+    if ((highest - lowest) < ToUnits(Lit<R>(1e-4))) moving = false;
+    if (!moving && ox == 0 && oz == 0 && f.bumps == 0) {
+      for (int k = 0; k < cells; ++k) f.qx[k] = f.qz[k] = 0;
+      f.asleep = true;
+    }
+    {
+      const int64_t big = -int64_t{lowest} > highest ? -int64_t{lowest} : highest;
+      if (big > f.max_abs) f.max_abs = big;
+    }
 
     // Crests above the rim spill (the overflow phase emits them), and no cell shows liquid
     // above the rim. The rim's plane over the grid: y_rim(x, z) from its centre and axis.
@@ -328,87 +441,93 @@ void WorldPhases<R>::Waves(W& w) {
       const Vec3<R> rim = c.pose.position + axis * c.half_height;
       const R gx = -axis.x / axis.y, gz = -axis.z / axis.y;  // dy_rim / dx, dy_rim / dz
       const R gap0 = rim.y - f.centre.y + gx * (f.centre.x - rim.x) + gz * (f.centre.z - rim.z);
-      // The liquid above the rim leaves; what is left keeps the field's zero mean, which
-      // (once the level has fallen by what left) raises every cell by the same S. So S is the
-      // rise at which exactly S x wet units lie above the rim: Over(S) = sum of
-      // max(0, u + S - gap) = S wet, found by bisection (Over(S) - S wet falls as S grows),
-      // and every cell ends at min(u + S, gap), with the last units of rounding put into
-      // cells below the rim: the sum is kept exactly, and no cell is above its rim.
-      // No trough below the bottom (a thin layer): the cell is held at 90 % of the depth,
-      // and what that adds is taken back from all the cells.
-      const int32_t floor = -ToUnits(f.depth * Lit<R>(0.9));
-      int64_t lifted = 0;
-      for (int k = 0; k < cells; ++k) {
-        if (f.wet[k] && f.u[k] < floor) lifted += floor - f.u[k], f.u[k] = floor;
-      }
-      Rebalance(f, lifted);
-      auto gap_at = [&](int k) {
-        return ToUnits(gap0 + gx * CellOffset(f, k % n) + gz * CellOffset(f, k / n));
-      };
-      auto over_at = [&](int64_t rise) {
-        int64_t total = 0;
+      // Nothing to do while the highest cell is below the rim's lowest point over the grid
+      // (and no trough can reach the bottom): the usual case, at the cost of four numbers.
+      const R reach_x = Abs(gx) * f.cell * FromRatio<R>(f.n, 2);
+      const R reach_z = Abs(gz) * f.cell * FromRatio<R>(f.n, 2);
+      const int64_t lowest_gap = ToUnits(gap0 - reach_x - reach_z);
+      const bool may_spill = ref != nullptr || highest >= lowest_gap;
+      const bool may_ground = lowest <= -ToUnits(f.depth * Lit<R>(0.9));
+      if (may_spill || may_ground) {
+        // The liquid above the rim leaves; what is left keeps the field's zero mean, which
+        // (once the level has fallen by what left) raises every cell by the same S. So S is the
+        // rise at which exactly S x wet units lie above the rim: Over(S) = sum of
+        // max(0, u + S - gap) = S wet, found by bisection (Over(S) - S wet falls as S grows),
+        // and every cell ends at min(u + S, gap), with the last units of rounding put into
+        // cells below the rim: the sum is kept exactly, and no cell is above its rim.
+        // No trough below the bottom (a thin layer): the cell is held at 90 % of the depth,
+        // and what that adds is taken back from all the cells.
+        const int32_t floor = -ToUnits(f.depth * Lit<R>(0.9));
+        int64_t lifted = 0;
         for (int k = 0; k < cells; ++k) {
-          if (!f.wet[k]) continue;
-          const int64_t top = gap_at(k);
-          const int64_t o = f.u[k] + rise - (top > 0 ? top : 0);
-          if (o > 0) total += o;
+          if (f.wet[k] && f.u[k] < floor) lifted += floor - f.u[k], f.u[k] = floor;
         }
-        return total;
-      };
-      int64_t removed = over_at(0);
-      int32_t worst = 0;
-      int worst_cell = -1;
-      if (removed > 0) {
-        int64_t lo = 0, hi = removed / f.wet_count + 1;  // Over(lo) >= lo wet, Over(hi) < hi wet
-        while (over_at(hi) >= hi * f.wet_count) hi *= 2;
-        while (hi - lo > 1) {
-          const int64_t mid = lo + (hi - lo) / 2;
-          (over_at(mid) >= mid * f.wet_count ? lo : hi) = mid;
-        }
-        const int64_t rise = lo;
-        removed = 0;
-        int64_t kept = 0;  // the sum of the new u - old u, to bring back to zero
-        for (int k = 0; k < cells; ++k) {
-          if (!f.wet[k]) continue;
-          const int64_t top = gap_at(k) > 0 ? gap_at(k) : 0;
-          const int64_t raised = f.u[k] + rise;
-          if (raised > top) {
-            removed += raised - top;
-            if (raised - top > worst) worst = static_cast<int32_t>(raised - top), worst_cell = k;
+        Rebalance(f, lifted);
+        // The rim's height over each cell's resting height, units: linear over the grid, so
+        // three numbers give every cell's (in integers, the same in every pass).
+        const int64_t g00 = ToUnits(gap0 + gx * CellOffset(f, 0) + gz * CellOffset(f, 0));
+        const int64_t gdi = ToUnits(gx * f.cell), gdj = ToUnits(gz * f.cell);
+        auto gap_at = [&](int k) { return g00 + gdi * (k % n) + gdj * (k / n); };
+        auto over_at = [&](int64_t rise) {
+          int64_t total = 0;
+          for (int k = 0; k < cells; ++k) {
+            if (!f.wet[k]) continue;
+            const int64_t top = gap_at(k);
+            const int64_t o = f.u[k] + rise - (top > 0 ? top : 0);
+            if (o > 0) total += o;
           }
-          const int64_t now = raised > top ? top : raised;
-          kept += now - f.u[k];
-          f.u[k] = ClampUnits(now);
+          return total;
+        };
+        int64_t removed = over_at(0);
+        int32_t worst = 0;
+        int worst_cell = -1;
+        if (removed > 0) {
+          int64_t lo = 0, hi = removed / f.wet_count + 1;  // Over(lo) >= lo wet, Over(hi) < hi wet
+          while (over_at(hi) >= hi * f.wet_count) hi *= 2;
+          while (hi - lo > 1) {
+            const int64_t mid = lo + (hi - lo) / 2;
+            (over_at(mid) >= mid * f.wet_count ? lo : hi) = mid;
+          }
+          const int64_t rise = lo;
+          removed = 0;
+          int64_t kept = 0;  // the sum of the new u - old u, to bring back to zero
+          for (int k = 0; k < cells; ++k) {
+            if (!f.wet[k]) continue;
+            const int64_t top = gap_at(k) > 0 ? gap_at(k) : 0;
+            const int64_t raised = f.u[k] + rise;
+            if (raised > top) {
+              removed += raised - top;
+              if (raised - top > worst) worst = static_cast<int32_t>(raised - top), worst_cell = k;
+            }
+            const int64_t now = raised > top ? top : raised;
+            kept += now - f.u[k];
+            f.u[k] = ClampUnits(now);
+          }
+          // kept = rise wet - Over(rise) is -(fewer than the cells below the rim): one unit
+          // more in as many of them brings the sum back exactly.
+          for (int k = 0; k < cells && kept < 0; ++k) {
+            if (!f.wet[k] || f.u[k] >= (gap_at(k) > 0 ? gap_at(k) : 0)) continue;
+            f.u[k] += 1;
+            ++kept;
+          }
         }
-        // kept = rise wet - Over(rise) is -(fewer than the cells below the rim): one unit
-        // more in as many of them brings the sum back exactly.
-        for (int k = 0; k < cells && kept < 0; ++k) {
-          if (!f.wet[k] || f.u[k] >= (gap_at(k) > 0 ? gap_at(k) : 0)) continue;
-          f.u[k] += 1;
-          ++kept;
+        if (removed > 0 && worst_cell >= 0) {
+          // The crest's liquid leaves the container (exact µL, through the overflow phase);
+          // the level drops by what left.
+          const R cm3 = FromUnits<R>(removed) * f.cell * f.cell;
+          int64_t ul = ToMicrolitres(cm3);
+          if (ul > c.volume_ul) ul = c.volume_ul;
+          f.spill_ul = ul;
+          f.spilled_ul += ul;
+          const int wi = worst_cell % n, wj = worst_cell / n;
+          const R x = f.centre.x + CellOffset(f, wi), z = f.centre.z + CellOffset(f, wj);
+          f.spill_point = {x, f.centre.y + gap0 + gx * CellOffset(f, wi) + gz * CellOffset(f, wj),
+                           z};
+          Vec3<R> out = f.spill_point - rim;
+          out.y = zero;
+          f.spill_velocity = LimitSpeed(SatAdd(v_surface, Normalize(out) * w.params_.spill_speed));
+          f.asleep = false;
         }
-      }
-      for (int k = 0; k < cells; ++k) {
-        if (!f.wet[k]) continue;
-        const int64_t wave = int64_t{f.u[k]} - (ref != nullptr ? ref[k] : 0);
-        const int64_t mag = wave < 0 ? -wave : wave;
-        if (mag > f.max_abs) f.max_abs = mag;
-      }
-      if (removed > 0 && worst_cell >= 0) {
-        // The crest's liquid leaves the container (exact µL, through the overflow phase);
-        // the level drops by what left.
-        const R cm3 = FromUnits<R>(removed) * f.cell * f.cell;
-        int64_t ul = ToMicrolitres(cm3);
-        if (ul > c.volume_ul) ul = c.volume_ul;
-        f.spill_ul = ul;
-        f.spilled_ul += ul;
-        const int wi = worst_cell % n, wj = worst_cell / n;
-        const R x = f.centre.x + CellOffset(f, wi), z = f.centre.z + CellOffset(f, wj);
-        f.spill_point = {x, f.centre.y + gap0 + gx * CellOffset(f, wi) + gz * CellOffset(f, wj), z};
-        Vec3<R> out = f.spill_point - rim;
-        out.y = zero;
-        f.spill_velocity = LimitSpeed(SatAdd(v_surface, Normalize(out) * w.params_.spill_speed));
-        f.asleep = false;
       }
     }
   }
@@ -417,6 +536,7 @@ void WorldPhases<R>::Waves(W& w) {
 
 #define SHIZUKU_X(R)                                                               \
   template void WorldPhases<R>::RefreshSurface(World<R>&, int);                    \
+  template void WorldPhases<R>::RefreshDepth(World<R>&, int);                      \
   template void WorldPhases<R>::Impact(World<R>&, int, Vec3<R>, Vec3<R>, int64_t); \
   template void WorldPhases<R>::Waves(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)

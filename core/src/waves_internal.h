@@ -17,6 +17,17 @@ inline int32_t ClampUnits(int64_t v) {
   return static_cast<int32_t>(v > kUnitLimit ? kUnitLimit : v < -kUnitLimit ? -kUnitLimit : v);
 }
 
+/// Fluxes carry 4 bits more than displacements (2^-24 cm): a sub-step moves a flux's value
+/// rounded to whole displacement units, and the fraction stays in the flux, so that the
+/// smallest Courant numbers (a shallow tray at 240 Hz: k = 0.005) still move micrometre waves.
+constexpr int kFluxFineBits = 4;
+/// A flux's displacement per sub-step, in displacement units (rounded half away from zero).
+inline int32_t FluxMoves(int32_t q) {
+  if constexpr (kFluxFineBits == 0) return q;
+  constexpr int32_t kHalf = kFluxFineBits > 0 ? 1 << (kFluxFineBits - 1) : 0;
+  return q >= 0 ? (q + kHalf) >> kFluxFineBits : -((-q + kHalf) >> kFluxFineBits);
+}
+
 /// cm as the field's units (2^-20 cm), rounded to nearest and saturated.
 template <class R>
 int32_t ToUnits(R cm) {
@@ -50,6 +61,25 @@ int32_t MulUnits(int64_t units, R k) {
 template <>
 inline int32_t MulUnits<Fixed>(int64_t units, Fixed k) {
   return ClampUnits((units * k.raw() + 0x8000) >> 16);
+}
+
+/// v x k / 2^16 rounded half away from zero (k a Q16 factor), within the units' range.
+inline int32_t MulQ16(int64_t v, int32_t k) {
+  const int64_t p = v * k;
+  return ClampUnits(p >= 0 ? (p + 0x8000) >> 16 : -((-p + 0x8000) >> 16));
+}
+
+/// A factor in 0..2 as Q16 (rounded), in every scalar type.
+template <class R>
+int32_t ToQ16(R k) {
+  const R s = k * FromInt<R>(65536);
+  if (!(s > R())) return 0;
+  if (!(s < FromInt<R>(131072))) return 131072;
+  return static_cast<int32_t>(s + R(0.5));
+}
+template <>
+inline int32_t ToQ16<Fixed>(Fixed k) {
+  return k.raw() < 0 ? 0 : k.raw() > 131072 ? 131072 : k.raw();
 }
 
 /// tanh(x) for x >= 0 in any scalar type, deterministic in Q16.16: the series below 1/2,

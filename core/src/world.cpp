@@ -112,13 +112,13 @@ int WaveGrid(const SceneDesc& d) {
 }  // namespace
 
 // Bytes of one container's surface (waves.h): the field, and per cell its displacement,
-// two fluxes, two Courant numbers and its wet flag; with `vortex` the vortex's surface and
-// a scratch of three arrays (the waves and both fluxes, carried round on the swirl) too.
+// two fluxes, two Courant numbers (all int32) and its wet flag; with `vortex` the vortex's surface
+// and a scratch of three arrays (the waves and both fluxes, carried round on the swirl) too.
 template <class R>
 static size_t SurfaceBytes(const SceneDesc& d) {
   const size_t cells = static_cast<size_t>(WaveGrid(d) * WaveGrid(d));
   size_t n = Arena::BytesFor<WaveField<R>>(1);
-  n += 3 * Arena::BytesFor<int32_t>(cells) + 2 * Arena::BytesFor<R>(cells);
+  n += 5 * Arena::BytesFor<int32_t>(cells);
   n += Arena::BytesFor<uint8_t>(cells);
   if ((d.features & kFeatureVortex) != 0)
     n += Arena::BytesFor<int32_t>(cells) + Arena::BytesFor<int32_t>(3 * cells);
@@ -281,8 +281,8 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
       f->u = arena_.TakeArray<int32_t>(cells);
       f->qx = arena_.TakeArray<int32_t>(cells);
       f->qz = arena_.TakeArray<int32_t>(cells);
-      f->kx = arena_.TakeArray<R>(cells);
-      f->kz = arena_.TakeArray<R>(cells);
+      f->kx = arena_.TakeArray<int32_t>(cells);
+      f->kz = arena_.TakeArray<int32_t>(cells);
       f->wet = arena_.TakeArray<uint8_t>(cells);
       if ((features_ & kFeatureVortex) != 0) {
         f->ref = arena_.TakeArray<int32_t>(cells);
@@ -291,7 +291,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
       if (!arena_.Ok()) return WorldError::kBufferTooSmall;
       for (size_t k = 0; k < cells; ++k) {
         f->u[k] = f->qx[k] = f->qz[k] = 0;
-        f->kx[k] = f->kz[k] = R();
+        f->kx[k] = f->kz[k] = 0;
         f->wet[k] = 0;
         if (f->ref != nullptr)
           f->ref[k] = f->scratch[k] = f->scratch[k + cells] = f->scratch[k + 2 * cells] = 0;

@@ -95,10 +95,10 @@ ModelParams<R> World_DefaultParams() {
   p.splash_liquid_factor = Lit<R>(1.25);
   p.spread = Lit<R>(0.01);
   p.container_nodes = kContainerDefaultNodes;
-  // Waves: sub-steps within Courant 0.5 (the 2D scheme's bound is 1/sqrt 2); a glass's
+  // Waves: sub-steps within Courant 0.6 (the 2D scheme's bound is 1/sqrt 2); a glass's
   // sloshing dies down in a few seconds (water in a 4 cm glass: about 3 s to 1/e, from the
   // wall and contact-line damping; docs/model.md).
-  p.wave_courant = Lit<R>(0.5);
+  p.wave_courant = Lit<R>(0.6);
   p.wave_decay = Lit<R>(3.0);
   p.impact_factor = Lit<R>(0.15);
   p.rod_drag = Lit<R>(1.2);

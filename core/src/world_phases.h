@@ -122,6 +122,9 @@ struct WorldPhases {
 
   /// Rebuilds container `i`'s grid for its present tilt and level (phase_waves.cpp).
   static void RefreshSurface(W& w, int i);
+  /// The same when only the level of an upright straight-walled container moved: its depth
+  /// and its faces' Courant numbers (phase_waves.cpp).
+  static void RefreshDepth(W& w, int i);
   /// Liquid of `ul` µL landing in container `i` at `point` with `velocity` excites its
   /// surface (with `waves`; phase_waves.cpp). No volume moves: Transfer does that.
   static void Impact(W& w, int i, Vec3<R> point, Vec3<R> velocity, int64_t ul);

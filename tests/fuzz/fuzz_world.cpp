@@ -1,8 +1,8 @@
 // libFuzzer target: a world stepping a fuzzed scene under fuzzed input. The ledger must
 // balance after every step (error 0, nothing negative), and in float and double nothing
 // may become NaN or infinite. With `waves` or `vortex`, every surface keeps its displacements
-// summing to exactly zero over its wet cells and shows no liquid above its rim. Built with SHIZUKU_FIXED_TRAP, so any wrapping Q16.16
-// operation traps too.
+// summing to exactly zero over its wet cells and shows no liquid above its rim. Built with
+// SHIZUKU_FIXED_TRAP, so any wrapping Q16.16 operation traps too.
 //
 // Input: byte 0 chooses the scalar type (bits 0-1: Fixed, Fixed, float, double) and the pools
 // (bit 2: tiny pools, see Run); then the scene's text

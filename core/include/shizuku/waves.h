@@ -14,8 +14,9 @@
 //   q_f += k_f ((u_a - ref_a) - (u_b - ref_b) - a_f cell / g);   q_f *= damping
 //   u_a -= q_f;   u_b += q_f
 //
-// with k_f = (c_f dt_s / cell)^2, the squared Courant number of the face. u and q are
-// integers (2^-20 cm, 0.01 µm) in every scalar type, so each flux leaves one cell exactly as it
+// with k_f = (c_f dt_s / cell)^2, the squared Courant number of the face (Q16). u, q and k
+// are integers (2^-20 cm, 0.01 µm) in every scalar type (the sub-steps are an integer kernel,
+// as a phone's integer unit runs it best), so each flux leaves one cell exactly as it
 // enters the other: the mean displacement over the wet cells is exactly zero at every step,
 // and waves never change a container's volume (the µL ledger does not see them). The wave
 // speed c_f comes from the dispersion relation for the face's local depth d,
@@ -42,20 +43,21 @@ constexpr int kWaveUnitShift = 20;
 /// One container's surface (World<R>::surface). Read-only outside the core.
 template <class R>
 struct WaveField {
-  int n;                 ///< cells per side (the scene's wave_grid)
-  R cell;                ///< cm, side of a cell
-  Vec3<R> centre;        ///< world point on the resting surface at the grid's centre (the
-                         ///< vortex's axis): cell (i, j) is centred at x = centre.x + (i + 1/2
-                         ///< - n/2) cell, z likewise with j
-  Vec3<R> centre_local;  ///< the same point in the container's frame (cm)
-  int32_t* u;            ///< n*n displacements, index j*n + i (2^-20 cm)
-  int32_t* qx;           ///< flux from cell (i, j) to (i+1, j), per sub-step (2^-20 cm)
-  int32_t* qz;           ///< flux from cell (i, j) to (i, j+1)
-  R* kx;                 ///< squared Courant number of each +x face (0: closed)
-  R* kz;                 ///< the same for each +z face
-  int32_t* ref;          ///< the vortex's surface (zero mean over the wet cells); with vortex
-  int32_t* scratch;      ///< 3 n*n, for carrying the waves round with the swirl; with vortex
-  uint8_t* wet;          ///< 1: the cell holds liquid
+  int n;                    ///< cells per side (the scene's wave_grid)
+  R cell;                   ///< cm, side of a cell
+  Vec3<R> centre;           ///< world point on the resting surface at the grid's centre (the
+                            ///< vortex's axis): cell (i, j) is centred at x = centre.x + (i + 1/2
+                            ///< - n/2) cell, z likewise with j
+  Vec3<R> centre_local;     ///< the same point in the container's frame (cm)
+  int32_t* u;               ///< n*n displacements, index j*n + i (2^-20 cm)
+  int32_t* qx;              ///< flux from cell (i, j) to (i+1, j), per sub-step (2^-24 cm)
+  int32_t* qz;              ///< flux from cell (i, j) to (i, j+1)
+  int32_t* kx;              ///< squared Courant number of each +x face, Q16 (0: closed)
+  int32_t* kz;              ///< the same for each +z face
+  int first_row, last_row;  ///< the rows (j) that hold wet cells
+  int32_t* ref;             ///< the vortex's surface (zero mean over the wet cells); with vortex
+  int32_t* scratch;         ///< 3 n*n, for carrying the waves round with the swirl; with vortex
+  uint8_t* wet;             ///< 1: the cell holds liquid
   int wet_count;
   int substeps;              ///< sub-steps per world step
   R depth;                   ///< cm, the liquid's depth below the grid's centre
