@@ -37,18 +37,8 @@ constexpr int kMaxStirrers = kMaxRods + kMaxContainers;
 template <class R>
 void ZeroSum(const WaveField<R>& f, int32_t* a) {
   int64_t sum = 0;
-  const int cells = f.n * f.n;
-  for (int k = 0; k < cells; ++k) sum += f.wet[k] ? a[k] : 0;
-  if (sum == 0 || f.wet_count == 0) return;
-  const int64_t each = sum / f.wet_count;
-  int64_t rest = sum - each * f.wet_count;
-  for (int k = 0; k < cells; ++k) {
-    if (!f.wet[k]) continue;
-    int64_t take = each;
-    if (rest > 0) take += 1, --rest;
-    if (rest < 0) take -= 1, ++rest;
-    a[k] = ClampUnits(a[k] - take);
-  }
+  for (int k = 0; k < f.n * f.n; ++k) sum += f.wet[k] ? a[k] : 0;
+  waves_detail::TakeEvenly(f, a, sum);
 }
 
 // A value of the grid `a` at a point (cm from the grid's centre), bilinear over the places

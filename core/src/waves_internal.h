@@ -131,10 +131,10 @@ R CellOffset(const WaveField<R>& f, int i) {
   return f.cell * FromRatio<R>(2 * i + 1 - f.n, 2);
 }
 
-/// Takes `units` in all from the wet cells, as evenly as integers allow (a negative
-/// amount adds), so that a change elsewhere leaves the sum over the wet cells as it was.
+/// Takes `units` in all from the wet cells' values of `a` (a negative amount adds), as
+/// evenly as integers allow: a change elsewhere then leaves their sum as it was.
 template <class R>
-void Rebalance(WaveField<R>& f, int64_t units) {
+void TakeEvenly(const WaveField<R>& f, int32_t* a, int64_t units) {
   if (units == 0 || f.wet_count == 0) return;
   const int cells = f.n * f.n;
   const int64_t each = units / f.wet_count;
@@ -144,8 +144,14 @@ void Rebalance(WaveField<R>& f, int64_t units) {
     int64_t take = each;
     if (rest > 0) take += 1, --rest;
     if (rest < 0) take -= 1, ++rest;
-    f.u[c] = ClampUnits(f.u[c] - take);
+    a[c] = ClampUnits(a[c] - take);
   }
+}
+
+/// TakeEvenly for the displacements.
+template <class R>
+void Rebalance(WaveField<R>& f, int64_t units) {
+  TakeEvenly(f, f.u, units);
 }
 
 }  // namespace waves_detail
