@@ -14,9 +14,10 @@ add_library(shizuku_render STATIC
   renderer.cpp             # GL: the draw order, the opaque pass, the falling liquid
   renderer_create.cpp      # GL: making the renderer, its static and per-frame buffers
   renderer_programs.cpp    # GL: the shaders' sources and program building
-  renderer_containers.cpp  # GL: the containers back to front (glass, liquid, rim)
+  renderer_containers.cpp  # GL: the containers back to front (glass, liquid, surface, rim)
   renderer_hud.cpp         # GL: the heads-up text
-  render_geometry.cpp      # CPU meshes: glass, liquid bodies (clip), taps, discs
+  render_geometry.cpp      # CPU meshes: glass, the liquid's solid, taps, discs
+  render_liquid.cpp        # CPU meshes: the liquid body (clip), flat or under its surface
   render_scene.cpp         # colours and the default camera of a scene
   render_font.cpp)         # the 5x7 bitmap font of the heads-up text
 # Headers are included as "render_gles/....h" (the project root is on the path).

@@ -1,6 +1,6 @@
 // From a World<R> to a RenderFrame: reads the core's state after a step (poses, levels,
-// volumes, the envelope mesh) and converts it to float for drawing. Header-only because the
-// world is a template over its scalar type; computes no physics.
+// volumes, surfaces, rods, the envelope mesh) and converts it to float for drawing. Header-only
+// because the world is a template over its scalar type; computes no physics.
 #pragma once
 
 #include <cmath>
@@ -38,6 +38,25 @@ inline V3 Render_ToV3(Vec3<R> v) {
           static_cast<float>(ToDouble(v.z))};
 }
 
+/// SurfaceField::height_at for the core's WaveField<R>: WaveField_HeightAt, in float.
+template <class R>
+float Render_WaveHeightAt(const void* field, float x, float z) {
+  const WaveField<R>& f = *static_cast<const WaveField<R>*>(field);
+  return static_cast<float>(ToDouble(WaveField_HeightAt(f, Lit<R>(x), Lit<R>(z))));
+}
+
+/// Container i's surface as the renderer reads it: null field without `waves` or `vortex`;
+/// no height function while the field is exactly level (asleep, or not built on any wet
+/// cell), which then costs no samples.
+template <class R>
+SurfaceField Render_SurfaceOf(const World<R>& w, int i) {
+  const WaveField<R>* f = w.surface(i);
+  if (f == nullptr) return SurfaceField{nullptr, nullptr, 0};
+  const bool level = f->asleep || f->wet_count == 0 || !(f->cell > R());
+  return SurfaceField{f, level ? nullptr : &Render_WaveHeightAt<R>,
+                      static_cast<float>(ToDouble(f->cell))};
+}
+
 /// Fills `f` from the world; builds the falling liquid's mesh into `envelope` (may be null:
 /// none drawn): the envelope tubes of the key-particle model, or, for the conventional
 /// model, a quad per particle facing `camera` (needed then). `hud` and `selected` are left
@@ -56,6 +75,13 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     rc.up_local = Render_ToV3(c.up_local);
     rc.level = static_cast<float>(ToDouble(c.level));
     rc.volume_ml = static_cast<float>(static_cast<double>(c.volume_ul) / 1000.0);
+    rc.surface = Render_SurfaceOf(w, i);
+  }
+  f->rod_count = w.rod_count();
+  for (int i = 0; i < w.rod_count(); ++i) {
+    const RodState<R>& rod = w.rod(i);
+    f->rods[i] = {Render_ToV3(rod.pose.position), Render_ToV3(rod.rotation.c0),
+                  Render_ToV3(rod.rotation.c1), Render_ToV3(rod.rotation.c2)};
   }
   f->source_count = w.source_count();
   for (int i = 0; i < w.source_count(); ++i) f->source_open[i] = w.source(i).is_open;

@@ -294,17 +294,69 @@ void Geom_Rect(float x0, float z0, float x1, float z1, float h, GeomBuilder* b) 
   Quad(b, {x0, h, z0}, {x1, h, z0}, {x1, h, z1}, {x0, h, z1}, {0, 1, 0});
 }
 
-void LiquidSolid_Build(const ContainerGeom& g, int sectors, LiquidSolid* s) {
+namespace {
+
+void SolidTri(LiquidSolid* s, int a, int b, int c, V3 na, V3 nb, V3 nc) {
+  const int t = s->triangle_count++;
+  s->tri[t][0] = static_cast<uint16_t>(a);
+  s->tri[t][1] = static_cast<uint16_t>(b);
+  s->tri[t][2] = static_cast<uint16_t>(c);
+  s->normal[t][0] = na, s->normal[t][1] = nb, s->normal[t][2] = nc;
+}
+
+// A box's inner space with its walls in columns: the rectangle's outline from the +x side
+// round towards +z (the angle's sense of Ring), at the bottom and at the top, the walls
+// between them (wound like a solid of revolution's bands), the bottom and top fanned.
+void BoxColumns(V3 h, float column, LiquidSolid* s) {
+  constexpr int kMaxOutline = 512;  // within LiquidSolid's positions and triangles
+  const float side_len[4] = {2 * h.z, 2 * h.x, 2 * h.z, 2 * h.x};
+  int cols[4], outline = 0;
+  for (int k = 0; k < 4; ++k) {
+    cols[k] = static_cast<int>(std::ceil(side_len[k] / column));
+    cols[k] = cols[k] < 1 ? 1 : cols[k] > kMaxOutline / 4 ? kMaxOutline / 4 : cols[k];
+    outline += cols[k];
+  }
+  // Corners in order and each side's outward normal (x, z).
+  const float cx[4] = {h.x, h.x, -h.x, -h.x}, cz[4] = {-h.z, h.z, h.z, -h.z};
+  const V3 normals[4] = {{1, 0, 0}, {0, 0, 1}, {-1, 0, 0}, {0, 0, -1}};
+  V3 side_normal[kMaxOutline];
+  int at = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int k1 = (k + 1) % 4;
+    for (int i = 0; i < cols[k]; ++i, ++at) {
+      const float f = static_cast<float>(i) / static_cast<float>(cols[k]);
+      const float x = cx[k] + (cx[k1] - cx[k]) * f, z = cz[k] + (cz[k1] - cz[k]) * f;
+      s->positions[at] = {x, -h.y, z};
+      s->positions[outline + at] = {x, h.y, z};
+      side_normal[at] = normals[k];
+    }
+  }
+  const int bottom = 2 * outline, top = bottom + 1;
+  s->positions[bottom] = {0, -h.y, 0};
+  s->positions[top] = {0, h.y, 0};
+  s->position_count = 2 * outline + 2;
+  const V3 down{0, -1, 0}, up{0, 1, 0};
+  for (int j = 0; j < outline; ++j) {
+    const int j1 = (j + 1) % outline;
+    const V3 n = side_normal[j];
+    SolidTri(s, j, outline + j, j1, n, n, n);
+    SolidTri(s, j1, outline + j, outline + j1, n, n, n);
+    SolidTri(s, bottom, j, j1, down, down, down);
+    SolidTri(s, top, outline + j1, outline + j, up, up, up);
+  }
+}
+
+}  // namespace
+
+void LiquidSolid_Build(const ContainerGeom& g, int sectors, LiquidSolid* s, float box_column) {
   sectors = ClampSectors(sectors);
   s->position_count = 0;
   s->triangle_count = 0;
-  auto tri = [s](int a, int b, int c, V3 na, V3 nb, V3 nc) {
-    const int t = s->triangle_count++;
-    s->tri[t][0] = static_cast<uint16_t>(a);
-    s->tri[t][1] = static_cast<uint16_t>(b);
-    s->tri[t][2] = static_cast<uint16_t>(c);
-    s->normal[t][0] = na, s->normal[t][1] = nb, s->normal[t][2] = nc;
-  };
+  auto tri = [s](int a, int b, int c, V3 na, V3 nb, V3 nc) { SolidTri(s, a, b, c, na, nb, nc); };
+  if (g.shape == Shape::kBox && box_column > 0) {
+    BoxColumns(g.half, box_column, s);
+    return;
+  }
   if (g.shape == Shape::kBox) {
     const V3 h = g.half;
     for (int i = 0; i < 8; ++i) {
@@ -360,129 +412,6 @@ void LiquidSolid_Build(const ContainerGeom& g, int sectors, LiquidSolid* s) {
     tri(bottom, j, j1, down, down, down);       // faces -y (see Annulus)
     tri(top, last + j1, last + j, up, up, up);  // faces +y
   }
-}
-
-namespace {
-
-// The index of the point where edge (a, b) crosses the plane, made once per edge so that
-// both triangles that share the edge use the very same point.
-int CutPoint(LiquidClipScratch* sc, int* cut_count, const LiquidSolid& s, const float* d, int a,
-             int b) {
-  const int lo = a < b ? a : b, hi = a < b ? b : a;
-  const uint32_t key = (static_cast<uint32_t>(lo) << 16 | static_cast<uint32_t>(hi)) + 1;
-  uint32_t h = (key * 2654435761u) & (LiquidClipScratch::kHashSize - 1);
-  while (sc->hash_key[h] != 0) {
-    if (sc->hash_key[h] == key) return sc->hash_value[h];
-    h = (h + 1) & (LiquidClipScratch::kHashSize - 1);
-  }
-  if (*cut_count >= LiquidClipScratch::kMaxCuts) return -1;
-  const int id = (*cut_count)++;
-  sc->hash_key[h] = key;
-  sc->hash_value[h] = static_cast<uint16_t>(id);
-  const float t = d[lo] / (d[lo] - d[hi]);
-  sc->cut_position[id] = s.positions[lo] + (s.positions[hi] - s.positions[lo]) * t;
-  sc->next[id] = -1;
-  sc->visited[id] = false;
-  return id;
-}
-
-struct ClipVertex {
-  V3 p, n;
-};
-
-}  // namespace
-
-LiquidClipInfo Liquid_Clip(const LiquidSolid& s, V3 up, float level, LiquidClipScratch* sc,
-                           MeshVertex* out, uint32_t capacity) {
-  LiquidClipInfo info{};
-  const V3 u = V3_Normalize(up);
-  float d[LiquidSolid::kMaxPositions];
-  bool any_below = false;
-  for (int i = 0; i < s.position_count; ++i) {
-    float v = V3_Dot(s.positions[i], u) - level;
-    // No point exactly on the plane: such a point counts as above, so every crossing is a
-    // proper edge crossing and the flat top's boundary closes.
-    if (std::fabs(v) < 1e-5f) v = 1e-5f;
-    d[i] = v;
-    any_below = any_below || v < 0;
-  }
-  if (!any_below) return info;
-  for (uint32_t i = 0; i < LiquidClipScratch::kHashSize; ++i) sc->hash_key[i] = 0;
-  int cut_count = 0;
-  auto emit = [&](const ClipVertex& v) {
-    if (info.vertices >= capacity) {
-      info.overflow = true;
-      return;
-    }
-    MeshVertex& m = out[info.vertices++];
-    m.position[0] = v.p.x, m.position[1] = v.p.y, m.position[2] = v.p.z;
-    m.normal[0] = v.n.x, m.normal[1] = v.n.y, m.normal[2] = v.n.z;
-  };
-  for (int t = 0; t < s.triangle_count; ++t) {
-    const uint16_t* tri = s.tri[t];
-    const bool in0 = d[tri[0]] < 0, in1 = d[tri[1]] < 0, in2 = d[tri[2]] < 0;
-    if (!in0 && !in1 && !in2) continue;
-    if (in0 && in1 && in2) {
-      for (int k = 0; k < 3; ++k) emit({s.positions[tri[k]], s.normal[t][k]});
-      continue;
-    }
-    // Sutherland-Hodgman against the plane: at most 4 corners remain.
-    ClipVertex poly[4];
-    int count = 0, entry = -1, exit = -1;
-    for (int k = 0; k < 3; ++k) {
-      const int a = tri[k], b = tri[(k + 1) % 3];
-      const bool ina = d[a] < 0, inb = d[b] < 0;
-      if (ina) poly[count++] = {s.positions[a], s.normal[t][k]};
-      if (ina != inb) {
-        const int id = CutPoint(sc, &cut_count, s, d, a, b);
-        if (id < 0) {
-          info.overflow = true;
-          return info;
-        }
-        const float f = d[a] / (d[a] - d[b]);
-        const V3 n = V3_Normalize(s.normal[t][k] + (s.normal[t][(k + 1) % 3] - s.normal[t][k]) * f);
-        poly[count++] = {sc->cut_position[id], n};
-        if (ina) {
-          exit = id;
-        } else {
-          entry = id;
-        }
-      }
-    }
-    for (int k = 1; k + 1 < count; ++k) {
-      emit(poly[0]);
-      emit(poly[k]);
-      emit(poly[k + 1]);
-    }
-    // The kept part runs along the plane from `exit` to `entry`; the flat top, which closes
-    // the solid, runs the other way.
-    if (entry >= 0 && exit >= 0) sc->next[entry] = exit;
-  }
-  // The flat top: follow each closed loop of cut points, fan it about its centroid.
-  for (int start = 0; start < cut_count; ++start) {
-    if (sc->visited[start] || sc->next[start] < 0) continue;
-    V3 centroid{0, 0, 0};
-    int n = 0;
-    bool closed = false;
-    for (int id = start; id >= 0 && !sc->visited[id]; id = sc->next[id]) {
-      sc->visited[id] = true;
-      centroid = centroid + sc->cut_position[id];
-      ++n;
-      if (sc->next[id] == start) closed = true;
-    }
-    if (!closed || n < 3) continue;
-    centroid = centroid * (1.0f / static_cast<float>(n));
-    ++info.cap_loops;
-    int id = start;
-    do {
-      const int nx = sc->next[id];
-      emit({centroid, u});
-      emit({sc->cut_position[id], u});
-      emit({sc->cut_position[nx], u});
-      id = nx;
-    } while (id != start);
-  }
-  return info;
 }
 
 double Mesh_SoupVolume(const MeshVertex* v, uint32_t count) {

@@ -79,7 +79,10 @@ struct LiquidSolid {
   V3 normal[kMaxTriangles][3];     ///< unit normal at each corner
 };
 
-void LiquidSolid_Build(const ContainerGeom& g, int sectors, LiquidSolid* s);
+/// `box_column` > 0 splits a box's walls into vertical columns at most that wide (cm), with
+/// its bottom and top fanned from their centres: a surface with waves then meets the walls
+/// at many points (Liquid_ClipSurface), as it does a solid of revolution's. 0: six faces.
+void LiquidSolid_Build(const ContainerGeom& g, int sectors, LiquidSolid* s, float box_column = 0);
 
 /// Working memory of Liquid_Clip (the points where the solid's edges cross the plane).
 struct LiquidClipScratch {
@@ -96,6 +99,7 @@ struct LiquidClipScratch {
 struct LiquidClipInfo {
   uint32_t vertices;   ///< vertices written (triangle list, 3 per triangle)
   uint32_t cap_loops;  ///< closed loops of the flat top (1 for a convex container)
+  uint32_t cap_first;  ///< the top's first vertex: [0, cap_first) is the body's walls
   bool overflow;       ///< `capacity` was too small: the mesh is incomplete
 };
 

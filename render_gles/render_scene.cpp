@@ -27,6 +27,13 @@ void LiquidFrom(const float* c, float* out) {
   out[3] = c[3] > 0.6f ? c[3] : 0.6f;
 }
 
+// The direction of a local +y axis tilted by theta (about z) and phi (about x), degrees
+// (CONTRACT.md: spin, then phi, then theta; the spin leaves the axis where it is).
+V3 RodAxis(Dec theta, Dec phi) {
+  const float t = E6(theta) * 3.14159265f / 180.0f, f = E6(phi) * 3.14159265f / 180.0f;
+  return {-std::cos(f) * std::sin(t), std::cos(f) * std::cos(t), std::sin(f)};
+}
+
 }  // namespace
 
 RenderPalette Render_Palette(const SceneDesc& scene) {
@@ -56,8 +63,8 @@ RenderPalette Render_Palette(const SceneDesc& scene) {
 }
 
 Camera Render_DefaultCamera(const SceneDesc& scene, int width, int height) {
-  // Bounds of everything the scene places: containers where they start and wherever their
-  // tracks take them, and the taps.
+  // Bounds of everything the scene places: containers and rods where they start and wherever
+  // their tracks take them, and the taps.
   V3 lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
   auto add = [&](V3 p, float r) {
     lo = {std::fmin(lo.x, p.x - r), std::fmin(lo.y, p.y - r), std::fmin(lo.z, p.z - r)};
@@ -75,6 +82,22 @@ Camera Render_DefaultCamera(const SceneDesc& scene, int width, int height) {
   for (int i = 0; i < scene.source_count; ++i) {
     const SourceDesc& s = scene.sources[i];
     add({E6(s.position.x), E6(s.position.y) + 2, E6(s.position.z)}, 2);
+  }
+  // Rods: both ends of the axis, where it starts and at each key of its track.
+  for (int i = 0; i < scene.rod_count; ++i) {
+    const RodDesc& d = scene.rods[i];
+    const float half = E6(d.length) * 0.5f, r = E6(d.radius);
+    auto add_rod = [&](const Dec3& at, Dec theta, Dec phi) {
+      const V3 c{E6(at.x), E6(at.y), E6(at.z)};
+      const V3 axis = RodAxis(theta, phi);
+      add(c + axis * half, r);
+      add(c - axis * half, r);
+    };
+    add_rod(d.position, d.theta, d.phi);
+    for (int k = 0; k < d.track_count; ++k) {
+      const TrackKey& key = scene.track_keys[d.track_first + k];
+      add_rod(key.position, key.theta, key.phi);
+    }
   }
   const float ground = E6(scene.ground_y);
   if (lo.x > hi.x) lo = {-10, ground, -10}, hi = {10, ground + 20, 10};

@@ -66,8 +66,10 @@ using render_detail::kAttribPosition;
 using render_detail::kMatLiquid;
 using render_detail::kMatMetal;
 using render_detail::kMatRim;
+using render_detail::kMatRod;
 using render_detail::kMatTable;
 using render_detail::kPuddleDepth;
+using render_detail::kRodColor;
 using render_detail::kTableBelowGround;
 using render_detail::LitProgram;
 using render_detail::Part;
@@ -105,6 +107,16 @@ bool TableIsBackground(const Renderer* r, const RenderFrame& f, V3 eye) {
       if (m.vertices[k].position[1] < top) return false;
     }
   }
+  if (r->layers.rods) {
+    const int rods = f.rod_count < r->rod_count ? f.rod_count : r->rod_count;
+    for (int i = 0; i < rods; ++i) {
+      // A cylinder's lowest point: its lower end's centre, less its radius across the axis.
+      const float ay = f.rods[i].axis_y.y;
+      const float lowest = f.rods[i].position.y - std::fabs(ay) * r->rod_half[i] -
+                           r->rod_radius[i] * std::sqrt(std::fmax(0.0f, 1 - ay * ay));
+      if (lowest < top) return false;
+    }
+  }
   return r->min_tap_y > top;
 }
 
@@ -133,7 +145,8 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   glEnableVertexAttribArray(kAttribPosition);
   glEnableVertexAttribArray(kAttribNormal);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->static_ibo);
-  for (LitProgram* p : {&r->pixel_lit, &r->vertex_lit}) {
+  // The vertex-lit program last: it is the one in use for the opaque pass.
+  for (LitProgram* p : {&r->pixel_lit, &r->surface_lit, &r->vertex_lit}) {
     glUseProgram(p->id);
     glUniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.m);
     glUniform3f(p->eye, eye.x, eye.y, eye.z);
@@ -144,7 +157,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   const M4 identity = M4_Identity();
   SetModel(r, identity);
 
-  // Opaque: the table and the taps.
+  // Opaque: the table, the taps and the rods.
   if (L.table) {
     const float wood[4] = {0.50f, 0.43f, 0.36f, 1};
     SetMaterial(r, wood, 1, kMatTable);
@@ -163,6 +176,16 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
       SetMaterial(r, is_open ? open : closed, 1, kMatMetal);
       DrawPart(r, r->tap_knob[i]);
     }
+  }
+  if (L.rods) {
+    const int rods = f.rod_count < r->rod_count ? f.rod_count : r->rod_count;
+    SetMaterial(r, kRodColor, 1, kMatRod);
+    for (int i = 0; i < rods; ++i) {
+      const RenderRod& rod = f.rods[i];
+      SetModel(r, M4_FromRotationTranslation(rod.axis_x, rod.axis_y, rod.axis_z, rod.position));
+      DrawPart(r, r->rods[i]);
+    }
+    SetModel(r, identity);
   }
 
   glEnable(GL_BLEND);

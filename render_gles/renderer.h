@@ -2,12 +2,14 @@
 // only, no extensions). It draws what the core produced and computes no physics.
 //
 // What is drawn, in order (docs/rendering.md):
-//   opaque:       the table, the taps (a pipe per source, its knob green when open)
+//   opaque:       the table, the taps (a pipe per source, its knob green when open), the
+//                 stirring rods
 //   translucent:  the spilled puddle; the falling liquid (the core's envelope meshes, or the
 //                 conventional model's camera-facing particle quads); then
 //                 the containers from the farthest to the nearest, each as glass back faces,
 //                 the liquid body (its inner solid below the level plane, with the flat
-//                 top), glass front faces and the rim highlight
+//                 top; with surface waves below the displaced surface, whose mesh is lit
+//                 on its own), glass front faces and the rim highlight
 //   overlay:      the heads-up text (built-in 5x7 font)
 //
 // GPU memory is fixed at Renderer_Create: one static vertex/index buffer pair for all the
@@ -19,6 +21,7 @@
 #include <cstdint>
 
 #include "render_gles/render_math.h"
+#include "render_gles/render_surface.h"
 #include "shizuku/envelope.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
@@ -40,6 +43,14 @@ struct RenderContainer {
   V3 up_local;                ///< world up in container coordinates
   float level;                ///< cm: the liquid's level above C (world height)
   float volume_ml;            ///< liquid inside; 0 draws no liquid
+  SurfaceField surface;       ///< the core's surface waves; field null: a flat top
+};
+
+/// A stirring rod: a solid cylinder along its local +y about its centre (the scene gives
+/// its radius and length).
+struct RenderRod {
+  V3 position;                ///< cm, world: the centre of its axis
+  V3 axis_x, axis_y, axis_z;  ///< rotation columns: its axes in the world
 };
 
 /// Everything that changes from frame to frame.
@@ -48,6 +59,8 @@ struct RenderFrame {
   RenderContainer containers[kMaxContainers];
   int source_count;
   bool source_open[kMaxSources];
+  int rod_count;
+  RenderRod rods[kMaxRods];
   float ground_ml;             ///< spilled on the table (the puddle's volume)
   float puddle_x, puddle_z;    ///< cm, where the puddle is centred
   const MeshBuffer* envelope;  ///< the falling liquid (Envelope_BuildMesh), or null
@@ -60,6 +73,7 @@ struct RenderFrame {
 struct RenderLayers {
   bool table = true;
   bool taps = true;
+  bool rods = true;
   bool puddle = true;
   bool envelope = true;
   bool glass = true;
@@ -77,8 +91,9 @@ struct RenderStats {
   uint32_t envelope_vertices;
   uint32_t envelope_segments_dropped;  ///< left out by Envelope_BuildMesh (buffer full)
   uint32_t liquid_vertices;
-  int liquid_overflow;       ///< containers whose liquid did not fit (not drawn)
-  bool table_as_background;  ///< the table went without the depth test this frame
+  uint32_t surface_vertices;  ///< of liquid_vertices, those of displaced surfaces (3 a triangle)
+  int liquid_overflow;        ///< containers whose liquid did not fit (not drawn)
+  bool table_as_background;   ///< the table went without the depth test this frame
   /// With Renderer_TimeFallingPass on: the falling liquid's pass (upload + draw), from a
   /// glFinish before it to a glFinish after it, nanoseconds; 0 otherwise.
   int64_t falling_pass_ns;
@@ -94,7 +109,7 @@ struct RenderPalette {
 RenderPalette Render_Palette(const SceneDesc& scene);
 
 /// The default view of a scene: from the front (+z), somewhat above, everything that the
-/// scene places (containers, their tracks, taps) in the picture.
+/// scene places (containers, rods, their tracks, taps) in the picture.
 Camera Render_DefaultCamera(const SceneDesc& scene, int width, int height);
 
 struct Renderer;

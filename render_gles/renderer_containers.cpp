@@ -1,6 +1,6 @@
 // The containers (renderer_internal.h): every liquid body into one dynamic buffer, then the
-// containers from the farthest to the nearest, each as glass back faces, the liquid, glass
-// front faces and the rim.
+// containers from the farthest to the nearest, each as glass back faces, the liquid (and its
+// displaced surface, with the surface program), glass front faces and the rim.
 #include <cmath>
 
 #include "render_gles/renderer_internal.h"
@@ -24,15 +24,27 @@ void Containers_Upload(Renderer* r, const RenderFrame& f) {
   for (int i = 0; i < f.container_count && i < r->container_count; ++i) {
     const RenderContainer& c = f.containers[i];
     r->liquid_first[i] = used;
-    r->liquid_count[i] = 0;
+    r->liquid_count[i] = r->surface_count[i] = 0;
     if (!L.liquid || !(c.volume_ml > 0)) continue;
-    const LiquidClipInfo info = Liquid_Clip(r->solids[i], c.up_local, c.level, &r->clip_scratch,
-                                            r->liquid + used, kRenderLiquidVertices - used);
+    MeshVertex* out = r->liquid + used;
+    const uint32_t room = kRenderLiquidVertices - used;
+    LiquidClipInfo info;
+    if (c.surface.field != nullptr) {
+      const SurfaceParams p =
+          SurfaceParams_For(c.surface, c.position, c.axis_x, c.axis_y, c.axis_z);
+      info = Liquid_ClipSurface(r->solids[i], c.up_local, c.level, p, &r->clip_scratch,
+                                &r->surface_scratch, out, room);
+      r->surface_count[i] = info.vertices - info.cap_first;
+    } else {
+      info = Liquid_Clip(r->solids[i], c.up_local, c.level, &r->clip_scratch, out, room);
+    }
     if (info.overflow) {
       ++r->stats.liquid_overflow;
+      r->surface_count[i] = 0;
       continue;
     }
     r->liquid_count[i] = info.vertices;
+    r->stats.surface_vertices += r->surface_count[i];
     used += info.vertices;
   }
   r->stats.liquid_vertices = used;
@@ -89,12 +101,28 @@ void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
       glDepthMask(GL_TRUE);
     }
     if (r->liquid_count[i] > 0) {
+      // The body (walls and bottom; the flat top too without a surface), then the surface.
+      const uint32_t body = r->liquid_count[i] - r->surface_count[i];
       UseLit(r, &r->pixel_lit);
       SetModel(r, model);
       BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
       SetMaterial(r, r->palette.liquid[i], r->palette.liquid[i][3], kMatLiquid);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r->liquid_count[i]));
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(body));
       ++r->stats.draw_calls;
+      if (r->surface_count[i] > 0) {
+        UseLit(r, &r->surface_lit);
+        SetModel(r, model);
+        // The sky this surface mirrors: where its level self would reflect the eye's ray
+        // through its centre (that ray reflected about world up).
+        const V3 ray = V3_Normalize(c.position + V3{0, c.level, 0} - eye);
+        const V3 sky = V3_Normalize({ray.x, -ray.y, ray.z});
+        glUniform4f(r->lit->sky, sky.x, sky.y, sky.z, kSurfaceSkyStrength);
+        BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
+        SetMaterial(r, r->palette.liquid[i], r->palette.liquid[i][3], kMatSurface);
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(body),
+                     static_cast<GLsizei>(r->surface_count[i]));
+        ++r->stats.draw_calls;
+      }
     }
     if (L.glass) {
       UseLit(r, &r->vertex_lit);

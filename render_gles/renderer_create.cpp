@@ -13,6 +13,7 @@ namespace {
 using render_detail::ContainerParts;
 using render_detail::E6;
 using render_detail::Hud_Build;
+using render_detail::kRodSectors;
 using render_detail::kStaticIndices;
 using render_detail::kStaticVertices;
 using render_detail::kTableBelowGround;
@@ -41,6 +42,17 @@ Part Finish(const GeomBuilder& b, uint32_t* vertex_used, uint32_t* index_used) {
   return p;
 }
 
+// With surface waves, a box's walls are drawn in columns about 1.5 wave cells wide (the
+// core's grid spans the box's larger half side twice; each column's diagonal is cut too,
+// so the surface meets the wall about every 3/4 cell); 0 (six faces, as without waves)
+// otherwise.
+float BoxColumn(const SceneDesc& scene, const ContainerGeom& g) {
+  if (g.shape != Shape::kBox || (scene.features & (kFeatureWaves | kFeatureVortex)) == 0) return 0;
+  const int n = scene.wave_grid > 0 ? scene.wave_grid : kWaveGridDefault;
+  const float reach = std::fmax(g.half.x, g.half.z);
+  return std::fmax(1.5f * 2 * reach / static_cast<float>(n), 0.1f);
+}
+
 void BuildStatic(Renderer* r, const SceneDesc& scene) {
   uint32_t vu = 0, iu = 0;
   r->min_tap_y = 1e30f;
@@ -58,7 +70,7 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
     cp.outer = {all.base, all.first + g.outer_first, g.outer_count};
     cp.inner = {all.base, all.first + g.inner_first, g.inner_count};
     cp.rim = {all.base, all.first + g.rim_first, g.rim_count};
-    LiquidSolid_Build(cp.geom, kRenderSectors, &r->solids[i]);
+    LiquidSolid_Build(cp.geom, kRenderSectors, &r->solids[i], BoxColumn(scene, cp.geom));
     const ContainerDesc& d = scene.containers[i];
     extend(E6(d.position.x), E6(d.position.z), 25);
   }
@@ -83,6 +95,17 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
     Geom_Cylinder(elbow + V3{0, kTapRadius, 0}, elbow + V3{0, kTapRadius + 1.2f, 0},
                   kTapRadius * 1.6f, 16, &k);
     r->tap_knob[i] = Finish(k, &vu, &iu);
+  }
+  // Rods: a cylinder each, in the rod's frame (its axis along +y about its centre).
+  r->rod_count = scene.rod_count;
+  for (int i = 0; i < scene.rod_count; ++i) {
+    const RodDesc& d = scene.rods[i];
+    r->rod_half[i] = E6(d.length) * 0.5f;
+    r->rod_radius[i] = E6(d.radius);
+    GeomBuilder b = StaticBuilder(r, &vu, &iu);
+    Geom_Cylinder({0, -r->rod_half[i], 0}, {0, r->rod_half[i], 0}, r->rod_radius[i], kRodSectors,
+                  &b);
+    r->rods[i] = Finish(b, &vu, &iu);
   }
   if (lo.x > hi.x) lo = {-50, 0, -50}, hi = {50, 0, 50};
   GeomBuilder t = StaticBuilder(r, &vu, &iu);

@@ -2,7 +2,7 @@
 //   renderer.cpp            Renderer_Draw: the draw order, the opaque and translucent passes
 //   renderer_create.cpp     Renderer_Create/Destroy, the static and dynamic buffers
 //   renderer_programs.cpp   the GLSL ES 1.00 sources and program building
-//   renderer_containers.cpp the containers back to front: glass, liquid, rim
+//   renderer_containers.cpp the containers back to front: glass, liquid, surface, rim
 //   renderer_hud.cpp        the heads-up text
 #pragma once
 
@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "render_gles/render_geometry.h"
+#include "render_gles/render_surface.h"
 #include "render_gles/renderer.h"
 
 namespace shizuku {
@@ -24,6 +25,7 @@ constexpr float kTapRise = 3.0f;             // cm, the vertical pipe above the 
 constexpr float kTapArm = 6.0f;              // cm, the arm (pointing away from the scene's middle)
 constexpr float kPuddleDepth = 0.4f;         // cm: the puddle's area is its volume / this depth
 constexpr float kTableBelowGround = -0.05f;  // cm: the table top, a hair below ground_y
+constexpr int kRodSectors = 20;              // corners of a rod's cylinder
 
 struct Material {
   float specular, shininess, fresnel;
@@ -33,6 +35,12 @@ constexpr Material kMatMetal{0.6f, 30, 0.1f};
 constexpr Material kMatGlass{0.5f, 60, 0.55f};
 constexpr Material kMatLiquid{0.45f, 50, 0.25f};
 constexpr Material kMatRim{0.3f, 20, 0.2f};
+constexpr Material kMatRod{0.5f, 40, 0.05f};
+// The displaced surface: the key light's highlight (power 64 in the shader) and the edge
+// term, and a mirrored sky (power 128) of this strength (renderer_programs.cpp).
+constexpr Material kMatSurface{0.6f, 64, 0.2f};
+constexpr float kSurfaceSkyStrength = 0.3f;
+constexpr float kRodColor[4] = {0.86f, 0.50f, 0.22f, 1};  // an opaque amber rod
 
 // A range of the static buffers: vertices from `base`, indices [first, first + count).
 struct Part {
@@ -44,10 +52,11 @@ struct ContainerParts {
   Part outer, inner, rim;
 };
 
-// A lit program's locations. Both lit programs bind a_position to 0 and a_normal to 1.
+// A lit program's locations. Every lit program binds a_position to 0 and a_normal to 1.
+// `sky` (the mirrored sky's direction and strength) is the surface program's; -1 elsewhere.
 struct LitProgram {
   GLuint id;
-  GLint model, view_proj, color, eye, light, material, flip;
+  GLint model, view_proj, color, eye, light, material, flip, sky;
 };
 constexpr GLuint kAttribPosition = 0, kAttribNormal = 1;
 
@@ -66,12 +75,15 @@ struct Renderer {
   RenderPalette palette;
   int container_count;
   int source_count;
+  int rod_count;
   float ground_y;
   render_detail::ContainerParts containers[kMaxContainers];
   render_detail::Part table, puddle;
   render_detail::Part tap_pipe[kMaxSources], tap_knob[kMaxSources];
+  render_detail::Part rods[kMaxRods];  // each in its own frame: the axis along +y about C
+  float rod_half[kMaxRods], rod_radius[kMaxRods];  // cm: half its length, its radius
 
-  render_detail::LitProgram pixel_lit, vertex_lit;
+  render_detail::LitProgram pixel_lit, vertex_lit, surface_lit;
   render_detail::LitProgram* lit;  // the one in use
   render_detail::TextProgram text;
   GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
@@ -86,9 +98,12 @@ struct Renderer {
   // CPU side of the dynamic buffers and scratch, allocated once with the renderer.
   LiquidSolid solids[kMaxContainers];
   LiquidClipScratch clip_scratch;
+  SurfaceScratch surface_scratch;
   MeshVertex liquid[kRenderLiquidVertices];
-  // Container i's liquid: vertices [first, first + count) of `liquid`.
+  // Container i's liquid: vertices [first, first + count) of `liquid`; the last
+  // `surface_count` of them are its displaced surface (drawn with the surface program).
   uint32_t liquid_first[kMaxContainers], liquid_count[kMaxContainers];
+  uint32_t surface_count[kMaxContainers];
   float text_vertices[kRenderHudChars * 16];
   MeshVertex static_vertices[render_detail::kStaticVertices];
   uint16_t static_indices[render_detail::kStaticIndices];
@@ -114,8 +129,9 @@ void SetModel(Renderer* r, const M4& m);
 void DrawPart(Renderer* r, const Part& p);
 M4 ContainerModel(const RenderContainer& c);
 
-// renderer_containers.cpp: every container's liquid into the dynamic buffer, then the
-// containers from the farthest to the nearest.
+// renderer_containers.cpp: every container's liquid into the dynamic buffer (below its
+// displaced surface when the frame has one), then the containers from the farthest to the
+// nearest.
 void Containers_Upload(Renderer* r, const RenderFrame& f);
 void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward);
 

@@ -50,6 +50,42 @@ void main() {
 }
 )";
 
+// The liquid's displaced surface: the liquid's lighting (diffuse, the key light's highlight,
+// the edge term) and a sky mirrored in it: a broad light placed where a level surface
+// reflects the eye's ray through its middle back to the eye (u_sky: its direction, w its
+// strength). A level surface shows it as a soft sheen; a tilt moves it and ripples break it
+// into bands, which shows slopes that the diffuse term barely shows. The two highlights'
+// powers (64 and 128) are taken by repeated squaring: pow() is most of this shader's cost on
+// a software rasteriser.
+const char* const kSurfaceFragment = R"(
+#ifdef GL_FRAGMENT_PRECISION_HIGH
+precision highp float;
+#else
+precision mediump float;
+#endif
+varying vec3 v_normal;
+varying vec3 v_world;
+uniform vec4 u_color;
+uniform vec3 u_eye;
+uniform vec3 u_light;
+uniform vec3 u_material;
+uniform vec4 u_sky;
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(u_eye - v_world);
+  float diffuse = max(dot(n, u_light), 0.0);
+  float s = max(dot(n, normalize(u_light + v)), 0.0);
+  s *= s; s *= s; s *= s; s *= s; s *= s; s *= s;
+  float m = max(dot(reflect(-v, n), u_sky.xyz), 0.0);
+  m *= m; m *= m; m *= m; m *= m; m *= m; m *= m; m *= m;
+  float edge = 1.0 - abs(dot(n, v));
+  float glow = u_material.x * s + u_sky.w * m + u_material.z * edge * edge * edge;
+  vec3 rgb = u_color.rgb * (0.42 + 0.58 * diffuse) + vec3(glow);
+  gl_FragColor = vec4(rgb, clamp(u_color.a + glow, 0.0, 1.0));
+}
+)";
+
 // Lit per vertex (Gouraud) for the large, plain surfaces (table, taps, glass): on a
 // software rasteriser the fragment shader's cost is most of a frame. u_flip = -1 lights back
 // faces as seen (the back-face pass of the glass).
@@ -168,6 +204,7 @@ bool MakeLit(LitProgram* p, const char* vs, const char* fs, char* error, size_t 
   p->light = glGetUniformLocation(p->id, "u_light");
   p->material = glGetUniformLocation(p->id, "u_material");
   p->flip = glGetUniformLocation(p->id, "u_flip");
+  p->sky = glGetUniformLocation(p->id, "u_sky");
   return true;
 }
 
@@ -175,7 +212,8 @@ bool MakeLit(LitProgram* p, const char* vs, const char* fs, char* error, size_t 
 
 bool Programs_Build(Renderer* r, char* error, size_t n) {
   if (!MakeLit(&r->pixel_lit, kLitVertex, kLitFragment, error, n) ||
-      !MakeLit(&r->vertex_lit, kVertexLitVertex, kVertexLitFragment, error, n)) {
+      !MakeLit(&r->vertex_lit, kVertexLitVertex, kVertexLitFragment, error, n) ||
+      !MakeLit(&r->surface_lit, kLitVertex, kSurfaceFragment, error, n)) {
     return false;
   }
   TextProgram& t = r->text;
@@ -192,6 +230,7 @@ bool Programs_Build(Renderer* r, char* error, size_t n) {
 void Programs_Destroy(Renderer* r) {
   if (r->pixel_lit.id != 0) glDeleteProgram(r->pixel_lit.id);
   if (r->vertex_lit.id != 0) glDeleteProgram(r->vertex_lit.id);
+  if (r->surface_lit.id != 0) glDeleteProgram(r->surface_lit.id);
   if (r->text.id != 0) glDeleteProgram(r->text.id);
 }
 

@@ -4,7 +4,7 @@
 // Golden images: tests/golden/<scene>.png, 160x120. After a deliberate change of the
 // picture, regenerate them with
 //   SHIZUKU_UPDATE_GOLDEN=1 ctest --test-dir build -R Render
-// and look at them before committing.
+// (or only some scenes: SHIZUKU_UPDATE_GOLDEN=slosh,stir) and look at them before committing.
 #if SHIZUKU_TEST_RENDER
 
 #include <GLES2/gl2.h>
@@ -18,6 +18,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,7 @@
 #include "platform/display/display.h"
 #include "render_gles/render_frame.h"
 #include "render_gles/render_geometry.h"
+#include "render_gles/render_surface.h"
 #include "render_gles/renderer.h"
 #include "shizuku/container.h"
 #include "shizuku/scene.h"
@@ -96,8 +99,10 @@ struct Scene {
     EXPECT_EQ(world.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
     for (int i = 0; i < steps; ++i) world.Step();
   }
+  // `edit` may change the frame before it is drawn.
   Shot Render(int w, int h, const RenderLayers& layers, const Camera* camera = nullptr,
-              bool time_falling_pass = false) {
+              bool time_falling_pass = false,
+              const std::function<void(RenderFrame*)>& edit = nullptr) {
     char error[256];
     Renderer* r =
         Renderer_Create(desc, RenderConfig_ForRun(desc, RenderRun{}), error, sizeof error);
@@ -115,6 +120,7 @@ struct Scene {
     RenderFrame_FromWorld(world, &mesh, &puddle, &f, Renderer_Camera(r));
     f.selected = -1;
     f.hud = nullptr;
+    if (edit) edit(&f);
     Renderer_Draw(r, f, w, h);
     glFinish();
     EXPECT_EQ(Renderer_GlError(), 0u);
@@ -434,32 +440,347 @@ TEST(RenderGeometry, GlassIsAClosedSolidOfTheRightVolume) {
   }
 }
 
+// ---- The liquid's surface and the rods -----------------------------------------------------
+
+V3 ToWorld(const RenderContainer& c, const MeshVertex& v) {
+  return c.position + c.axis_x * v.position[0] + c.axis_y * v.position[1] +
+         c.axis_z * v.position[2];
+}
+
+// A synthetic surface for the mesh tests: a tilted plane through (cx, cz) and a round bump.
+struct TestField {
+  float cx, cz, ax, az;  // cm; slopes
+  float bump, bx, bz, width;
+};
+float TestHeight(const void* p, float x, float z) {
+  const TestField& f = *static_cast<const TestField*>(p);
+  const float dx = x - f.bx, dz = z - f.bz;
+  return f.ax * (x - f.cx) + f.az * (z - f.cz) +
+         f.bump * std::exp(-(dx * dx + dz * dz) / (f.width * f.width));
+}
+
+// A container of `desc` at C = (0, 10, 0), tilted `theta` degrees about z, holding liquid to
+// `level` above C.
+RenderContainer TiltedContainer(float theta_deg, float level) {
+  const float t = theta_deg * 3.14159265f / 180;
+  RenderContainer c{};
+  c.position = {0, 10, 0};
+  c.axis_x = {std::cos(t), std::sin(t), 0};
+  c.axis_y = {-std::sin(t), std::cos(t), 0};
+  c.axis_z = {0, 0, 1};
+  c.up_local = {c.axis_x.y, c.axis_y.y, c.axis_z.y};  // world up in the container's frame
+  c.level = level;
+  c.volume_ml = 1;
+  return c;
+}
+
+// Every edge of a triangle soup is used exactly twice, once each way (a closed, consistently
+// wound surface: no hole between the walls and the top, no crack inside the top).
+bool IsClosed(const MeshVertex* v, uint32_t count, std::string* why) {
+  std::map<std::vector<float>, int> ids;
+  auto id = [&](const MeshVertex& m) {
+    const std::vector<float> key(m.position, m.position + 3);
+    return ids.emplace(key, static_cast<int>(ids.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> directed;
+  for (uint32_t t = 0; t + 2 < count; t += 3) {
+    const int a = id(v[t]), b = id(v[t + 1]), c = id(v[t + 2]);
+    if (a == b || b == c || a == c) continue;  // a degenerate sliver closes nothing
+    ++directed[{a, b}], ++directed[{b, c}], ++directed[{c, a}];
+  }
+  for (const auto& e : directed) {
+    const auto back = directed.find({e.first.second, e.first.first});
+    if (e.second != 1 || back == directed.end() || back->second != 1) {
+      *why = "edge " + std::to_string(e.first.first) + "-" + std::to_string(e.first.second) +
+             " used " + std::to_string(e.second) + " times, back " +
+             std::to_string(back == directed.end() ? 0 : back->second);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether a local point lies within the container's inner space (with `eps` cm to spare).
+bool InsideInner(const ContainerGeom& g, const MeshVertex& m, float eps) {
+  const float x = m.position[0], y = m.position[1], z = m.position[2];
+  if (y < g.y[0] - eps && g.shape != Shape::kBox) return false;
+  if (g.shape == Shape::kBox) {
+    return std::fabs(x) <= g.half.x + eps && std::fabs(z) <= g.half.z + eps &&
+           std::fabs(y) <= g.half.y + eps;
+  }
+  if (y > g.y[g.count - 1] + eps) return false;
+  float r = g.r[g.count - 1];
+  for (int i = 0; i + 1 < g.count; ++i) {
+    if (y <= g.y[i + 1]) {
+      const float f = std::fmax(0.0f, (y - g.y[i]) / (g.y[i + 1] - g.y[i]));
+      r = g.r[i] + (g.r[i + 1] - g.r[i]) * f;
+      break;
+    }
+  }
+  const double a = 2 * 3.14159265358979 / kRenderSectors;
+  const float k = static_cast<float>(std::sqrt(a / std::sin(a)));  // the 40-gon's corner scale
+  return std::sqrt(x * x + z * z) <= r * k + eps;
+}
+
+TEST(RenderSurface, WithoutAFieldTheMeshIsExactlyTheFlatOne) {
+  static LiquidSolid solid;
+  static LiquidClipScratch scratch;
+  static SurfaceScratch surface;
+  static MeshVertex flat[kRenderLiquidVertices], none[kRenderLiquidVertices];
+  const SceneDesc lab = LoadScene("lab");
+  for (int i = 0; i < lab.container_count; ++i) {
+    LiquidSolid_Build(ContainerGeom_FromDesc(lab.containers[i]), kRenderSectors, &solid);
+    for (float theta : {0.0f, 35.0f}) {
+      const RenderContainer c = TiltedContainer(theta, -1.0f);
+      const SurfaceParams p =
+          SurfaceParams_For(SurfaceField{}, c.position, c.axis_x, c.axis_y, c.axis_z);
+      const LiquidClipInfo a =
+          Liquid_Clip(solid, c.up_local, c.level, &scratch, flat, kRenderLiquidVertices);
+      const LiquidClipInfo b = Liquid_ClipSurface(solid, c.up_local, c.level, p, &scratch, &surface,
+                                                  none, kRenderLiquidVertices);
+      ASSERT_GT(a.vertices, 0u);
+      ASSERT_EQ(a.vertices, b.vertices);
+      EXPECT_EQ(a.cap_first, b.cap_first);
+      EXPECT_EQ(memcmp(flat, none, a.vertices * sizeof(MeshVertex)), 0);
+    }
+  }
+}
+
+TEST(RenderSurface, TheTopFollowsTheFieldStaysInsideAndCloses) {
+  // A cylinder, a frustum and a box (its walls in columns, as drawn with waves), upright and
+  // tipped 30 degrees, under a tilted plane with a bump: every vertex of the top is on the
+  // surface, inside the inner space; the body and its top close; and a plane through the
+  // middle adds its integral over the section to the volume.
+  static LiquidSolid solid;
+  static LiquidClipScratch scratch;
+  static SurfaceScratch surface;
+  static MeshVertex flat[kRenderLiquidVertices], out[kRenderLiquidVertices];
+  const SceneDesc lab = LoadScene("lab");
+  for (int i = 0; i < lab.container_count; ++i) {
+    const ContainerGeom g = ContainerGeom_FromDesc(lab.containers[i]);
+    LiquidSolid_Build(g, kRenderSectors, &solid, g.shape == Shape::kBox ? 1.0f : 0.0f);
+    for (float theta : {0.0f, 30.0f}) {
+      for (float bump : {0.0f, 0.4f}) {
+        const std::string what = std::string(lab.containers[i].name) + " at " +
+                                 std::to_string(theta) + " deg, bump " + std::to_string(bump);
+        const RenderContainer c = TiltedContainer(theta, -0.5f);
+        // The resting plane's centre on the axis: C + axis * level / (axis . up).
+        const float along = c.level / c.axis_y.y;
+        const V3 centre = c.position + c.axis_y * along;
+        TestField tf{centre.x, centre.z, 0.04f, -0.03f, bump, centre.x + 1, centre.z - 0.5f, 1.2f};
+        SurfaceParams p = SurfaceParams_For(SurfaceField{&tf, &TestHeight, 0.5f}, c.position,
+                                            c.axis_x, c.axis_y, c.axis_z);
+        const LiquidClipInfo flat_info =
+            Liquid_Clip(solid, c.up_local, c.level, &scratch, flat, kRenderLiquidVertices);
+        const LiquidClipInfo info = Liquid_ClipSurface(solid, c.up_local, c.level, p, &scratch,
+                                                       &surface, out, kRenderLiquidVertices);
+        ASSERT_FALSE(info.overflow) << what;
+        ASSERT_EQ(info.cap_loops, 1u) << what;
+        ASSERT_GT(info.vertices - info.cap_first, 3 * flat_info.cap_loops * 40) << what;
+        const float rest = c.position.y + c.level;
+        float worst = 0;
+        int outside = 0;
+        for (uint32_t k = info.cap_first; k < info.vertices; ++k) {
+          const V3 w = ToWorld(c, out[k]);
+          worst = std::fmax(worst, std::fabs(w.y - (rest + TestHeight(&tf, w.x, w.z))));
+          outside += !InsideInner(g, out[k], 2e-3f);
+        }
+        EXPECT_LT(worst, 2e-3f) << what << ": a top vertex off the surface (cm)";
+        EXPECT_EQ(outside, 0) << what << ": top vertices outside the inner space";
+        std::string why;
+        EXPECT_TRUE(IsClosed(out, info.vertices, &why)) << what << ": " << why;
+        if (bump == 0) {
+          // The plane's integral over the flat top (exact per triangle for a linear field).
+          double added = 0;
+          for (uint32_t k = flat_info.cap_first; k + 2 < flat_info.vertices; k += 3) {
+            const V3 a = ToWorld(c, flat[k]), b = ToWorld(c, flat[k + 1]);
+            const V3 d = ToWorld(c, flat[k + 2]);
+            const double area =
+                0.5 * std::fabs((b.x - a.x) * (d.z - a.z) - (d.x - a.x) * (b.z - a.z));
+            added += area * TestHeight(&tf, (a.x + b.x + d.x) / 3, (a.z + b.z + d.z) / 3);
+          }
+          const double v0 = Mesh_SoupVolume(flat, flat_info.vertices);
+          const double v1 = Mesh_SoupVolume(out, info.vertices);
+          EXPECT_NEAR(v1, v0 + added, 0.004 * v0 + 0.05) << what;
+        }
+      }
+    }
+  }
+}
+
+// The top's mesh of container i of a stepped world, as Renderer_Draw builds it.
+template <class R>
+LiquidClipInfo SurfaceMeshOf(const Scene<R>& s, int i, RenderContainer* c, MeshVertex* out) {
+  static LiquidSolid solid;
+  static LiquidClipScratch scratch;
+  static SurfaceScratch surface;
+  static RenderFrame f;
+  f = RenderFrame{};
+  RenderFrame_FromWorld(s.world, nullptr, nullptr, &f);
+  *c = f.containers[i];
+  const ContainerGeom g = ContainerGeom_FromDesc(s.desc.containers[i]);
+  LiquidSolid_Build(g, kRenderSectors, &solid);
+  EXPECT_NE(c->surface.field, nullptr);
+  const SurfaceParams p =
+      SurfaceParams_For(c->surface, c->position, c->axis_x, c->axis_y, c->axis_z);
+  return Liquid_ClipSurface(solid, c->up_local, c->level, p, &scratch, &surface, out,
+                            kRenderLiquidVertices);
+}
+
+TEST(RenderSurface, TheSloshAndTheVortexAreTheCoresSurface) {
+  // Every vertex of the drawn top is at the resting plane plus WaveField_HeightAt there; the
+  // slosh tilts the top by centimetres, the stirred vortex dips its middle.
+  static MeshVertex out[kRenderLiquidVertices];
+  for (const char* name : {"slosh", "stir"}) {
+    Scene<Fixed> s(LoadScene(name), strcmp(name, "slosh") == 0 ? 90 : 300);
+    RenderContainer c{};
+    const LiquidClipInfo info = SurfaceMeshOf(s, 0, &c, &out[0]);
+    ASSERT_FALSE(info.overflow);
+    const WaveField<Fixed>& field = *s.world.surface(0);
+    const double rest = ToDouble(field.centre.y);
+    double worst = 0, lo = 1e9, hi = -1e9, middle = 0, nearest = 1e9;
+    for (uint32_t k = info.cap_first; k < info.vertices; ++k) {
+      const V3 w = ToWorld(c, out[k]);
+      const double h = ToDouble(WaveField_HeightAt(field, Lit<Fixed>(w.x), Lit<Fixed>(w.z))) *
+                       kSurfaceDisplayScale;
+      worst = std::fmax(worst, std::fabs(w.y - (rest + h)));
+      lo = std::fmin(lo, w.y), hi = std::fmax(hi, w.y);
+      const double r = std::hypot(w.x - c.position.x, w.z - c.position.z);
+      if (r < nearest) nearest = r, middle = w.y;
+    }
+    EXPECT_LT(worst, 2e-3) << name << ": a top vertex off the core's surface (cm)";
+    std::string why;
+    EXPECT_TRUE(IsClosed(out, info.vertices, &why)) << name << ": " << why;
+    if (strcmp(name, "slosh") == 0) {
+      EXPECT_GT(hi - lo, 0.5) << "the slosh should tilt the top by more than 5 mm";
+    } else {
+      EXPECT_LT(middle, hi - 0.2) << "the vortex should dip the middle of the top";
+    }
+  }
+}
+
+TEST_F(RenderTest, TheSurfaceIsDrawnOnlyWithAFieldAndInsideTheGlass) {
+  // slosh at 1.5 s against the same frame with a flat top: the picture changes, only within
+  // the glass, with one more draw call; a scene without waves draws no surface.
+  Scene<Fixed> s(LoadScene("slosh"), 90);
+  const Shot waves = s.Render(kMaxW, kMaxH, RenderLayers{});
+  const Shot flat = s.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, [](RenderFrame* f) {
+    for (int i = 0; i < f->container_count; ++i) f->containers[i].surface = SurfaceField{};
+  });
+  EXPECT_GT(waves.stats.surface_vertices, 0u);
+  EXPECT_EQ(flat.stats.surface_vertices, 0u);
+  EXPECT_EQ(waves.stats.draw_calls, flat.stats.draw_calls + 1);
+  EXPECT_EQ(waves.stats.liquid_overflow, 0);
+  EXPECT_GT(CountDiff(waves, flat, 24), 300);
+  // The glass's box on the picture: every corner of the box about its outer surface.
+  const Camera cam = Render_DefaultCamera(s.desc, kMaxW, kMaxH);
+  const V3 at = Render_ToV3(s.world.container(0).pose.position);
+  const ContainerGeom g = ContainerGeom_FromDesc(s.desc.containers[0]);
+  const float r = (g.r[0] + g.wall) * 1.01f, bottom = g.y[0] - g.wall, top = g.half_height;
+  float x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
+  for (int k = 0; k < 8; ++k) {
+    const V3 p = at + V3{(k & 1) ? r : -r, (k & 2) ? top : bottom, (k & 4) ? r : -r};
+    float px = 0, py = 0;
+    ASSERT_TRUE(Camera_Project(cam, p, kMaxW, kMaxH, &px, &py));
+    x0 = std::fmin(x0, px), x1 = std::fmax(x1, px), y0 = std::fmin(y0, py), y1 = std::fmax(y1, py);
+  }
+  int outside = 0;
+  for (int y = 0; y < kMaxH; ++y) {
+    for (int x = 0; x < kMaxW; ++x) {
+      const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+      if (fx >= x0 - 1 && fx <= x1 + 1 && fy >= y0 - 1 && fy <= y1 + 1) continue;
+      outside += MaxDiff(waves.At(x, y), flat.At(x, y)) > 8;
+    }
+  }
+  EXPECT_EQ(outside, 0) << "the surface changed pixels outside the glass";
+  Scene<Fixed> cup(LoadScene("tap-cup"), 240);
+  EXPECT_EQ(cup.Render(kMaxW, kMaxH, RenderLayers{}).stats.surface_vertices, 0u);
+  // At rest (before the shaking starts) the field is level: the flat mesh, no samples, but
+  // lit as a surface (so that the look does not jump when the waves wake or fall asleep).
+  Scene<Fixed> still(LoadScene("slosh"), 0);
+  const Shot rest = still.Render(kMaxW, kMaxH, RenderLayers{});
+  const Shot plain = still.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, [](RenderFrame* f) {
+    EXPECT_NE(f->containers[0].surface.field, nullptr);
+    EXPECT_EQ(f->containers[0].surface.height_at, nullptr);
+    f->containers[0].surface = SurfaceField{};
+  });
+  EXPECT_EQ(rest.stats.liquid_vertices, plain.stats.liquid_vertices);
+  EXPECT_GT(rest.stats.surface_vertices, 0u);
+  EXPECT_EQ(rest.stats.draw_calls, plain.stats.draw_calls + 1);
+}
+
+TEST_F(RenderTest, RodsAreDrawnAsTheirOwnCylinders) {
+  // stir at 5 s: along the rod's axis above the glass the rod covers the picture, in its own
+  // (amber) colour; the default camera shows it whole.
+  Scene<Fixed> s(LoadScene("stir"), 300);
+  ASSERT_EQ(s.world.rod_count(), 1);
+  const Shot with = s.Render(kMaxW, kMaxH, RenderLayers{});
+  const Shot without = s.Render(kMaxW, kMaxH, Without(&RenderLayers::rods));
+  EXPECT_EQ(with.stats.draw_calls, without.stats.draw_calls + 1);
+  const RodState<Fixed>& rod = s.world.rod(0);
+  const V3 centre = Render_ToV3(rod.pose.position), axis = Render_ToV3(rod.rotation.c1);
+  const float half = static_cast<float>(ToDouble(rod.length)) / 2;
+  const Camera cam = Render_DefaultCamera(s.desc, kMaxW, kMaxH);
+  int seen = 0, amber = 0, samples = 0;
+  for (float t = -1; t <= 1.001f; t += 0.1f) {
+    const V3 p = centre + axis * (half * t);
+    float px = 0, py = 0;
+    ASSERT_TRUE(Camera_Project(cam, p, kMaxW, kMaxH, &px, &py));
+    EXPECT_TRUE(px >= 0 && px < kMaxW && py >= 0 && py < kMaxH) << "rod point " << t;
+    if (p.y < 13.5f || t > 0.95f) continue;  // in the glass, or at its very end
+    ++samples;
+    const int x = static_cast<int>(px), y = static_cast<int>(py);
+    seen += MaxDiff(with.At(x, y), without.At(x, y)) > 24;
+    const uint8_t* rgb = with.At(x, y);
+    amber += rgb[0] > rgb[1] + 20 && rgb[1] > rgb[2];
+  }
+  EXPECT_GE(samples, 3);
+  EXPECT_EQ(seen, samples);
+  EXPECT_EQ(amber, samples);
+}
+
 // ---- Golden images -------------------------------------------------------------------------
 
 // Scenes whose golden image must exist; other built-in scenes are compared when theirs does.
 bool IsPinned(const char* name) {
-  for (const char* p : {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle"}) {
+  for (const char* p :
+       {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle", "slosh", "stir"}) {
     if (strcmp(p, name) == 0) return true;
   }
   return false;
 }
 
+// When a scene's golden image is taken: 40 % into its duration (streams running, containers
+// on their way), except where the picture is about the surface: the slosh in mid-swing
+// (1.5 s, just after the shaking stops) and the stirred vortex while the rod turns (5 s).
+int GoldenSteps(const SceneDesc& desc) {
+  const std::map<std::string, double> moments = {{"slosh", 1.5}, {"stir", 5.0}};
+  const auto at = moments.find(desc.name);
+  if (at != moments.end()) return static_cast<int>(at->second * desc.step_hz + 0.5);
+  return static_cast<int>(static_cast<double>(desc.duration.e6) / 1e6 * 0.4 * desc.step_hz);
+}
+
+// SHIZUKU_UPDATE_GOLDEN: unset or "0" compares; "1" rewrites every scene's image; a list of
+// names ("slosh,stir") rewrites only those and compares the others.
+bool UpdateGolden(const char* name) {
+  const char* e = getenv("SHIZUKU_UPDATE_GOLDEN");
+  if (e == nullptr || strcmp(e, "0") == 0 || e[0] == 0) return false;
+  if (strcmp(e, "1") == 0) return true;
+  const std::string list = std::string(",") + e + ",";
+  return list.find(std::string(",") + name + ",") != std::string::npos;
+}
+
 TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
-  const bool update = getenv("SHIZUKU_UPDATE_GOLDEN") != nullptr &&
-                      strcmp(getenv("SHIZUKU_UPDATE_GOLDEN"), "0") != 0;
   constexpr int w = 160, h = 120;
   static uint8_t golden[w * h * 3];
   for (int k = 0; k < Scene_BuiltinCount(); ++k) {
     const char* name = Scene_BuiltinName(k);
     const SceneDesc desc = LoadScene(name);
-    // 40 % into the scene's duration: streams running, containers on their way.
-    const int steps =
-        static_cast<int>(static_cast<double>(desc.duration.e6) / 1e6 * 0.4 * desc.step_hz);
-    Scene<Fixed> s(desc, steps);
+    Scene<Fixed> s(desc, GoldenSteps(desc));
     const Shot shot = s.Render(w, h, RenderLayers{});
     const std::string path = std::string(SHIZUKU_SOURCE_DIR) + "/tests/golden/" + name + ".png";
     char error[512];
-    if (update) {
+    if (UpdateGolden(name)) {
       ASSERT_TRUE(Png_WriteRgb(path.c_str(), shot.rgb.data(), w, h, error, sizeof error)) << error;
       printf("wrote %s\n", path.c_str());
       continue;
