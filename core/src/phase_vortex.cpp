@@ -139,7 +139,7 @@ void WorldPhases<R>::Stir(W& w) {
       const int ahead = CellAt(f, st.at.x + dir.x * reach, st.at.z + dir.z * reach);
       const int behind = CellAt(f, st.at.x - dir.x * reach, st.at.z - dir.z * reach);
       if (ahead < 0 || behind < 0 || ahead == behind || !f.wet[ahead] || !f.wet[behind]) continue;
-      const R head = Min(speed * speed / (g + g), Max(f.depth, zero) * Lit<R>(0.5));
+      const R head = Min(speed * (speed / g) * Lit<R>(0.5), Max(f.depth, zero) * Lit<R>(0.5));
       const int32_t lift = ToUnits(head);
       if (lift == 0 || f.bumps + 2 > 8) continue;
       f.bump_cell[f.bumps] = ahead;
@@ -184,42 +184,48 @@ void WorldPhases<R>::Stir(W& w) {
     f.omega = Clamp(f.omega, FromInt<R>(-100), FromInt<R>(100));
     if (!(f.core > zero)) f.core = radius * Lit<R>(0.5);
 
-    // The Rankine surface as g z / Omega^2 = s(r) (cm^2): (r^2 - 2 a^2) / 2 inside the core,
-    // -a^4 / (2 r^2) outside; its mean over the wet cells, and the dip at the axis below that
-    // mean, (mean + a^2) Omega^2 / g. Omega is kept so that the dip stays above the bottom
-    // (90 % of the depth under the axis).
-    const R core = f.core, core2 = core * core, half = Lit<R>(0.5);
+    // The Rankine surface as g z / Omega^2 = s(r): (r^2 - 2 a^2) / 2 inside the core,
+    // -a^4 / (2 r^2) outside, its mean over the wet cells, and the dip at the axis below that
+    // mean, (mean + a^2) Omega^2 / g. Lengths in cells here (a tank's cm^2 would pass
+    // Q16.16's range). Omega is kept so that the dip stays above the bottom (90 % of the
+    // depth under the axis).
+    const R half = Lit<R>(0.5), cell2 = f.cell * f.cell;
+    const R a_c = f.core / f.cell, core2 = a_c * a_c;  // in cells
+    const R mid = FromRatio<R>(n - 1, 2);              // the grid's centre, in cell indices
+    auto shape = [&](int i, int j) {
+      const R x = FromInt<R>(i) - mid, z = FromInt<R>(j) - mid;
+      const R r2 = x * x + z * z;
+      return r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
+    };
     int32_t* ref_new = f.scratch;
-    R sum{};
+    R mean{};
+    const R per_cell = FromRatio<R>(1, f.wet_count);
     for (int j = 0; j < n; ++j) {
-      const R oz = CellOffset(f, j);
       for (int i = 0; i < n; ++i) {
-        if (!f.wet[j * n + i]) continue;
-        const R ox = CellOffset(f, i);
-        const R r2 = ox * ox + oz * oz;
-        sum += r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
+        if (f.wet[j * n + i]) mean += shape(i, j) * per_cell;
       }
     }
-    const R mean = sum / FromInt<R>(f.wet_count);
-    const R dip1 = g > zero ? (mean + core2) / g : zero;  // per Omega^2
-    if (dip1 > zero) {
-      const R most = Sqrt(Lit<R>(0.9) * depth / dip1);
+    // The dip is Omega^2 (mean + a^2) cell^2 / g; formed as w (w A) with w = Omega / sqrt g
+    // and A = (mean + a^2) cell^2 (cm^2), which keeps Q16.16's precision for a glass and its
+    // range for a tank. Omega is kept so that the dip stays above the bottom: at most
+    // sqrt(room / A) sqrt(g), and 100 rad/s.
+    const R area = Max((mean + core2) * cell2, Lit<R>(1e-3));
+    const R root_g = Sqrt(g);
+    if (g > zero) {
+      const R room = Lit<R>(0.9) * depth;
+      const R ratio = room * Lit<R>(1e-4) < area ? Sqrt(room / area) : FromInt<R>(100);
+      const R most = ratio < FromInt<R>(100) / root_g ? ratio * root_g : FromInt<R>(100);
       f.omega = Clamp(f.omega, -most, most);
     }
-    const R scale = g > zero ? f.omega * f.omega / g : zero;  // Omega^2 / g
-    f.dip = scale * (mean + core2);
+    const R w_g = g > zero ? f.omega / root_g : zero;
+    f.dip = w_g * (w_g * area);
+    // Each cell's vortex surface, the dip times its shape relative to the axis's, (s - mean)
+    // / (mean + a^2): O(1) numbers whatever the container's size.
+    const R per_shape = (mean + core2) > Lit<R>(1e-3) ? f.dip / (mean + core2) : zero;
     for (int j = 0; j < n; ++j) {
-      const R oz = CellOffset(f, j);
       for (int i = 0; i < n; ++i) {
         const int k = j * n + i;
-        if (!f.wet[k]) {
-          ref_new[k] = 0;
-          continue;
-        }
-        const R ox = CellOffset(f, i);
-        const R r2 = ox * ox + oz * oz;
-        const R s1 = r2 < core2 ? (r2 - core2 - core2) * half : -(core2 * half) * (core2 / r2);
-        ref_new[k] = ToUnits(scale * (s1 - mean));
+        ref_new[k] = f.wet[k] ? ToUnits(per_shape * (shape(i, j) - mean)) : 0;
       }
     }
     ZeroSum(f, ref_new);
@@ -252,9 +258,9 @@ void WorldPhases<R>::Stir(W& w) {
     auto z_open = [&f](int k) { return f.kz[k] != 0; };
     // The angle turned in a step at (x, z), and its cosine and sine (series: |phi| <= 1/2).
     auto rotate = [&](R x, R z, R* cs, R* sn) {
-      const R r2 = x * x + z * z;
-      const R phi =
-          Clamp(r2 < core2 ? turn : turn * (core2 / Max(r2, f.cell * f.cell)), -limit, limit);
+      const R xc = x / f.cell, zc = z / f.cell;  // in cells (cm^2 may pass Q16.16's range)
+      const R r2 = xc * xc + zc * zc;
+      const R phi = Clamp(r2 < core2 ? turn : turn * (core2 / Max(r2, one)), -limit, limit);
       *cs = one - phi * phi * Lit<R>(0.5);
       *sn = phi - phi * phi * phi / FromInt<R>(6);
     };

@@ -198,7 +198,8 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   f.depth = below >= 0 ? FromUnits<R>(depth[below]) : zero;
   // The first sloshing mode's wavenumber: a box's pi / L along its longer side; a circular
   // section's 1.8412 / a, with a the radius of the wet cells' area.
-  f.radius = Sqrt(FromInt<R>(wet > 0 ? wet : 1) * f.cell * f.cell / Lit<R>(kPi));
+  // (in this order: wet cells x cell^2 passes 32767 in Q16.16 for a large tank)
+  f.radius = Sqrt(FromInt<R>(wet > 0 ? wet : 1) / Lit<R>(kPi)) * f.cell;
   if (c.shape == Shape::kBox) {
     const Vec3<R> h = Container_ToCm(c.geometry, c.geometry.half);
     f.wavenumber = Lit<R>(kPi / 2) / Max(h.x, h.z);
@@ -221,7 +222,7 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   const R boost =
       c.shape == Shape::kBox ? FromInt<R>(1) : FromInt<R>(1) + Lit<R>(0.19) * f.cell / f.radius;
   // Sub-steps: the fastest cell's Courant number c dt_s / cell within wave_courant.
-  const R c_max = Sqrt(g * longest) * boost;
+  const R c_max = Sqrt(g) * Sqrt(longest) * boost;  // g x longest may pass Q16.16's range
   const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.65));
   const R needed = c_max * w.dt_ / (f.cell * courant);
   int sub = 1;
@@ -250,9 +251,18 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
       }
     }
   }
-  // The displacements of cells that went dry have gone; the rest keep a zero mean.
+  // The displacements of cells that went dry have gone; the rest keep a zero mean. So does
+  // the vortex's surface over the new wet cells (Stir rebuilds it next step).
+  if (f.ref != nullptr) {
+    int64_t ref_sum = 0;
+    for (int k = 0; k < cells; ++k) {
+      if (!f.wet[k]) f.ref[k] = 0;
+      ref_sum += f.ref[k];
+    }
+    waves_detail::TakeEvenly(f, f.ref, ref_sum);
+  }
   int64_t sum = 0;
-  for (int k = 0; k < cells; ++k) sum += f.wet[k] ? f.u[k] - (f.ref != nullptr ? f.ref[k] : 0) : 0;
+  for (int k = 0; k < cells; ++k) sum += f.wet[k] ? f.u[k] : 0;
   Rebalance(f, sum);
   f.asleep = false;
 }
@@ -270,7 +280,7 @@ void WorldPhases<R>::RefreshDepth(W& w, int index) {
   const R boost =
       c.shape == Shape::kBox ? FromInt<R>(1) : FromInt<R>(1) + Lit<R>(0.19) * f.cell / f.radius;
   const R courant = Clamp(w.params_.wave_courant, Lit<R>(0.05), Lit<R>(0.65));
-  const R needed = Sqrt(g * span) * boost * w.dt_ / (f.cell * courant);
+  const R needed = Sqrt(g) * Sqrt(span) * boost * w.dt_ / (f.cell * courant);
   int sub = 1;
   while (sub < kMaxSubsteps && FromInt<R>(sub) < needed) ++sub;
   f.substeps = sub;
@@ -385,7 +395,7 @@ void WorldPhases<R>::Waves(W& w) {
     f.surface_velocity = v_surface;
     int32_t ox = 0, oz = 0;
     if ((w.features_ & kFeatureWaves) != 0 && g > zero) {
-      const R most = g * FromInt<R>(10) * w.dt_;  // the largest change felt in one step
+      const R most = g * w.dt_ * FromInt<R>(10);  // the largest change felt in one step
       const R dvx = Clamp(f.pending_dv.x, -most, most), dvz = Clamp(f.pending_dv.z, -most, most);
       f.pending_dv.x -= dvx;
       f.pending_dv.z -= dvz;
