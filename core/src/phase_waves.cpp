@@ -13,6 +13,7 @@ using waves_detail::ClampUnits;
 using waves_detail::FromUnits;
 using waves_detail::MulUnits;
 using waves_detail::Rebalance;
+using waves_detail::TakeEvenly;
 using waves_detail::Tanh;
 using waves_detail::ToQ16;
 using waves_detail::ToUnits;
@@ -493,7 +494,11 @@ void WorldPhases<R>::Waves(W& w) {
         int worst_cell = -1;
         if (removed > 0) {
           int64_t lo = 0, hi = removed / f.wet_count + 1;  // Over(lo) >= lo wet, Over(hi) < hi wet
-          while (over_at(hi) >= hi * f.wet_count) hi *= 2;
+          // (A surface entirely at or above its rim, which a violent tilt can make for a
+          // step, has no such S: the rise is then capped, and the sum kept below.)
+          constexpr int64_t kMostRise = int64_t{1} << 29;
+          while (hi < kMostRise && over_at(hi) >= hi * f.wet_count) hi *= 2;
+          if (hi > kMostRise) hi = kMostRise;
           while (hi - lo > 1) {
             const int64_t mid = lo + (hi - lo) / 2;
             (over_at(mid) >= mid * f.wet_count ? lo : hi) = mid;
@@ -520,6 +525,7 @@ void WorldPhases<R>::Waves(W& w) {
             f.u[k] += 1;
             ++kept;
           }
+          if (kept != 0) TakeEvenly(f, f.u, kept);  // only when the rise was capped
         }
         if (removed > 0 && worst_cell >= 0) {
           // The crest's liquid leaves the container (exact µL, through the overflow phase);
