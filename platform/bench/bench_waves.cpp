@@ -148,9 +148,6 @@ size_t FieldBytes(Real real) {
          : real == Real::kFloat ? sizeof(WaveField<float>)
                                 : sizeof(WaveField<double>);
 }
-size_t ScalarBytes(Real real) {
-  return real == Real::kDouble ? sizeof(double) : 4;
-}
 
 // ---- the slosh's envelope ---------------------------------------------------------------------
 
@@ -325,7 +322,7 @@ std::vector<Knob> AllKnobs() {
     grid.labels.push_back(Fmt("%d", n));
   }
   Knob courant{"wave_courant", {}, {}};
-  for (double c : {0.25, 0.5, 0.7}) {
+  for (double c : {0.25, 0.5, 0.6, 0.65}) {
     WaveKnobs k = def;
     k.courant = c;
     courant.settings.push_back(k);
@@ -651,15 +648,14 @@ void Waves(const Options& o, Report* report) {
           "%zu", WorldBytesAs(real, *slosh, 0, n) - WorldBytesAs(real, *slosh, kFeatureWaves, n)));
     }
     for (Real real : {Real::kFixed, Real::kDouble}) {
-      cells.push_back(Fmt(
-          "%zu", FieldBytes(real) + static_cast<size_t>(n * n) * (12 + 2 * ScalarBytes(real) + 1)));
+      cells.push_back(Fmt("%zu", FieldBytes(real) + static_cast<size_t>(n * n) * (5 * 4 + 1)));
     }
     mem.Add(cells);
   }
   std::printf(
       "\n### waves: bytes of one container's surface (slosh's world with `waves` less without)"
-      "\n\n%s\nformula: sizeof(WaveField) + N^2 (3 x 4 + 2 sizeof(R) + 1) = %zu + 21 N^2 (fixed, "
-      "float), %zu + 29 N^2 (double); with `vortex` 16 N^2 more\n",
+      "\n\n%s\nformula: sizeof(WaveField) + N^2 (5 x 4 + 1) = %zu + 21 N^2 (fixed, "
+      "float), %zu + 21 N^2 (double); with `vortex` 16 N^2 more\n",
       mem.Markdown().c_str(), FieldBytes(Real::kFixed), FieldBytes(Real::kDouble));
   Lab(o, report);
   std::printf("\n");

@@ -15,7 +15,7 @@ namespace waves_lab {
 struct WaveKnobs {
   int grid = kWaveGridDefault;  ///< cells per side
   int step_hz = 60;
-  double courant = 0.5;  ///< ModelParams::wave_courant
+  double courant = 0.6;  ///< ModelParams::wave_courant (the default)
   double decay = 3.0;    ///< ModelParams::wave_decay, s
 };
 
