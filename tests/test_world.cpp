@@ -169,7 +169,7 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
       {"slosh", UINT64_C(0xc020312c51f6c6e7)},      {"ripple", UINT64_C(0x77763c31292c6a49)},
-      {"stir", UINT64_C(0x0a323b4df02724e9)},
+      {"stir", UINT64_C(0x096b0b493125921f)},
   };
   static SceneDesc desc;
   static World<Fixed> w;

@@ -96,7 +96,7 @@ void WorldPhases<R>::Stir(W& w) {
       RodState<R>& rod = w.rods_[r];
       const Vec3<R> half = rod.rotation.c1 * (rod.length * Lit<R>(0.5));
       const Vec3<R> a = rod.pose.position - half, b = rod.pose.position + half;
-      if (!((a.y - surface_y) * (b.y - surface_y) < zero)) continue;
+      if ((a.y < surface_y) == (b.y < surface_y)) continue;  // not across (no product: it may wrap)
       const Vec3<R> at = a + (b - a) * ((surface_y - a.y) / (b.y - a.y));
       const int k = CellAt(f, at.x, at.z);
       if (k < 0 || !f.wet[k]) continue;
@@ -162,7 +162,8 @@ void WorldPhases<R>::Stir(W& w) {
       if (!(orbit < radius)) continue;
       const R arm = Max(orbit, st.radius);
       // Omega_s = (r x v)_y / r^2, in two divisions (r^2 v may not fit Q16.16).
-      const R own = (rz * st.velocity.x - rx * st.velocity.z) / arm / arm;
+      // (r/arm <= 1 first: r v itself passes Q16.16's range for a tank and a fast rod)
+      const R own = ((rz / arm) * st.velocity.x - (rx / arm) * st.velocity.z) / arm;
       const R dv = (own - f.omega) * arm;
       const R k = cd * (st.radius / radius) * (Min(st.immersed, depth) / depth) * (arm / radius);
       R change = SatMul(SatMul(k * Abs(dv) / radius, dv / radius), w.dt_);
@@ -221,11 +222,11 @@ void WorldPhases<R>::Stir(W& w) {
     f.dip = w_g * (w_g * area);
     // Each cell's vortex surface, the dip times its shape relative to the axis's, (s - mean)
     // / (mean + a^2): O(1) numbers whatever the container's size.
-    const R per_shape = (mean + core2) > Lit<R>(1e-3) ? f.dip / (mean + core2) : zero;
+    const R per_shape = (mean + core2) > Lit<R>(0.01) ? f.dip / (mean + core2) : zero;
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
         const int k = j * n + i;
-        ref_new[k] = f.wet[k] ? ToUnits(per_shape * (shape(i, j) - mean)) : 0;
+        ref_new[k] = f.wet[k] ? ToUnits(SatMul(per_shape, shape(i, j) - mean)) : 0;
       }
     }
     ZeroSum(f, ref_new);
