@@ -505,7 +505,7 @@ void WorldPhases<R>::Waves(W& w) {
           }
           const int64_t rise = lo;
           removed = 0;
-          int64_t kept = 0;  // the sum of the new u - old u, to bring back to zero
+          int64_t kept = 0;  // the sum of the changes to u, to bring back to zero
           for (int k = 0; k < cells; ++k) {
             if (!f.wet[k]) continue;
             const int64_t top = gap_at(k) > 0 ? gap_at(k) : 0;
