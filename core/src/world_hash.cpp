@@ -15,14 +15,17 @@ uint64_t World<R>::StateHash() const {
   h.AddI64(falling_ul_);
   h.AddI64(droplets_ul_);
   h.AddI64(droplets_created_);
+  auto add_pose = [&h](const Pose<R>& p) {
+    h.Add(p.position.x);
+    h.Add(p.position.y);
+    h.Add(p.position.z);
+    h.AddU32(p.theta.turn);
+    h.AddU32(p.phi.turn);
+    h.AddU32(p.psi.turn);
+  };
   for (int i = 0; i < container_count_; ++i) {
     const ContainerState<R>& c = containers_[i];
-    h.Add(c.pose.position.x);
-    h.Add(c.pose.position.y);
-    h.Add(c.pose.position.z);
-    h.AddU32(c.pose.theta.turn);
-    h.AddU32(c.pose.phi.turn);
-    h.AddU32(c.pose.psi.turn);
+    add_pose(c.pose);
     h.Add(c.velocity.x);
     h.Add(c.velocity.y);
     h.Add(c.velocity.z);
@@ -45,15 +48,7 @@ uint64_t World<R>::StateHash() const {
     h.Add(f->core);
     h.AddI64(f->spilled_ul);
   }
-  for (int i = 0; i < rod_count_; ++i) {
-    const RodState<R>& r = rods_[i];
-    h.Add(r.pose.position.x);
-    h.Add(r.pose.position.y);
-    h.Add(r.pose.position.z);
-    h.AddU32(r.pose.theta.turn);
-    h.AddU32(r.pose.phi.turn);
-    h.AddU32(r.pose.psi.turn);
-  }
+  for (int i = 0; i < rod_count_; ++i) add_pose(rods_[i].pose);
   for (int i = 0; i < source_count_; ++i) {
     h.AddU8(sources_[i].is_open ? 1 : 0);
     h.AddU8(sources_[i].input_open ? 1 : 0);
