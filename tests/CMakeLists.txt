@@ -22,8 +22,18 @@ add_executable(shizuku_tests ${SHIZUKU_TEST_SOURCES}
   ${PROJECT_SOURCE_DIR}/platform/bench/wave_experiments.cpp)
 target_include_directories(shizuku_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shizuku_tests PRIVATE shizuku_core gtest_main)
+# The long runs (lab on loop, ledger checked every step): an hour of simulated time natively;
+# 10 minutes where every test runs 5-20x slower (under qemu, under the sanitizers), where an
+# hour of the same loop finds nothing ten minutes do not, and CI must finish in 30 minutes.
+if(CMAKE_CROSSCOMPILING OR SHIZUKU_SANITIZE)
+  set(SHIZUKU_LONG_RUN_SECONDS 600 CACHE STRING "simulated seconds of the long-run tests")
+else()
+  set(SHIZUKU_LONG_RUN_SECONDS 3600 CACHE STRING "simulated seconds of the long-run tests")
+endif()
+math(EXPR SHIZUKU_LONG_RUN_LOOPS "${SHIZUKU_LONG_RUN_SECONDS} / 12")  # lab's duration: 12 s
 target_compile_definitions(shizuku_tests PRIVATE
-  SHIZUKU_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHIZUKU_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  SHIZUKU_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHIZUKU_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  SHIZUKU_LONG_RUN_SECONDS=${SHIZUKU_LONG_RUN_SECONDS})
 gtest_discover_tests(shizuku_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 
 # The no-heap test: its own program, because it replaces the global allocation functions and

@@ -85,8 +85,14 @@ shizuku_program_test(sim_directory_as_scene PROGRAM shizuku-sim ARGS ${_data} RC
 shizuku_program_test(sim_trace PROGRAM shizuku-sim
   ARGS tap-cup --seconds 1 --trace ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace.csv
   STDOUT "error 0 uL")
-shizuku_program_test(sim_loop_hour PROGRAM shizuku-sim ARGS lab --loop --seconds 3600 --json
-  JSON_EQUALS "volume_ul.error=0" "volume_ul.emitted=90000000" "steps=216000")
+# lab on loop for SHIZUKU_LONG_RUN_SECONDS (an hour natively; tests/CMakeLists.txt), 300 mL a
+# loop; the longest program test, so ctest starts it first (COST).
+math(EXPR _loop_ul "${SHIZUKU_LONG_RUN_LOOPS} * 300000")
+math(EXPR _loop_steps "${SHIZUKU_LONG_RUN_SECONDS} * 60")  # lab steps at 60 Hz
+shizuku_program_test(sim_loop_hour PROGRAM shizuku-sim
+  ARGS lab --loop --seconds ${SHIZUKU_LONG_RUN_SECONDS} --json
+  JSON_EQUALS "volume_ul.error=0" "volume_ul.emitted=${_loop_ul}" "steps=${_loop_steps}")
+set_tests_properties(sim_loop_hour PROPERTIES COST 1000)
 shizuku_program_test(bench_memory PROGRAM shizuku-bench ARGS memory
   STDOUT "tap-cup world \\(fixed\\): [0-9]+ bytes")
 shizuku_program_test(bench_unknown_command PROGRAM shizuku-bench ARGS frobnicate RC 2

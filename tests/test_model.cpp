@@ -352,12 +352,16 @@ TYPED_TEST(Model, EnvelopeRingsDoNotTwist) {
 
 // ---- conservation over long runs ------------------------------------------------------------
 
-TEST(ModelLong, LabOnLoopForOneSimulatedHourKeepsEveryMicrolitre) {
+// SHIZUKU_LONG_RUN_SECONDS: an hour natively, 10 minutes under qemu and the sanitizers
+// (tests/CMakeLists.txt).
+TEST(ModelLong, LabOnLoopForTheLongRunKeepsEveryMicrolitre) {
   static World<Fixed> w;
   const SceneDesc& d = Builtin("lab");
   ASSERT_EQ(w.Init(d, g_buffer, sizeof g_buffer), WorldError::kOk);
   w.SetLoop(d.duration.e6);
-  const int64_t steps = 3600LL * d.step_hz;
+  constexpr int64_t kSeconds = SHIZUKU_LONG_RUN_SECONDS;
+  static_assert(kSeconds % 12 == 0, "whole loops of lab's 12 s");
+  const int64_t steps = kSeconds * d.step_hz;
   for (int64_t i = 0; i < steps; ++i) {
     w.Step();
     const VolumeLedger l = w.Ledger();
@@ -366,7 +370,7 @@ TEST(ModelLong, LabOnLoopForOneSimulatedHourKeepsEveryMicrolitre) {
     }
   }
   const VolumeLedger l = w.Ledger();
-  EXPECT_EQ(l.emitted_ul, 300000LL * 300);  // 300 loops of 300 mL
+  EXPECT_EQ(l.emitted_ul, 300000LL * (kSeconds / 12));  // loops of 300 mL
   EXPECT_EQ(l.error_ul, 0);
   EXPECT_GT(w.container(1).volume_ul, 0);  // the glass
   EXPECT_EQ(w.degrade().particle_pool_full, 0u);

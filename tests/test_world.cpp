@@ -165,11 +165,11 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
     uint64_t hash;
   };
   static constexpr Pin kPins[] = {
-      {"lab", UINT64_C(0xd948e30c98b0109e)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
+      {"lab", UINT64_C(0x4f7716e76b5f4799)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
-      {"slosh", UINT64_C(0xc020312c51f6c6e7)},      {"ripple", UINT64_C(0x77763c31292c6a49)},
-      {"stir", UINT64_C(0x096b0b493125921f)},
+      {"slosh", UINT64_C(0x41d1500438bdd357)},      {"ripple", UINT64_C(0x3fa3bb8812c32de5)},
+      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},
   };
   static SceneDesc desc;
   static World<Fixed> w;

@@ -32,7 +32,7 @@ seed     = 7
 duration = 12
 model    = key
 features = splash waves color
-wave_grid = 12               # the surfaces: 12 x 12 cells a container (docs/performance.md)
+wave_grid = 8                # the surfaces: 8 x 8 cells a container (cost and error: docs/performance.md)
 
 # The beaker: carried by the track below, so it must be movable.
 [container beaker]

@@ -4,6 +4,7 @@
 // excited (the container's own acceleration, landings: Impact) and stepped in sub-steps that
 // keep every face within ModelParams::wave_courant, and crests above the rim spill.
 #include "waves_internal.h"
+#include "waves_substep.h"
 
 namespace shizuku {
 
@@ -13,6 +14,7 @@ using waves_detail::ClampUnits;
 using waves_detail::FromUnits;
 using waves_detail::MulUnits;
 using waves_detail::Rebalance;
+using waves_detail::SubStep;
 using waves_detail::TakeEvenly;
 using waves_detail::Tanh;
 using waves_detail::ToQ16;
@@ -42,86 +44,6 @@ R SurfaceReach(const ContainerState<R>& c) {
   const R ex = c.half_height * Abs(m.c1.x) + r * Sqrt(Max(R(), one - m.c1.x * m.c1.x));
   const R ez = c.half_height * Abs(m.c1.z) + r * Sqrt(Max(R(), one - m.c1.z * m.c1.z));
   return Max(ex, ez);
-}
-
-// A flux damped over one sub-step (dq: the fraction lost, Q16), always towards rest (at
-// least one unit), so that the waves come to rest exactly.
-inline int32_t Damped(int32_t q, int32_t dq) {
-  const int32_t d = q - waves_detail::MulQ16(q, dq);
-  return d != q ? d : q > 0 ? q - 1 : q < 0 ? q + 1 : 0;
-}
-
-// One sub-step over the wet rows: the fluxes from the slopes (less the vortex's surface
-// `ref` when kRef, and the acceleration's tilt ox, oz), damped when kDamp; then every cell
-// takes what its four faces bring (a closed face's flux is always 0). Integers only, no
-// branch on wet or dry. Returns whether any |flux| is more than one unit; `lo` and `hi` get
-// the lowest and highest displacement (less ref) when `extremes`.
-template <bool kRef, bool kDamp, class R>
-bool SubStep(WaveField<R>& f, int32_t ox, int32_t oz, int32_t dq, bool extremes, int32_t* lo,
-             int32_t* hi) {
-  const int n = f.n;
-  int32_t* u = f.u;
-  int32_t* qx = f.qx;
-  int32_t* qz = f.qz;
-  const int32_t* ref = f.ref;
-  uint32_t moving = 0;
-  // q + k slope (rounded half up: one add and a shift), clamped; with kDamp first less its
-  // share dq, always by at least one unit towards rest.
-  auto flux = [&](int32_t q, int32_t slope, int32_t k) {
-    if (kDamp) q = Damped(q, dq);
-    // slope (units) x k (Q16) in flux units (2^kFluxFineBits finer), rounded half away from
-    // zero: a rounding biased one way would feed the waves (half up made them grow at rest).
-    constexpr int kShift = 16 - waves_detail::kFluxFineBits;
-    const int64_t p = int64_t{slope} * k;
-    const int64_t r =
-        p >= 0 ? (p + (1 << (kShift - 1))) >> kShift : -((-p + (1 << (kShift - 1))) >> kShift);
-    q = ClampUnits(int64_t{q} + r);
-    moving |= static_cast<uint32_t>(q + (1 << waves_detail::kFluxFineBits)) >
-              (2u << waves_detail::kFluxFineBits);
-    return q;
-  };
-  for (int j = f.first_row; j <= f.last_row; ++j) {
-    const int row = j * n;
-    for (int k = row; k < row + n - 1; ++k) {  // +x faces (the last cell of a row has none)
-      const int32_t slope =
-          (kRef ? (u[k] - ref[k]) - (u[k + 1] - ref[k + 1]) : u[k] - u[k + 1]) - ox;
-      qx[k] = flux(qx[k], slope, f.kx[k]);
-    }
-    if (j + 1 < n) {  // +z faces
-      for (int k = row; k < row + n; ++k) {
-        const int32_t slope =
-            (kRef ? (u[k] - ref[k]) - (u[k + n] - ref[k + n]) : u[k] - u[k + n]) - oz;
-        qz[k] = flux(qz[k], slope, f.kz[k]);
-      }
-    }
-  }
-  for (int b = 0; b < f.bumps; ++b) u[f.bump_cell[b]] += f.bump_units[b];
-  // Continuity: the rows next to the wet ones take their (zero) fluxes too, so only the wet
-  // rows and the one below change.
-  const int first = f.first_row, last = f.last_row + 1 < n ? f.last_row + 1 : f.last_row;
-  for (int j = first; j <= last; ++j) {
-    const int row = j * n;
-    const int32_t* above = j > 0 ? qz + row - n : nullptr;
-    using waves_detail::FluxMoves;
-    u[row] = ClampUnits(int64_t{u[row]} - FluxMoves(qx[row]) - FluxMoves(qz[row]) +
-                        (above ? FluxMoves(above[0]) : 0));
-    for (int i = 1; i < n; ++i) {
-      const int k = row + i;
-      u[k] = ClampUnits(int64_t{u[k]} - FluxMoves(qx[k]) - FluxMoves(qz[k]) + FluxMoves(qx[k - 1]) +
-                        (above ? FluxMoves(above[i]) : 0));
-    }
-  }
-  if (extremes) {
-    int32_t a = INT32_MAX, b = INT32_MIN;
-    for (int k = f.first_row * n; k < (f.last_row + 1) * n; ++k) {
-      if (!f.wet[k]) continue;
-      const int32_t v = kRef ? u[k] - ref[k] : u[k];
-      a = v < a ? v : a;
-      b = v > b ? v : b;
-    }
-    *lo = a, *hi = b;
-  }
-  return moving != 0;
 }
 
 template <class R>
@@ -168,28 +90,40 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   f.built_level = c.level;
 
   // Wet cells and their depths: the cell's centre on the resting plane inside the inner
-  // space; the depth is the vertical distance from there down to the bottom's plane.
+  // space; the depth is the vertical distance from there down to the bottom's plane. Both
+  // are linear over the grid: the centres in the container's frame step by `di` along i
+  // and `dj` along j, and the depths by ddi, ddj units (one division for the grid).
   const Vec3<R> up = c.up_local;
   const Mat3<R>& m = c.rotation;
   const R deepest = (c.half_height + c.sphere_radius) * FromInt<R>(2);
+  const Vec3<R> di{m.c0.x * f.cell, m.c1.x * f.cell, m.c2.x * f.cell};
+  const Vec3<R> dj{m.c0.z * f.cell, m.c1.z * f.cell, m.c2.z * f.cell};
+  const R o0 = CellOffset(f, 0);
+  const Vec3<R> first =
+      f.centre_local +
+      Vec3<R>{m.c0.x * o0 + m.c0.z * o0, m.c1.x * o0 + m.c1.z * o0, m.c2.x * o0 + m.c2.z * o0};
+  const int64_t most = ToUnits(deepest);
+  int64_t d00 = most, ddi = 0, ddj = 0;
+  if (up.y > Lit<R>(0.05)) {
+    const R per = FromInt<R>(1) / up.y;
+    d00 = ToUnits((first.y + c.half_height) * per);
+    ddi = ToUnits(di.y * per);
+    ddj = ToUnits(dj.y * per);
+  }
   int32_t* depth = f.kz;  // scratch (units): the cells' depths, then tanh(k d) / k
   int wet = 0;
   for (int j = 0; j < n; ++j) {
-    const R oz = CellOffset(f, j);
-    for (int i = 0; i < n; ++i) {
-      const R ox = CellOffset(f, i);
-      const Vec3<R> local =
-          f.centre_local +
-          Vec3<R>{m.c0.x * ox + m.c0.z * oz, m.c1.x * ox + m.c1.z * oz, m.c2.x * ox + m.c2.z * oz};
+    Vec3<R> local = first + dj * FromInt<R>(j);
+    int64_t d = d00 + ddj * j;
+    for (int i = 0; i < n; ++i, local = local + di, d += ddi) {
       const int k = j * n + i;
-      const bool inside =
-          c.volume_ul > 0 && Container_Contains(c.geometry, Container_FromCm(c.geometry, local));
-      R d = deepest;
-      if (up.y > Lit<R>(0.05)) d = Min(deepest, (local.y + c.half_height) / up.y);
-      f.wet[k] = inside && d > zero ? 1 : 0;
-      depth[k] = f.wet[k] ? ToUnits(d) : 0;
-      if (f.wet[k]) ++wet;
-      if (!f.wet[k]) f.u[k] = 0;
+      const int64_t dk = d < most ? d : most;
+      const bool inside = dk > 0 && c.volume_ul > 0 &&
+                          Container_Contains(c.geometry, Container_FromCm(c.geometry, local));
+      f.wet[k] = inside ? 1 : 0;
+      depth[k] = inside ? static_cast<int32_t>(dk) : 0;
+      wet += inside ? 1 : 0;
+      if (!inside) f.u[k] = 0;
     }
   }
   f.wet_count = wet;
@@ -209,14 +143,19 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   }
   // Wave speed per cell from the dispersion relation, c^2 = g tanh(k d) / k, kept as
   // tanh(k d) / k (cm) until the sub-step is known: c^2 dt_s^2 / cell^2 = that x g dt_s^2 / cell^2.
+  // (In integers: k d in Q16 from the depth's units and k in Q16, tanh from the table, and
+  // tanh(k d) x (1 / k) in units.)
   const R g = Abs(w.gravity_.y);
-  R longest{};
+  const int64_t k_q16 = waves_detail::ToQ16Wide(f.wavenumber);
+  const int64_t per_k = ToUnits(FromInt<R>(1) / f.wavenumber);
+  int32_t longest_units = 0;
   for (int k = 0; k < cells; ++k) {
-    if (!f.wet[k]) continue;
-    const R span = Tanh(f.wavenumber * FromUnits<R>(depth[k])) / f.wavenumber;
-    depth[k] = ToUnits(span);
-    longest = Max(longest, span);
+    const int32_t span = static_cast<int32_t>(
+        (waves_detail::TanhQ16((int64_t{depth[k]} * k_q16) >> kWaveUnitShift) * per_k) >> 16);
+    depth[k] = f.wet[k] ? span : 0;
+    longest_units = depth[k] > longest_units ? depth[k] : longest_units;
   }
+  const R longest = FromUnits<R>(longest_units);
   // A round section drawn in square cells: the staircase wall lowers the first mode's
   // frequency by about 0.19 cell / a (measured against the exact disc at 8, 16 and 32 cells
   // across: 5 %, 2.4 %, 1.2 % low); the wave speed is raised by as much to cancel it.
@@ -230,18 +169,22 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   while (sub < kMaxSubsteps && FromInt<R>(sub) < needed) ++sub;
   f.substeps = sub;
   const R step_over_cell = w.dt_ / FromInt<R>(sub) / f.cell;
-  const R factor = g * step_over_cell * step_over_cell * boost * boost;
-  const R limit = courant * courant;
+  // A face's k: factor x the smaller span of its two cells, within courant^2; in integers
+  // (spans below 2^29 units, the factor saturated at 2^33: the product fits 64 bits).
+  const int64_t factor =
+      waves_detail::ToQ16Wide(g * step_over_cell * step_over_cell * boost * boost);
+  const int64_t limit = ToQ16(courant * courant);
+  auto face = [&](int32_t a, int32_t b) {
+    const int64_t v = (int64_t{a < b ? a : b} * factor) >> kWaveUnitShift;
+    return static_cast<int32_t>(v < limit ? v : limit);
+  };
+  for (int j = 0; j < n; ++j) f.row_lo[j] = 1, f.row_hi[j] = 0;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const int k = j * n + i;
       int32_t kx = 0, kzv = 0;
-      if (f.wet[k] && i + 1 < n && f.wet[k + 1]) {
-        kx = ToQ16(Min(limit, factor * FromUnits<R>(Min(depth[k], depth[k + 1]))));
-      }
-      if (f.wet[k] && j + 1 < n && f.wet[k + n]) {
-        kzv = ToQ16(Min(limit, factor * FromUnits<R>(Min(depth[k], depth[k + n]))));
-      }
+      if (f.wet[k] && i + 1 < n && f.wet[k + 1]) kx = face(depth[k], depth[k + 1]);
+      if (f.wet[k] && j + 1 < n && f.wet[k + n]) kzv = face(depth[k], depth[k + n]);
       f.kx[k] = kx;
       f.qx[k] = kx != 0 ? f.qx[k] : 0;
       depth[k] = kzv;  // f.kz[k]: the scratch of cell k is no longer needed
@@ -249,8 +192,15 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
       if (f.wet[k]) {
         f.first_row = f.first_row < j ? f.first_row : j;
         f.last_row = f.last_row > j ? f.last_row : j;
+        if (f.row_hi[j] < f.row_lo[j]) f.row_lo[j] = static_cast<uint8_t>(i);
+        f.row_hi[j] = static_cast<uint8_t>(i);
       }
     }
+  }
+  // A row with no wet cell has the empty span [1, 0]; a wet row's span covers its wet cells
+  // (and any dry gap between them, whose faces are closed).
+  for (int j = 0; j < n; ++j) {
+    if (f.row_hi[j] < f.row_lo[j]) f.row_lo[j] = 1, f.row_hi[j] = 0;
   }
   // The displacements of cells that went dry have gone; the rest keep a zero mean. So does
   // the vortex's surface over the new wet cells (Stir rebuilds it next step).
@@ -362,7 +312,7 @@ void WorldPhases<R>::Waves(W& w) {
     }
     // Rebuild the grid when the tilt has changed by more than about half a degree, or the
     // level by a quarter of a cell.
-    const R turn = Lit<R>(0.01);
+    const R turn = Lit<R>(0.03);
     const bool turned = !(f.cell > zero) || f.wet_count == 0 ||
                         Moved(c.rotation.c0, f.built_rotation.c0, turn) ||
                         Moved(c.rotation.c1, f.built_rotation.c1, turn) ||
@@ -415,8 +365,9 @@ void WorldPhases<R>::Waves(W& w) {
     // then each flux moves its displacement from one cell to the next (SubStep).
     const R decay = Max(w.params_.wave_decay, Lit<R>(0.05));
     // The damping of a sub-step: amplitude 1/e in `decay`, the fluxes losing twice that rate.
-    const int32_t dq_sub =
+    const int32_t share =
         waves_detail::ToQ16(FromInt<R>(2) * w.dt_ / FromInt<R>(f.substeps) / decay);
+    const int32_t lost = share < waves_detail::kMostLost ? share : waves_detail::kMostLost;
     const int32_t* ref = f.ref;
     bool moving = false;
     int32_t lowest = 0, highest = 0;
@@ -428,8 +379,14 @@ void WorldPhases<R>::Waves(W& w) {
       const bool last = s + 1 == f.substeps;
       // (Damping every sub-step: applied once a step instead, in the last one, the waves grew
       // at rest, slowly, below 0.1 mm.)
-      moving = ref != nullptr ? SubStep<true, true>(f, ox, oz, dq_sub, last, &lowest, &highest)
-                              : SubStep<false, true>(f, ox, oz, dq_sub, last, &lowest, &highest);
+      if (last) {
+        moving = ref != nullptr ? SubStep<true, true>(f, ox, oz, lost, &lowest, &highest)
+                                : SubStep<false, true>(f, ox, oz, lost, &lowest, &highest);
+      } else if (ref != nullptr) {
+        SubStep<true, false>(f, ox, oz, lost, &lowest, &highest);
+      } else {
+        SubStep<false, false>(f, ox, oz, lost, &lowest, &highest);
+      }
     }
     // At rest until excited again once no flux moves more than a unit a sub-step (a
     // rounding's dance of 0.01 µm, which would otherwise keep the field awake forever), or
