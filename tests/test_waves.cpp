@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/src/waves_substep.h"
 #include "platform/bench/wave_experiments.h"
 #include "real_names.h"
 
@@ -290,6 +291,71 @@ volume = 300
   EXPECT_GT(tilt, 0.01);
   EXPECT_GT(tap, 0.005);
   EXPECT_EQ(still, 0.0);
+}
+
+// The kernel's 32-bit flux (waves_substep.h) is the 64-bit formula it stands for: the
+// products split into 16-bit halves lose nothing, over the whole range its bounds allow.
+TEST(WavesKernel, TheThirtyTwoBitFluxIsTheSixtyFourBitFormula) {
+  using waves_detail::Flux;
+  using waves_detail::kMostLost;
+  using waves_detail::kSlopeLimit;
+  using waves_detail::kUnitLimit;
+  auto round_shift = [](int64_t v, int s) {  // half away from zero
+    return v >= 0 ? (v + (int64_t{1} << (s - 1))) >> s : -((-v + (int64_t{1} << (s - 1))) >> s);
+  };
+  auto reference = [&](int32_t q, int32_t slope, int32_t k, int32_t lost) {
+    const int64_t s = std::min<int64_t>(kSlopeLimit, std::max<int64_t>(-kSlopeLimit, slope));
+    const int64_t v = q - round_shift(int64_t{q} * lost, 16) +
+                      round_shift(s * k, 16 - waves_detail::kFluxFineBits);
+    return static_cast<int32_t>(std::min<int64_t>(kUnitLimit, std::max<int64_t>(-kUnitLimit, v)));
+  };
+  uint64_t x = 0x9e3779b97f4a7c15ULL;
+  auto next = [&x]() {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    return x;
+  };
+  const int32_t kMostK = 27689;  // 0.65^2 in Q16: the Courant bound's largest k
+  const int32_t edges_q[] = {
+      0, 1, -1, 15, -16, 65535, -65536, int32_t{1} << 29, -(int32_t{1} << 29)};
+  const int32_t edges_s[] = {
+      0, 1, -1, 2047, -2048, kSlopeLimit, -kSlopeLimit, int32_t{1} << 30, -(int32_t{1} << 30)};
+  int checked = 0;
+  for (int32_t q : edges_q) {
+    for (int32_t s : edges_s) {
+      for (int32_t k : {0, 1, 4096, kMostK}) {
+        for (int32_t lost : {0, 1, 364, kMostLost}) {
+          ASSERT_EQ(Flux(q, s, k, lost), reference(q, s, k, lost)) << q << " " << s << " " << k;
+          ++checked;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < 1000000; ++i) {
+    const int32_t q = static_cast<int32_t>(next() % (2 * (uint64_t{1} << 29) + 1)) - (1 << 29);
+    const int32_t s = static_cast<int32_t>(next() % (uint64_t{1} << 31)) - (1 << 30);
+    const int32_t k = static_cast<int32_t>(next() % (kMostK + 1));
+    const int32_t lost = static_cast<int32_t>(next() % (kMostLost + 1));
+    ASSERT_EQ(Flux(q, s, k, lost), reference(q, s, k, lost)) << q << " " << s << " " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000000);
+}
+
+// The tanh table the wave speeds come from: within 1.2e-4 of tanh over 0..8 (and 0 below).
+TEST(WavesKernel, TheTanhTableIsWithinItsStatedError) {
+  double worst = 0;
+  for (int i = -100; i <= 8 * 4096; ++i) {
+    const double xv = i / 4096.0;
+    const int64_t raw = std::lround(xv * 65536);
+    const int32_t t = waves_detail::TanhQ16(raw);
+    const double want = raw <= 0 ? 0 : std::tanh(static_cast<double>(raw) / 65536.0);
+    worst = std::max(worst, std::fabs(t / 65536.0 - want));
+  }
+  std::printf("tanh table: largest error %.2e\n", worst);
+  EXPECT_LT(worst, 1.2e-4);
+  EXPECT_EQ(ToDouble(waves_detail::Tanh(Fixed::FromRaw(65536 * 7))), 1.0);
+  EXPECT_NEAR(waves_detail::Tanh(0.5), std::tanh(0.5), 1.2e-4);
+  EXPECT_NEAR(waves_detail::Tanh(2.0f), std::tanh(2.0), 1.2e-4);
 }
 
 }  // namespace
