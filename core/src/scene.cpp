@@ -6,6 +6,7 @@
 #include "shizuku/scene.h"
 
 #include "scene_reader.h"
+#include "shizuku/dyes.h"
 
 namespace shizuku {
 
@@ -46,6 +47,19 @@ bool Reader::Run() {
   }
   if (!EndSection()) return false;
   if (!BindTracks()) return false;
+  if ((out_->features & kFeatureColor) != 0) {
+    const int dyes = Dyes_Collect(*out_, nullptr);
+    if (dyes > kMaxDyes) {
+      SetLabel("scene", nullptr);
+      Detail()
+          .Text("color: ")
+          .Int(dyes)
+          .Text(" distinct liquid colours of sources and filled containers; at most ")
+          .Int(kMaxDyes)
+          .Text(" dyes");
+      return Fail(SceneError::kTooMany, scene_line_, Cstr("features"), false);
+    }
+  }
   st_->code = SceneError::kOk;
   st_->line = 0;
   st_->key[0] = 0;

@@ -145,6 +145,7 @@ size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacit
   n += Pool<Segment<R>>::BytesFor(cap.segments);
   if (cap.droplets > 0) n += Pool<KeyParticle<R>>::BytesFor(cap.droplets);
   if (cap.grains > 0) n += Pool<Grain<R>>::BytesFor(cap.grains);
+  n += WorldPhases<R>::DyeBytes(desc, cap);  // with `color`
   return n;
 }
 
@@ -313,6 +314,8 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
       (capacity_.grains > 0 && !grains_.Init(&arena_, capacity_.grains)) || !arena_.Ok()) {
     return WorldError::kBufferTooSmall;
   }
+  // The dyes (with `color`): more than kMaxDyes colours is a scene the reader refuses.
+  if (!WorldPhases<R>::InitDyes(*this, desc)) return WorldError::kBadScene;
   for (int i = 0; i < container_count_; ++i) {
     ContainerState<R>& c = containers_[i];
     c.level = Container_ToCm(c.geometry,

@@ -49,6 +49,21 @@ uint64_t World<R>::StateHash() const {
     h.AddI64(f->spilled_ul);
   }
   for (int i = 0; i < rod_count_; ++i) add_pose(rods_[i].pose);
+  // The dyes (with `color`): every place's amounts, live slots only.
+  if (dyes_ != nullptr) {
+    const int k = dyes_->count;
+    for (int i = 0; i < container_count_ * k; ++i) h.AddI64(dyes_->container[i]);
+    auto add_rows = [&](const int32_t* a, auto& pool) {
+      for (uint16_t s = 1; s <= pool.capacity(); ++s) {
+        if (!pool.AliveAt(s)) continue;
+        for (int d = 0; d < k; ++d) h.AddU32(static_cast<uint32_t>(a[s * k + d]));
+      }
+    };
+    add_rows(dyes_->particle, particles_);
+    add_rows(dyes_->droplet, droplets_);
+    add_rows(dyes_->grain, grains_);
+    for (int d = 0; d < k; ++d) h.AddI64(dyes_->ground[d]), h.AddI64(dyes_->emitted[d]);
+  }
   for (int i = 0; i < source_count_; ++i) {
     h.AddU8(sources_[i].is_open ? 1 : 0);
     h.AddU8(sources_[i].input_open ? 1 : 0);

@@ -96,6 +96,12 @@ struct WorldPhases {
   static void Transfer(W& w, Place from, Place to, int64_t ul);  // transfer.cpp
   /// Transfer's half: adds `ul` (negative: takes) to a place and its kind's ledger total.
   static void Credit(W& w, Place at, int64_t ul);  // transfer.cpp
+  /// Transfer's dyes (with `color`): the amounts `ul` of the place's volume carries (in
+  /// proportion, floor; all of them when it is all the volume) leave it for `to`.
+  static void MoveDyes(W& w, Place from, Place to, int64_t ul);  // transfer.cpp
+  /// The dyes' share of the world buffer, and their set-up (dyes.cpp).
+  static size_t DyeBytes(const SceneDesc& desc, const WorldCapacity& cap);
+  static bool InitDyes(W& w, const SceneDesc& desc);
 
   /// The script's time: steps so far, wrapped by the loop period (phase_tracks.cpp).
   static int64_t ScriptTime(const W& w);

@@ -83,9 +83,35 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
       WriteNumber(out, f.vortex_dip_mm, 4);
       fputc('}', out);
     }
+    if (c.has_color) {
+      fputs(", \"color\": [", out);
+      for (int k = 0; k < 3; ++k) {
+        if (k > 0) fputs(", ", out);
+        WriteNumber(out, c.color[k], 5);
+      }
+      fputc(']', out);
+    }
     fputc('}', out);
   }
   fputs(r.container_count > 0 ? "\n  },\n" : "},\n", out);
+  if (r.dye_count > 0) {
+    fputs("  \"dyes\": [", out);
+    for (int d = 0; d < r.dye_count; ++d) {
+      const DyeReport& y = r.dyes[d];
+      fputs(d > 0 ? ",\n    {\"color\": [" : "\n    {\"color\": [", out);
+      for (int k = 0; k < 3; ++k) {
+        if (k > 0) fputs(", ", out);
+        WriteNumber(out, y.color[k], 5);
+      }
+      fprintf(out,
+              "], \"initial\": %" PRId64 ", \"emitted\": %" PRId64 ", \"containers\": %" PRId64
+              ", \"falling\": %" PRId64 ", \"droplets\": %" PRId64 ", \"ground\": %" PRId64
+              ", \"error\": %" PRId64 "}",
+              y.ledger.initial, y.ledger.emitted, y.ledger.containers, y.ledger.falling,
+              y.ledger.droplets, y.ledger.ground, y.ledger.error);
+    }
+    fputs("\n  ],\n", out);
+  }
   if (r.rod_count > 0) {
     fputs("  \"rods\": {", out);
     for (int i = 0; i < r.rod_count; ++i) {
@@ -142,6 +168,22 @@ void Report_WriteText(FILE* out, const RunReport& r) {
             "dip %.3f mm\n",
             c.name, f.wave_rms_mm, f.wave_max_mm, f.vortex_omega_rad_s, f.vortex_core_cm,
             f.vortex_dip_mm);
+  }
+  for (int i = 0; i < r.container_count; ++i) {
+    const ContainerReport& c = r.containers[i];
+    if (!c.has_color) continue;
+    fprintf(out, "  %-12s color: %.4f %.4f %.4f (1-cm transmittance)\n", c.name, c.color[0],
+            c.color[1], c.color[2]);
+  }
+  for (int d = 0; d < r.dye_count; ++d) {
+    const DyeLedger& l = r.dyes[d].ledger;
+    fprintf(out,
+            "  dye %d (%.3f %.3f %.3f): containers %.3f mL, falling %.3f mL, droplets %.3f mL, "
+            "ground %.3f mL, error %" PRId64 " uL\n",
+            d, r.dyes[d].color[0], r.dyes[d].color[1], r.dyes[d].color[2],
+            static_cast<double>(l.containers) / 1000.0, static_cast<double>(l.falling) / 1000.0,
+            static_cast<double>(l.droplets) / 1000.0, static_cast<double>(l.ground) / 1000.0,
+            l.error);
   }
   for (int i = 0; i < r.rod_count; ++i) {
     fprintf(out, "  rod %-8s at (%.3f, %.3f, %.3f)\n", r.rods[i].name, r.rods[i].position[0],

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "shizuku/dyes.h"
 #include "shizuku/scene.h"
 
 namespace shizuku {
@@ -26,6 +27,14 @@ struct ContainerReport {
   double outflow_point[3];  ///< F, world cm
   bool has_surface;         ///< the scene has `waves` or `vortex`: `surface` is written
   SurfaceReport surface;
+  bool has_color;   ///< the scene has `color`: `color` is written
+  double color[3];  ///< the 1-cm transmittance of its mean mixture (dyes.h)
+};
+
+/// One dye (with `color`): its colour and its ledger (dyes.h), µL of its liquid.
+struct DyeReport {
+  double color[3];
+  DyeLedger ledger;
 };
 
 /// A stirring rod: where it is at the end.
@@ -46,6 +55,8 @@ struct RunReport {
   ContainerReport containers[kMaxContainers];
   int rod_count;  ///< 0: no `rods` object (the report is as before rods)
   RodReport rods[kMaxRods];
+  int dye_count;  ///< 0: no `dyes` object (a scene without `color`)
+  DyeReport dyes[kMaxDyes];
   int peak_key_particles, peak_segments, peak_droplets;
   int64_t droplets_created;
   uint32_t particle_pool_full, segment_pool_full, droplet_pool_full;

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "platform/common/dye_color.h"
 #include "platform/sim/report_json.h"
 #include "shizuku/real.h"
 #include "shizuku/waves.h"
@@ -58,6 +59,18 @@ void Report_FromWorld(const World<R>& w, RunReport* r) {
     cr.outflow_point[2] = ToDouble(c.outflow_world.z);
     cr.surface = SurfaceReport{};
     cr.has_surface = Report_Surface(w, i, &cr.surface);
+    cr.has_color = (w.features() & kFeatureColor) != 0;
+    cr.color[0] = cr.color[1] = cr.color[2] = 1.0;
+    if (w.dyes() != nullptr) {
+      const DyeState& y = *w.dyes();
+      Dyes_Transmittance(y, y.container + static_cast<size_t>(i) * y.count, c.volume_ul, cr.color);
+    }
+  }
+  r->dye_count = w.dyes() != nullptr ? w.dyes()->count : 0;
+  for (int d = 0; d < r->dye_count; ++d) {
+    DyeReport& dr = r->dyes[d];
+    for (int k = 0; k < 3; ++k) dr.color[k] = Dye_Channel(*w.dyes(), d, k);
+    dr.ledger = w.DyeLedgerOf(d);
   }
   r->rod_count = w.rod_count();
   for (int k = 0; k < w.rod_count(); ++k) {

@@ -13,6 +13,7 @@
 
 #include "shizuku/angle.h"
 #include "shizuku/container.h"
+#include "shizuku/dyes.h"
 #include "shizuku/particles.h"
 #include "shizuku/pool.h"
 #include "shizuku/scene.h"
@@ -273,6 +274,10 @@ class World {
   int64_t ground_ul() const { return ground_ul_; }
 
   VolumeLedger Ledger() const;
+  /// The dyes (dyes.h) with `color`, else nullptr.
+  const DyeState* dyes() const { return dyes_; }
+  /// Dye d's ledger (all zero without `color`); its error must be 0 at every step.
+  DyeLedger DyeLedgerOf(int d) const;
   DegradeCounters degrade() const { return degrade_; }
   WorldCapacity capacity() const { return capacity_; }
 
@@ -309,6 +314,7 @@ class World {
   int64_t falling_ul_ = 0;
 
   Arena arena_;
+  DyeState* dyes_ = nullptr;  ///< with `color` (dyes.h)
   ContainerState<R>* containers_ = nullptr;
   SourceState<R>* sources_ = nullptr;
   RodState<R>* rods_ = nullptr;
