@@ -81,6 +81,19 @@ void CheckWorld(const World<R>& w) {
   FUZZ_CHECK(l.error_ul == 0);
   FUZZ_CHECK(l.falling_ul >= 0);
   FUZZ_CHECK(l.containers_ul >= 0 && l.droplets_ul >= 0 && l.ground_ul >= 0 && l.flows_ul >= 0);
+  // The dyes (with `color`): every ledger balances, no container's amount is negative or
+  // more than its volume.
+  if (const DyeState* y = w.dyes()) {
+    for (int d = 0; d < y->count; ++d) FUZZ_CHECK(w.DyeLedgerOf(d).error == 0);
+    for (int i = 0; i < w.container_count(); ++i) {
+      int64_t sum = 0;
+      for (int d = 0; d < y->count; ++d) {
+        FUZZ_CHECK(y->container[i * y->count + d] >= 0);
+        sum += y->container[i * y->count + d];
+      }
+      FUZZ_CHECK(sum <= w.container(i).volume_ul);
+    }
+  }
   for (int i = 0; i < w.container_count(); ++i) {
     const ContainerState<R>& c = w.container(i);
     FUZZ_CHECK(c.volume_ul >= 0);
