@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "render_gles/render_dyes.h"
 #include "render_gles/renderer.h"
 #include "shizuku/envelope.h"
 #include "shizuku/world.h"
@@ -76,6 +77,14 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     rc.level = static_cast<float>(ToDouble(c.level));
     rc.volume_ml = static_cast<float>(static_cast<double>(c.volume_ul) / 1000.0);
     rc.surface = Render_SurfaceOf(w, i);
+    rc.dyed = false;
+    rc.mix[0] = rc.mix[1] = rc.mix[2] = 1.0f;
+    if (const DyeState* y = w.dyes()) {
+      double rgb[3];
+      Dyes_Transmittance(*y, y->container + static_cast<size_t>(i) * y->count, c.volume_ul, rgb);
+      rc.dyed = true;
+      for (int k = 0; k < 3; ++k) rc.mix[k] = static_cast<float>(rgb[k]);
+    }
   }
   f->rod_count = w.rod_count();
   for (int i = 0; i < w.rod_count(); ++i) {

@@ -16,17 +16,6 @@ void SetRgba(float* out, const Rgba& c) {
   out[0] = E6(c.r), out[1] = E6(c.g), out[2] = E6(c.b), out[3] = E6(c.a);
 }
 
-// Liquid is drawn denser and more saturated than its colour: a pale water colour (the
-// scenes' default, 0.8 0.9 1) would otherwise look grey against the table.
-void LiquidFrom(const float* c, float* out) {
-  const float luma = 0.3f * c[0] + 0.59f * c[1] + 0.11f * c[2];
-  for (int k = 0; k < 3; ++k) {
-    const float v = (luma + (c[k] - luma) * 2.5f) * 0.85f;
-    out[k] = v < 0 ? 0 : v > 1 ? 1 : v;
-  }
-  out[3] = c[3] > 0.6f ? c[3] : 0.6f;
-}
-
 // The direction of a local +y axis tilted by theta (about z) and phi (about x), degrees
 // (CONTRACT.md: spin, then phi, then theta; the spin leaves the axis where it is).
 V3 RodAxis(Dec theta, Dec phi) {
@@ -35,6 +24,17 @@ V3 RodAxis(Dec theta, Dec phi) {
 }
 
 }  // namespace
+
+// Liquid is drawn denser and more saturated than its colour: a pale water colour (the
+// scenes' default, 0.8 0.9 1) would otherwise look grey against the table.
+void Render_LiquidColour(const float* c, float* out) {
+  const float luma = 0.3f * c[0] + 0.59f * c[1] + 0.11f * c[2];
+  for (int k = 0; k < 3; ++k) {
+    const float v = (luma + (c[k] - luma) * 2.5f) * 0.85f;
+    out[k] = v < 0 ? 0 : v > 1 ? 1 : v;
+  }
+  out[3] = c[3] > 0.6f ? c[3] : 0.6f;
+}
 
 RenderPalette Render_Palette(const SceneDesc& scene) {
   RenderPalette p{};
@@ -49,10 +49,10 @@ RenderPalette Render_Palette(const SceneDesc& scene) {
     SetRgba(c, scene.containers[i].color);
     for (int k = 0; k < 4; ++k) p.glass[i][k] = c[k];
     // The liquid comes from the taps; without taps it is the container's own colour.
-    LiquidFrom(scene.source_count > 0 ? source_mean : c, p.liquid[i]);
+    Render_LiquidColour(scene.source_count > 0 ? source_mean : c, p.liquid[i]);
   }
   if (scene.source_count > 0) {
-    LiquidFrom(source_mean, p.stream);
+    Render_LiquidColour(source_mean, p.stream);
   } else if (scene.container_count > 0) {
     for (int k = 0; k < 4; ++k) p.stream[k] = p.liquid[0][k];
   } else {

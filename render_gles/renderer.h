@@ -44,6 +44,8 @@ struct RenderContainer {
   float level;                ///< cm: the liquid's level above C (world height)
   float volume_ml;            ///< liquid inside; 0 draws no liquid
   SurfaceField surface;       ///< the core's surface waves; field null: a flat top
+  bool dyed;                  ///< with `color`: the liquid is drawn in `mix`, not the palette's
+  float mix[3];               ///< the mean mixture's 1-cm transmittance (render_dyes.h)
 };
 
 /// A stirring rod: a solid cylinder along its local +y about its centre (the scene gives
@@ -107,6 +109,9 @@ struct RenderPalette {
   float stream[4];
 };
 RenderPalette Render_Palette(const SceneDesc& scene);
+/// The colour liquid of 1-cm transmittance c (RGBA) is drawn in: denser and more saturated
+/// than c, so that pale water does not look grey against the table.
+void Render_LiquidColour(const float* c, float* out);
 
 /// The default view of a scene: from the front (+z), somewhat above, everything that the
 /// scene places (containers, rods, their tracks, taps) in the picture.

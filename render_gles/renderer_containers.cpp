@@ -101,12 +101,21 @@ void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
       glDepthMask(GL_TRUE);
     }
     if (r->liquid_count[i] > 0) {
-      // The body (walls and bottom; the flat top too without a surface), then the surface.
+      // The body (walls and bottom; the flat top too without a surface), then the surface,
+      // in the palette's colour or, with dyes, the colour of the container's mean mixture.
       const uint32_t body = r->liquid_count[i] - r->surface_count[i];
+      float dyed[4];
+      const float* liquid = r->palette.liquid[i];
+      if (c.dyed) {
+        const float mix[4] = {c.mix[0], c.mix[1], c.mix[2], r->palette.liquid[i][3]};
+        Render_LiquidColour(mix, dyed);
+        dyed[3] = r->palette.liquid[i][3];
+        liquid = dyed;
+      }
       UseLit(r, &r->pixel_lit);
       SetModel(r, model);
       BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
-      SetMaterial(r, r->palette.liquid[i], r->palette.liquid[i][3], kMatLiquid);
+      SetMaterial(r, liquid, liquid[3], kMatLiquid);
       glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(body));
       ++r->stats.draw_calls;
       if (r->surface_count[i] > 0) {
@@ -118,7 +127,7 @@ void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
         const V3 sky = V3_Normalize({ray.x, -ray.y, ray.z});
         glUniform4f(r->lit->sky, sky.x, sky.y, sky.z, kSurfaceSkyStrength);
         BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
-        SetMaterial(r, r->palette.liquid[i], r->palette.liquid[i][3], kMatSurface);
+        SetMaterial(r, liquid, liquid[3], kMatSurface);
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(body),
                      static_cast<GLsizei>(r->surface_count[i]));
         ++r->stats.draw_calls;

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <string>
 
-#include "platform/common/dye_color.h"
 #include "real_names.h"
+#include "render_gles/render_dyes.h"
 #include "shizuku/dyes.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"

@@ -294,6 +294,51 @@ TEST_F(RenderTest, AnEmptyContainerShowsNoLiquidAndAFilledOneDoes) {
   }
 }
 
+// With `color`, a container's liquid is drawn in its mean mixture's colour: a glass of
+// yellow water with as much blue poured in is green on screen (the palette alone, without
+// dyes, draws it in the tap's blue).
+TEST_F(RenderTest, AGlassOfYellowAndBlueIsDrawnGreen) {
+  const std::string text =
+      "[scene]\nname = mix\nstep_hz = 60\ngravity = 0 -980.665 0\nground_y = 0\nseed = 3\n"
+      "duration = 5\nfeatures = color\n\n"
+      "[container glass]\nshape = cylinder\nradius = 3.5\nheight = 12\nwall = 0.2\n"
+      "position = 0 6.2 0\nvolume = 100\ncolor = 1 0.9 0.1 0.4\n\n"
+      "[source tap]\nposition = 0 20 0\nrate = 50\nvelocity = 0 0 0\ncolor = 0.1 0.2 1 0.6\n"
+      "open = 0-2\n";
+  SceneDesc dyed{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "mix.scene", &dyed, &status)) << status.message;
+  SceneDesc plain = dyed;
+  plain.features &= ~static_cast<uint32_t>(kFeatureColor);
+  RenderLayers no_liquid;
+  no_liquid.liquid = false;
+  auto liquid_mean = [&](const SceneDesc& d, double rgb[3]) {
+    Scene<Fixed> s(d, 5 * 60);
+    EXPECT_EQ(s.world.container(0).volume_ul, 200000);
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = s.Render(kMaxW, kMaxH, no_liquid);
+    int n = 0;
+    rgb[0] = rgb[1] = rgb[2] = 0;
+    for (int y = 0; y < a.h; ++y) {
+      for (int x = 0; x < a.w; ++x) {
+        if (MaxDiff(a.At(x, y), b.At(x, y)) < 24) continue;  // the liquid's pixels only
+        for (int k = 0; k < 3; ++k) rgb[k] += a.At(x, y)[k];
+        ++n;
+      }
+    }
+    for (int k = 0; k < 3; ++k) rgb[k] /= n > 0 ? n : 1;
+    return n;
+  };
+  double green[3], blue[3];
+  ASSERT_GT(liquid_mean(dyed, green), 300);
+  ASSERT_GT(liquid_mean(plain, blue), 300);
+  std::printf("liquid pixels' mean: with dyes %.0f %.0f %.0f, without %.0f %.0f %.0f\n", green[0],
+              green[1], green[2], blue[0], blue[1], blue[2]);
+  EXPECT_GT(green[1], green[0] + 10);
+  EXPECT_GT(green[1], green[2] + 10);
+  EXPECT_GT(blue[2], blue[1] + 10);  // the palette's tap colour
+}
+
 TEST_F(RenderTest, BothModelsDrawWithEveryScalarType) {
   for (ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
     SceneDesc desc = LoadScene("lab");

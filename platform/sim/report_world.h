@@ -5,8 +5,8 @@
 
 #include <cstdio>
 
-#include "platform/common/dye_color.h"
 #include "platform/sim/report_json.h"
+#include "render_gles/render_dyes.h"
 #include "shizuku/real.h"
 #include "shizuku/waves.h"
 #include "shizuku/world.h"

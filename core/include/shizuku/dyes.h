@@ -5,7 +5,7 @@
 // liquid, the colour as the scene gives it (CONTRACT.md: RGB is the 1-cm transmittance), so a
 // place's concentration of it is amount / volume, in 0..1; what is not dye is clear water.
 // The colour of a mixture follows from the amounts by Beer–Lambert (absorbances add):
-// Dyes_Transmittance in platform/common/dye_color.h (the core has no libm).
+// Dyes_Transmittance in render_gles/render_dyes.h (the core has no libm).
 #pragma once
 
 #include <cstdint>

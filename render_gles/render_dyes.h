@@ -1,6 +1,7 @@
 // The colour of a dye mixture (dyes.h) by Beer–Lambert: absorbances add by concentration, so
 // the 1-cm transmittance is prod over dyes of T_d^(c_d), c_d = amount_d / volume. Blue and
-// yellow make green, not grey. For reports and drawing: outside the simulation's state.
+// yellow make green, not grey. For drawing and reports (shizuku-sim includes it too):
+// header only, no GL, outside the simulation's state.
 #pragma once
 
 #include <cmath>
