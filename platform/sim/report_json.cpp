@@ -32,6 +32,16 @@ void WriteNumber(FILE* out, double v, int digits) {
   }
 }
 
+// [a, b, c], each with `digits` decimals.
+void WriteTriple(FILE* out, const double* v, int digits) {
+  fputc('[', out);
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) fputs(", ", out);
+    WriteNumber(out, v[k], digits);
+  }
+  fputc(']', out);
+}
+
 }  // namespace
 
 void Report_WriteJson(FILE* out, const RunReport& r) {
@@ -63,12 +73,8 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
     WriteString(out, c.name);
     fprintf(out, ": {\"volume_ul\": %" PRId64 ", \"level_cm\": ", c.volume_ul);
     WriteNumber(out, c.level_cm, 5);
-    fprintf(out, ", \"max_volume_ul\": %" PRId64 ", \"outflow_point\": [", c.max_volume_ul);
-    for (int k = 0; k < 3; ++k) {
-      if (k > 0) fputs(", ", out);
-      WriteNumber(out, c.outflow_point[k], 5);
-    }
-    fputc(']', out);
+    fprintf(out, ", \"max_volume_ul\": %" PRId64 ", \"outflow_point\": ", c.max_volume_ul);
+    WriteTriple(out, c.outflow_point, 5);
     if (c.has_surface) {
       const SurfaceReport& f = c.surface;
       fputs(",\n      \"surface\": {\"wave_rms_mm\": ", out);
@@ -84,12 +90,8 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
       fputc('}', out);
     }
     if (c.has_color) {
-      fputs(", \"color\": [", out);
-      for (int k = 0; k < 3; ++k) {
-        if (k > 0) fputs(", ", out);
-        WriteNumber(out, c.color[k], 5);
-      }
-      fputc(']', out);
+      fputs(", \"color\": ", out);
+      WriteTriple(out, c.color, 5);
     }
     fputc('}', out);
   }
@@ -98,13 +100,10 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
     fputs("  \"dyes\": [", out);
     for (int d = 0; d < r.dye_count; ++d) {
       const DyeReport& y = r.dyes[d];
-      fputs(d > 0 ? ",\n    {\"color\": [" : "\n    {\"color\": [", out);
-      for (int k = 0; k < 3; ++k) {
-        if (k > 0) fputs(", ", out);
-        WriteNumber(out, y.color[k], 5);
-      }
+      fputs(d > 0 ? ",\n    {\"color\": " : "\n    {\"color\": ", out);
+      WriteTriple(out, y.color, 5);
       fprintf(out,
-              "], \"initial\": %" PRId64 ", \"emitted\": %" PRId64 ", \"containers\": %" PRId64
+              ", \"initial\": %" PRId64 ", \"emitted\": %" PRId64 ", \"containers\": %" PRId64
               ", \"falling\": %" PRId64 ", \"droplets\": %" PRId64 ", \"ground\": %" PRId64
               ", \"error\": %" PRId64 "}",
               y.ledger.initial, y.ledger.emitted, y.ledger.containers, y.ledger.falling,
@@ -117,12 +116,9 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
     for (int i = 0; i < r.rod_count; ++i) {
       fputs(i > 0 ? ",\n    " : "\n    ", out);
       WriteString(out, r.rods[i].name);
-      fputs(": {\"position\": [", out);
-      for (int k = 0; k < 3; ++k) {
-        if (k > 0) fputs(", ", out);
-        WriteNumber(out, r.rods[i].position[k], 5);
-      }
-      fputs("]}", out);
+      fputs(": {\"position\": ", out);
+      WriteTriple(out, r.rods[i].position, 5);
+      fputc('}', out);
     }
     fputs("\n  },\n", out);
   }
