@@ -86,6 +86,28 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
       for (int k = 0; k < 3; ++k) rc.mix[k] = static_cast<float>(rgb[k]);
     }
   }
+  // With dyes, falling liquid is drawn in the mean mixture of all that is in the air (one
+  // colour for every stream of the frame).
+  f->falling_dyed = false;
+  if (const DyeState* y = w.dyes()) {
+    int64_t amounts[kMaxDyes] = {}, volume = 0;
+    auto add = [&](const int32_t* rows, const auto& pool) {
+      for (uint16_t s = 1; s <= pool.capacity(); ++s) {
+        if (!pool.AliveAt(s)) continue;
+        volume += pool.At(s).volume_ul;
+        for (int d = 0; d < y->count; ++d) amounts[d] += rows[s * y->count + d];
+      }
+    };
+    add(y->particle, w.particles());
+    add(y->droplet, w.droplets());
+    add(y->grain, w.grains());
+    if (volume > 0) {
+      double rgb[3];
+      Dyes_Transmittance(*y, amounts, volume, rgb);
+      f->falling_dyed = true;
+      for (int k = 0; k < 3; ++k) f->falling_mix[k] = static_cast<float>(rgb[k]);
+    }
+  }
   f->rod_count = w.rod_count();
   for (int i = 0; i < w.rod_count(); ++i) {
     const RodState<R>& rod = w.rod(i);

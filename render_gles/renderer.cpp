@@ -220,7 +220,15 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(ni * sizeof(uint16_t)),
                     m.indices);
     BindMesh(r, r->envelope_vbo, 0);
-    SetMaterial(r, r->palette.stream, r->palette.stream[3] > 0.7f ? r->palette.stream[3] : 0.7f,
+    float dyed[4];
+    const float* stream = r->palette.stream;
+    if (f.falling_dyed) {
+      const float mix[4] = {f.falling_mix[0], f.falling_mix[1], f.falling_mix[2], stream[3]};
+      Render_LiquidColour(mix, dyed);
+      dyed[3] = stream[3];
+      stream = dyed;
+    }
+    SetMaterial(r, stream, stream[3] > 0.7f ? stream[3] : 0.7f,
                 f.conventional ? kMatRim : kMatLiquid);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(ni), GL_UNSIGNED_SHORT, nullptr);
     ++r->stats.draw_calls;

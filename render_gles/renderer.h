@@ -66,6 +66,8 @@ struct RenderFrame {
   float ground_ml;             ///< spilled on the table (the puddle's volume)
   float puddle_x, puddle_z;    ///< cm, where the puddle is centred
   const MeshBuffer* envelope;  ///< the falling liquid (Envelope_BuildMesh), or null
+  bool falling_dyed;           ///< with `color` and liquid in the air: drawn in `falling_mix`
+  float falling_mix[3];        ///< 1-cm transmittance of all the liquid in the air (mean)
   bool conventional;           ///< `envelope` holds the conventional model's particle quads
   int selected;                ///< container drawn with a highlighted rim; -1: none
   const char* hud;             ///< heads-up text, lines split by '\n'; null: none

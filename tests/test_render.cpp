@@ -150,6 +150,22 @@ int NearDiff(const Shot& a, const Shot& b, int x, int y) {
   return m;
 }
 
+// The mean colour of the pixels where shot a differs from b (by 24 or more in a channel), and
+// how many there are: the pixels of the part that b leaves out.
+int MeanWhereDifferent(const Shot& a, const Shot& b, double rgb[3]) {
+  int n = 0;
+  rgb[0] = rgb[1] = rgb[2] = 0;
+  for (int y = 0; y < a.h; ++y) {
+    for (int x = 0; x < a.w; ++x) {
+      if (MaxDiff(a.At(x, y), b.At(x, y)) < 24) continue;
+      for (int k = 0; k < 3; ++k) rgb[k] += a.At(x, y)[k];
+      ++n;
+    }
+  }
+  for (int k = 0; k < 3; ++k) rgb[k] /= n > 0 ? n : 1;
+  return n;
+}
+
 int CountDiff(const Shot& a, const Shot& b, int threshold) {
   int n = 0;
   for (int y = 0; y < a.h; ++y) {
@@ -317,17 +333,7 @@ TEST_F(RenderTest, AGlassOfYellowAndBlueIsDrawnGreen) {
     EXPECT_EQ(s.world.container(0).volume_ul, 200000);
     const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
     const Shot b = s.Render(kMaxW, kMaxH, no_liquid);
-    int n = 0;
-    rgb[0] = rgb[1] = rgb[2] = 0;
-    for (int y = 0; y < a.h; ++y) {
-      for (int x = 0; x < a.w; ++x) {
-        if (MaxDiff(a.At(x, y), b.At(x, y)) < 24) continue;  // the liquid's pixels only
-        for (int k = 0; k < 3; ++k) rgb[k] += a.At(x, y)[k];
-        ++n;
-      }
-    }
-    for (int k = 0; k < 3; ++k) rgb[k] /= n > 0 ? n : 1;
-    return n;
+    return MeanWhereDifferent(a, b, rgb);  // the liquid's pixels
   };
   double green[3], blue[3];
   ASSERT_GT(liquid_mean(dyed, green), 300);
@@ -337,6 +343,41 @@ TEST_F(RenderTest, AGlassOfYellowAndBlueIsDrawnGreen) {
   EXPECT_GT(green[1], green[0] + 10);
   EXPECT_GT(green[1], green[2] + 10);
   EXPECT_GT(blue[2], blue[1] + 10);  // the palette's tap colour
+}
+
+// Falling liquid is drawn in its particles' colour: green water poured from a glass that a
+// blue tap filled over yellow (the palette alone draws every stream in the taps' blue).
+TEST_F(RenderTest, AStreamOfGreenWaterIsDrawnGreen) {
+  const std::string text =
+      "[scene]\nname = pour\nstep_hz = 60\ngravity = 0 -980.665 0\nground_y = 0\nseed = 3\n"
+      "duration = 6\nfeatures = color\n\n"
+      "[container glass]\nshape = cylinder\nradius = 3\nheight = 9\nwall = 0.2\n"
+      "position = 0 18 0\nvolume = 80\ncolor = 1 0.9 0.1 0.4\nmovable = yes\n\n"
+      "[container bowl]\nshape = box\nsize = 16 5 10\nwall = 0.3\nposition = -6 2.8 0\n"
+      "volume = 0\ncolor = 1 1 1 0.3\n\n"
+      "[source tap]\nposition = 0 34 0\nrate = 40\nvelocity = 0 0 0\ncolor = 0.1 0.2 1 0.6\n"
+      "open = 0-2\n\n"
+      "[track glass]\n0 0 18 0 0 0 0\n3 0 18 0 0 0 0\n4 0 18 0 115 0 0\n6 0 18 0 115 0 0\n";
+  SceneDesc dyed{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "pour.scene", &dyed, &status))
+      << status.message;
+  SceneDesc plain = dyed;
+  plain.features &= ~static_cast<uint32_t>(kFeatureColor);
+  auto falling_mean = [&](const SceneDesc& d, double rgb[3]) {
+    Scene<Fixed> s(d, static_cast<int>(3.6 * 60));  // the glass is pouring
+    EXPECT_GT(s.world.Ledger().falling_ul, 5000);
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+    return MeanWhereDifferent(a, b, rgb);  // the stream's pixels
+  };
+  double green[3], blue[3];
+  ASSERT_GT(falling_mean(dyed, green), 40);
+  ASSERT_GT(falling_mean(plain, blue), 40);
+  std::printf("stream pixels' mean: with dyes %.0f %.0f %.0f, without %.0f %.0f %.0f\n", green[0],
+              green[1], green[2], blue[0], blue[1], blue[2]);
+  EXPECT_GT(green[1], green[2] + 10);
+  EXPECT_GT(blue[2], blue[1] + 10);
 }
 
 TEST_F(RenderTest, BothModelsDrawWithEveryScalarType) {
