@@ -178,7 +178,6 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
     const int64_t v = (int64_t{a < b ? a : b} * factor) >> kWaveUnitShift;
     return static_cast<int32_t>(v < limit ? v : limit);
   };
-  for (int j = 0; j < n; ++j) f.row_lo[j] = 1, f.row_hi[j] = 0;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const int k = j * n + i;
@@ -192,15 +191,8 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
       if (f.wet[k]) {
         f.first_row = f.first_row < j ? f.first_row : j;
         f.last_row = f.last_row > j ? f.last_row : j;
-        if (f.row_hi[j] < f.row_lo[j]) f.row_lo[j] = static_cast<uint8_t>(i);
-        f.row_hi[j] = static_cast<uint8_t>(i);
       }
     }
-  }
-  // A row with no wet cell has the empty span [1, 0]; a wet row's span covers its wet cells
-  // (and any dry gap between them, whose faces are closed).
-  for (int j = 0; j < n; ++j) {
-    if (f.row_hi[j] < f.row_lo[j]) f.row_lo[j] = 1, f.row_hi[j] = 0;
   }
   // The displacements of cells that went dry have gone; the rest keep a zero mean. So does
   // the vortex's surface over the new wet cells (Stir rebuilds it next step).

@@ -38,11 +38,19 @@ void WorldPhases<R>::Credit(W& w, Place at, int64_t ul) {
 
 namespace {
 
-// A place's volume (µL) and its row of dye amounts (nullptr for the ground and a supply).
+// A place's volume (µL) and its row of dye amounts (none for a supply).
 struct DyeRow {
   int64_t volume = 0;
-  int64_t* wide = nullptr;    // a container's
+  int64_t* wide = nullptr;    // a container's, or the ground's
   int32_t* narrow = nullptr;  // a particle's, droplet's or grain's
+  int64_t At(int d) const { return wide != nullptr ? wide[d] : narrow != nullptr ? narrow[d] : 0; }
+  void Add(int d, int64_t v) {
+    if (wide != nullptr) {
+      wide[d] += v;
+    } else if (narrow != nullptr) {
+      narrow[d] = static_cast<int32_t>(narrow[d] + v);
+    }
+  }
 };
 
 }  // namespace
@@ -53,22 +61,22 @@ void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul) {
   const int k = s.count;
   auto row = [&](Place p) {
     DyeRow r;
+    const size_t at = static_cast<size_t>(p.index) * k;
     switch (p.kind) {
       case PlaceKind::kContainer:
-        r.volume = w.containers_[p.index].volume_ul;
-        r.wide = s.container + static_cast<size_t>(p.index) * k;
+        r.volume = w.containers_[p.index].volume_ul, r.wide = s.container + at;
+        break;
+      case PlaceKind::kGround:
+        r.volume = w.ground_ul_, r.wide = s.ground;
         break;
       case PlaceKind::kParticle:
-        r.volume = w.particles_.At(p.index).volume_ul;
-        r.narrow = s.particle + static_cast<size_t>(p.index) * k;
+        r.volume = w.particles_.At(p.index).volume_ul, r.narrow = s.particle + at;
         break;
       case PlaceKind::kDroplet:
-        r.volume = w.droplets_.At(p.index).volume_ul;
-        r.narrow = s.droplet + static_cast<size_t>(p.index) * k;
+        r.volume = w.droplets_.At(p.index).volume_ul, r.narrow = s.droplet + at;
         break;
       case PlaceKind::kGrain:
-        r.volume = w.grains_.At(p.index).volume_ul;
-        r.narrow = s.grain + static_cast<size_t>(p.index) * k;
+        r.volume = w.grains_.At(p.index).volume_ul, r.narrow = s.grain + at;
         break;
       default:
         break;
@@ -81,41 +89,25 @@ void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul) {
     const int d = from.index < w.source_count_ ? s.source_dye[from.index] : -1;
     if (d >= 0) moved[d] = ul, s.emitted[d] += ul;
   } else {
-    const DyeRow a = row(from);
+    DyeRow a = row(from);
     for (int d = 0; d < k; ++d) {
-      const int64_t have = a.wide != nullptr ? a.wide[d] : a.narrow != nullptr ? a.narrow[d] : 0;
       // The share of `ul` out of the volume, floor: amounts <= volume <= 2000 L (2e9 µL,
       // the reader's limit), so have x ul < 4e18 fits 64 bits. All of it with the last µL.
-      const int64_t m = ul >= a.volume ? have : a.volume > 0 ? have * ul / a.volume : 0;
-      if (a.wide != nullptr) {
-        a.wide[d] -= m;
-      } else if (a.narrow != nullptr) {
-        a.narrow[d] = static_cast<int32_t>(a.narrow[d] - m);
-      }
-      moved[d] = m;
+      const int64_t have = a.At(d);
+      moved[d] = ul >= a.volume ? have : a.volume > 0 ? have * ul / a.volume : 0;
+      a.Add(d, -moved[d]);
     }
   }
-  const DyeRow b = row(to);
-  for (int d = 0; d < k; ++d) {
-    if (b.wide != nullptr) {
-      b.wide[d] += moved[d];
-    } else if (b.narrow != nullptr) {
-      b.narrow[d] = static_cast<int32_t>(b.narrow[d] + moved[d]);
-    } else if (to.kind == PlaceKind::kGround) {
-      s.ground[d] += moved[d];
-    }
-  }
+  DyeRow b = row(to);
+  for (int d = 0; d < k; ++d) b.Add(d, moved[d]);
 }
 
 template <class R>
 void WorldPhases<R>::Transfer(W& w, Place from, Place to, int64_t ul) {
   if (ul == 0 || from.IsNowhere() || to.IsNowhere()) return;
   if (w.dyes_ != nullptr) {
-    if (ul > 0) {
-      MoveDyes(w, from, to, ul);
-    } else {
-      MoveDyes(w, to, from, -ul);
-    }
+    // (A negative amount moves the other way, for the dyes as for Credit.)
+    ul > 0 ? MoveDyes(w, from, to, ul) : MoveDyes(w, to, from, -ul);
   }
   Credit(w, from, -ul);
   Credit(w, to, ul);

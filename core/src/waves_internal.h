@@ -17,13 +17,9 @@ inline int32_t ClampUnits(int64_t v) {
   return static_cast<int32_t>(v > kUnitLimit ? kUnitLimit : v < -kUnitLimit ? -kUnitLimit : v);
 }
 
-/// v / 2^shift rounded half away from zero, without a branch on v's sign (the sub-step's
+/// v / 2^kShift rounded half away from zero, without a branch on v's sign (the sub-step's
 /// inner loops run on wave data whose signs no branch predictor can guess): for v < 0,
-/// -floor((-v + half) / 2^s) = floor((v + half - 1) / 2^s), and v >> 63 is that -1.
-template <int kShift>
-inline int64_t RoundShift(int64_t v) {
-  return (v + (int64_t{1} << (kShift - 1)) + (v >> 63)) >> kShift;
-}
+/// -floor((-v + half) / 2^s) = floor((v + half - 1) / 2^s), and v >> 31 is that -1.
 template <int kShift>
 inline int32_t RoundShift32(int32_t v) {
   return (v + (int32_t{1} << (kShift - 1)) + (v >> 31)) >> kShift;
@@ -35,9 +31,7 @@ inline int32_t RoundShift32(int32_t v) {
 constexpr int kFluxFineBits = 4;
 /// A flux's displacement per sub-step, in displacement units (rounded half away from zero).
 inline int32_t FluxMoves(int32_t q) {
-  if constexpr (kFluxFineBits == 0) return q;
-  constexpr int32_t kHalf = kFluxFineBits > 0 ? 1 << (kFluxFineBits - 1) : 0;
-  (void)kHalf;
+  static_assert(kFluxFineBits > 0, "fluxes carry fine bits");
   return RoundShift32<kFluxFineBits>(q);
 }
 
@@ -74,11 +68,6 @@ int32_t MulUnits(int64_t units, R k) {
 template <>
 inline int32_t MulUnits<Fixed>(int64_t units, Fixed k) {
   return ClampUnits((units * k.raw() + 0x8000) >> 16);
-}
-
-/// v x k / 2^16 rounded half away from zero (k a Q16 factor), within the units' range.
-inline int32_t MulQ16(int64_t v, int32_t k) {
-  return ClampUnits(RoundShift<16>(v * k));
 }
 
 /// A factor in 0..2 as Q16 (rounded), in every scalar type.

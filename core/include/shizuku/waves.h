@@ -30,7 +30,6 @@
 #include <cstdint>
 
 #include "shizuku/real.h"
-#include "shizuku/scene.h"
 #include "shizuku/vec.h"
 
 namespace shizuku {
@@ -56,10 +55,9 @@ struct WaveField {
   int32_t* kx;              ///< squared Courant number of each +x face, Q16 (0: closed)
   int32_t* kz;              ///< the same for each +z face
   int first_row, last_row;  ///< the rows (j) that hold wet cells
-  uint8_t row_lo[kWaveGridMax], row_hi[kWaveGridMax];  ///< each wet row's first and last wet i
-  int32_t* ref;      ///< the vortex's surface (zero mean over the wet cells); with vortex
-  int32_t* scratch;  ///< 3 n*n, for carrying the waves round with the swirl; with vortex
-  uint8_t* wet;      ///< 1: the cell holds liquid
+  int32_t* ref;             ///< the vortex's surface (zero mean over the wet cells); with vortex
+  int32_t* scratch;         ///< 3 n*n, for carrying the waves round with the swirl; with vortex
+  uint8_t* wet;             ///< 1: the cell holds liquid
   int wet_count;
   int substeps;              ///< sub-steps per world step
   R depth;                   ///< cm, the liquid's depth below the grid's centre
