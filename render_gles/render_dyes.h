@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "shizuku/dyes.h"
+#include "shizuku/real.h"
 
 namespace shizuku {
 
@@ -34,6 +35,54 @@ void Dyes_Transmittance(const DyeState& dyes, const Amount* amounts, int64_t vol
       }
     }
     out_rgb[ch] = std::exp(-absorbance);
+  }
+}
+
+/// A dye's 1-cm absorbance of one channel, -ln T (1/cm): at most -ln 1e-6 = 13.8.
+inline double Dye_Absorbance(const DyeState& dyes, int d, int channel) {
+  return -std::log(Dye_Channel(dyes, d, channel));
+}
+
+/// A dye grid's 1-cm absorbances for drawing (docs/rendering.md, "Dye textures"): for each
+/// of the n x n columns and `layers` layers, A = sum_d c_d (-ln T_d) per channel, 1/cm, from
+/// the concentrations c[((layer * n*n) + j * n + i) * count + d] (DyeField's layout, any
+/// scalar type ToDouble takes). A dry column (wet[j * n + i] == 0) copies the nearest wet
+/// column (Euclidean in cells, the first found on a tie), so that texture filtering at the
+/// liquid's edge does not blend in clear water; with no wet column at all every cell is clear.
+/// Writes n*n*layers*3 floats: out[((layer * n*n) + j * n + i) * 3 + channel].
+template <class C>
+void Dyes_GridAbsorbance(const DyeState& dyes, const C* c, const uint8_t* wet, int n, int layers,
+                         float* out) {
+  double per_dye[kMaxDyes][3];
+  for (int d = 0; d < dyes.count; ++d) {
+    for (int ch = 0; ch < 3; ++ch) per_dye[d][ch] = Dye_Absorbance(dyes, d, ch);
+  }
+  const int cells = n * n;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      // The column whose concentrations this one shows: itself, or the nearest wet one.
+      int src = j * n + i;
+      if (wet[src] == 0) {
+        src = -1;
+        int best = 0;
+        for (int k = 0; k < cells; ++k) {
+          if (wet[k] == 0) continue;
+          const int di = k % n - i, dj = k / n - j, dist = di * di + dj * dj;
+          if (src < 0 || dist < best) src = k, best = dist;
+        }
+      }
+      for (int layer = 0; layer < layers; ++layer) {
+        float* o = out + (static_cast<size_t>(layer) * cells + j * n + i) * 3;
+        for (int ch = 0; ch < 3; ++ch) {
+          double a = 0;
+          if (src >= 0) {
+            const C* cell = c + (static_cast<size_t>(layer) * cells + src) * dyes.count;
+            for (int d = 0; d < dyes.count; ++d) a += ToDouble(cell[d]) * per_dye[d][ch];
+          }
+          o[ch] = static_cast<float>(a > 0 ? a : 0);
+        }
+      }
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 // From a World<R> to a RenderFrame: reads the core's state after a step (poses, levels,
-// volumes, surfaces, rods, the envelope mesh) and converts it to float for drawing. Header-only
-// because the world is a template over its scalar type; computes no physics.
+// volumes, surfaces, dye grids, rods, the envelope mesh) and converts it to float for drawing.
+// Header-only because the world is a template over its scalar type; computes no physics.
 #pragma once
 
 #include <cmath>
@@ -58,13 +58,55 @@ SurfaceField Render_SurfaceOf(const World<R>& w, int i) {
                       static_cast<float>(ToDouble(f->cell))};
 }
 
+/// Where RenderFrame_FromWorld keeps each container's dye grid as the renderer draws it
+/// (RenderContainer::dye_absorbance points here): fixed size, owned by the caller and kept
+/// from frame to frame, so that a grid is converted again only when its version changes.
+/// About 196 KiB: keep it static or in a long-lived struct, not on a small stack.
+struct RenderDyeGrids {
+  float absorbance[kMaxContainers][kRenderDyeGridFloats];  ///< 1/cm, RenderContainer's layout
+  const void* field[kMaxContainers];  ///< the core's DyeField<R> converted last (null: none)
+  uint32_t version[kMaxContainers];   ///< its version then
+};
+
+#ifdef SHIZUKU_HAVE_DYE_FIELD
+static_assert(kRenderDyeGridMax == kDyeGridMax && kRenderDyeLayersMax == kDyeLayersMax,
+              "the renderer's dye grids hold the core's largest");
+
+/// Container i's dye grid (World::dye_field) into `rc`, converted into `grids` when its
+/// version changed; none (rc->dye_absorbance null) without a field or with a size the
+/// renderer does not hold.
+template <class R>
+void Render_DyeGridOf(const World<R>& w, int i, RenderDyeGrids* grids, RenderContainer* rc) {
+  const DyeField<R>* f = w.dye_field(i);
+  const DyeState* dyes = w.dyes();
+  if (f == nullptr || dyes == nullptr || f->n < 1 || f->n > kRenderDyeGridMax || f->layers < 1 ||
+      f->layers > kRenderDyeLayersMax || f->count != dyes->count) {
+    grids->field[i] = nullptr;
+    return;
+  }
+  if (grids->field[i] != f || grids->version[i] != f->version) {
+    Dyes_GridAbsorbance(*dyes, f->c, f->wet, f->n, f->layers, grids->absorbance[i]);
+    grids->field[i] = f;
+    grids->version[i] = f->version;
+  }
+  rc->dye_absorbance = grids->absorbance[i];
+  rc->dye_n = f->n;
+  rc->dye_layers = f->layers;
+  rc->dye_cell_x = static_cast<float>(ToDouble(f->cell_x));
+  rc->dye_cell_z = static_cast<float>(ToDouble(f->cell_z));
+  rc->dye_version = f->version;
+}
+#endif
+
 /// Fills `f` from the world; builds the falling liquid's mesh into `envelope` (may be null:
 /// none drawn): the envelope tubes of the key-particle model, or, for the conventional
-/// model, a quad per particle facing `camera` (needed then). `hud` and `selected` are left
-/// as they were.
+/// model, a quad per particle facing `camera` (needed then). With `dye_grids` (kept by the
+/// caller from frame to frame) each container's dye grid is passed too, so that its liquid
+/// is drawn from it; without, in its mean mixture. `hud` and `selected` are left as they were.
 template <class R>
 void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState* puddle,
-                           RenderFrame* f, const Camera* camera = nullptr) {
+                           RenderFrame* f, const Camera* camera = nullptr,
+                           RenderDyeGrids* dye_grids = nullptr) {
   f->container_count = w.container_count();
   for (int i = 0; i < w.container_count(); ++i) {
     const ContainerState<R>& c = w.container(i);
@@ -85,6 +127,15 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
       rc.dyed = true;
       for (int k = 0; k < 3; ++k) rc.mix[k] = static_cast<float>(rgb[k]);
     }
+    rc.dye_absorbance = nullptr;
+    rc.dye_n = rc.dye_layers = 0;
+    rc.dye_cell_x = rc.dye_cell_z = 0;
+    rc.dye_version = 0;
+#ifdef SHIZUKU_HAVE_DYE_FIELD
+    if (dye_grids != nullptr) Render_DyeGridOf(w, i, dye_grids, &rc);
+#else
+    (void)dye_grids;
+#endif
   }
   // With dyes, falling liquid is drawn in the mean mixture of all that is in the air (one
   // colour for every stream of the frame).

@@ -146,7 +146,8 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   glEnableVertexAttribArray(kAttribNormal);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->static_ibo);
   // The vertex-lit program last: it is the one in use for the opaque pass.
-  for (LitProgram* p : {&r->pixel_lit, &r->surface_lit, &r->vertex_lit}) {
+  for (LitProgram* p :
+       {&r->pixel_lit, &r->surface_lit, &r->pixel_dyed, &r->surface_dyed, &r->vertex_lit}) {
     glUseProgram(p->id);
     glUniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.m);
     glUniform3f(p->eye, eye.x, eye.y, eye.z);

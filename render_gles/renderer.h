@@ -9,12 +9,14 @@
 //                 the containers from the farthest to the nearest, each as glass back faces,
 //                 the liquid body (its inner solid below the level plane, with the flat
 //                 top; with surface waves below the displaced surface, whose mesh is lit
-//                 on its own), glass front faces and the rim highlight
+//                 on its own; coloured by its dye grid where the frame has one), glass
+//                 front faces and the rim highlight
 //   overlay:      the heads-up text (built-in 5x7 font)
 //
 // GPU memory is fixed at Renderer_Create: one static vertex/index buffer pair for all the
 // scene's fixed geometry, one dynamic pair for the envelope meshes, one dynamic vertex
-// buffer for the liquid bodies and one for the text. Nothing is allocated per frame.
+// buffer for the liquid bodies and one for the text; with `color`, a dye texture per
+// container (updated only when its grid's version changes). Nothing is allocated per frame.
 #pragma once
 
 #include <cstddef>
@@ -36,6 +38,17 @@ constexpr uint32_t kRenderEnvelopeMaxVertices = 65536;
 constexpr uint32_t kRenderLiquidVertices = 65536;  ///< all liquid bodies of one frame
 constexpr int kRenderHudChars = 2048;              ///< characters of heads-up text
 
+/// Dye grids (a container's DyeField, docs/rendering.md "Dye textures"): at most this many
+/// columns per side and layers (the core's kDyeGridMax and kDyeLayersMax), and the floats
+/// of one container's absorbances (RGB per column and layer).
+constexpr int kRenderDyeGridMax = 16;
+constexpr int kRenderDyeLayersMax = 4;
+constexpr int kRenderDyeGridFloats =
+    kRenderDyeGridMax * kRenderDyeGridMax * kRenderDyeLayersMax * 3;
+/// 1/cm: the largest absorbance a dye texture holds (texel = A / this, 8 bits; larger
+/// clamps). e^-4 = 1.8 % of the light is left after 1 cm of it.
+constexpr float kRenderDyeAbsorbanceMax = 4.0f;
+
 /// One container as the core left it after a step.
 struct RenderContainer {
   V3 position;                ///< C, cm, world
@@ -46,6 +59,14 @@ struct RenderContainer {
   SurfaceField surface;       ///< the core's surface waves; field null: a flat top
   bool dyed;                  ///< with `color`: the liquid is drawn in `mix`, not the palette's
   float mix[3];               ///< the mean mixture's 1-cm transmittance (render_dyes.h)
+  /// With a dye grid (`dyed` too): each column's and layer's 1-cm absorbance, -ln T per
+  /// channel, 1/cm: [((layer * n*n) + j * n + i) * 3 + channel], dry columns filled from
+  /// the nearest wet one. Null: the liquid is drawn in `mix` alone.
+  const float* dye_absorbance;
+  int dye_n;                     ///< columns per side, 1..kRenderDyeGridMax
+  int dye_layers;                ///< slices of each column's depth, layer 0 at the surface
+  float dye_cell_x, dye_cell_z;  ///< cm, a column's sides (local x and z, grid centred on the axis)
+  uint32_t dye_version;          ///< changes whenever the absorbances change (uploaded then)
 };
 
 /// A stirring rod: a solid cylinder along its local +y about its centre (the scene gives
@@ -97,6 +118,8 @@ struct RenderStats {
   uint32_t liquid_vertices;
   uint32_t surface_vertices;  ///< of liquid_vertices, those of displaced surfaces (3 a triangle)
   int liquid_overflow;        ///< containers whose liquid did not fit (not drawn)
+  int texture_uploads;        ///< dye grids uploaded (only those whose version changed)
+  int dye_grids_drawn;        ///< containers whose liquid took its colour from a dye texture
   bool table_as_background;   ///< the table went without the depth test this frame
   /// With Renderer_TimeFallingPass on: the falling liquid's pass (upload + draw), from a
   /// glFinish before it to a glFinish after it, nanoseconds; 0 otherwise.

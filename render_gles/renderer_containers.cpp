@@ -1,7 +1,9 @@
-// The containers (renderer_internal.h): every liquid body into one dynamic buffer, then the
-// containers from the farthest to the nearest, each as glass back faces, the liquid (and its
-// displaced surface, with the surface program), glass front faces and the rim.
+// The containers (renderer_internal.h): every liquid body into one dynamic buffer (and the
+// dye grids that changed into their textures), then the containers from the farthest to the
+// nearest, each as glass back faces, the liquid (and its displaced surface, with the surface
+// program), glass front faces and the rim.
 #include <cmath>
+#include <cstring>
 
 #include "render_gles/renderer_internal.h"
 
@@ -15,7 +17,107 @@ float LayerAlpha(float a) {
   return 1.0f - std::sqrt(1.0f - (a < 0.95f ? a : 0.95f));
 }
 
+// Whether container i's liquid is drawn from its dye grid: the frame has one of a size the
+// texture holds, and the renderer made the container's texture (the scene lists `color`).
+bool HasDyeGrid(const Renderer* r, const RenderContainer& c, int i) {
+  return c.dye_absorbance != nullptr && r->dye_texture[i] != 0 && c.dye_n >= 1 &&
+         c.dye_n <= kRenderDyeGridMax && c.dye_layers >= 1 && c.dye_layers <= kRenderDyeLayersMax;
+}
+
+// Container i's grid into its texture when it is not what the texture holds: n x n*layers
+// texels, texel = A / kRenderDyeAbsorbanceMax in 8 bits (alpha unused).
+void UploadDyeGrid(Renderer* r, const RenderContainer& c, int i) {
+  if (r->dye_loaded[i] && r->dye_version[i] == c.dye_version && r->dye_n[i] == c.dye_n &&
+      r->dye_layers[i] == c.dye_layers) {
+    return;
+  }
+  const int texels = c.dye_n * c.dye_n * c.dye_layers;
+  for (int k = 0; k < texels; ++k) {
+    for (int ch = 0; ch < 3; ++ch) {
+      const float v = c.dye_absorbance[k * 3 + ch] * (255.0f / kRenderDyeAbsorbanceMax);
+      r->dye_texels[k * 4 + ch] = static_cast<uint8_t>(v <= 0 ? 0 : v >= 255 ? 255 : v + 0.5f);
+    }
+    r->dye_texels[k * 4 + 3] = 255;
+  }
+  glBindTexture(GL_TEXTURE_2D, r->dye_texture[i]);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, c.dye_n, c.dye_n * c.dye_layers, GL_RGBA,
+                  GL_UNSIGNED_BYTE, r->dye_texels);
+  r->dye_loaded[i] = true;
+  r->dye_version[i] = c.dye_version;
+  r->dye_n[i] = c.dye_n;
+  r->dye_layers[i] = c.dye_layers;
+  ++r->stats.texture_uploads;
+}
+
+// The inner radius of a solid of revolution at local height y (its profile, linearly).
+float RadiusAt(const ContainerGeom& g, float y) {
+  if (g.count <= 0) return 0;
+  if (y <= g.y[0]) return g.r[0];
+  for (int k = 1; k < g.count; ++k) {
+    if (y <= g.y[k]) {
+      const float span = g.y[k] - g.y[k - 1];
+      const float t = span > 0 ? (y - g.y[k - 1]) / span : 1.0f;
+      return g.r[k - 1] + (g.r[k] - g.r[k - 1]) * t;
+    }
+  }
+  return g.r[g.count - 1];
+}
+
+// The dye program's uniforms for container i (in use: r->lit): the texture, its mapping from
+// local x, z and depth, and what the fragment shader's path estimate needs (the eye in the
+// container's frame, world up and the level, the inner shape and the bottom).
+void SetDyeUniforms(Renderer* r, const RenderContainer& c, int i, V3 eye) {
+  const DyeUniforms& u = r->lit->dye;
+  const ContainerGeom& g = r->containers[i].geom;
+  const float w = static_cast<float>(kDyeTextureWidth), h = static_cast<float>(kDyeTextureHeight);
+  const float n = static_cast<float>(c.dye_n);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, r->dye_texture[i]);
+  glUniform1i(u.texture, 0);
+  const float cx = c.dye_cell_x > 1e-4f ? c.dye_cell_x : 1e-4f;
+  const float cz = c.dye_cell_z > 1e-4f ? c.dye_cell_z : 1e-4f;
+  glUniform4f(u.map, 1.0f / (cx * w), 1.0f / (cz * h), 0.5f * n / w, 0.5f * n / h);
+  glUniform4f(u.clamp, 0.5f / w, (n - 0.5f) / w, 0.5f / h, (n - 0.5f) / h);
+  glUniform2f(u.layers, static_cast<float>(c.dye_layers), n / h);
+  const V3 e = eye - c.position;
+  glUniform3f(u.eye, V3_Dot(e, c.axis_x), V3_Dot(e, c.axis_y), V3_Dot(e, c.axis_z));
+  glUniform4f(u.up, c.up_local.x, c.up_local.y, c.up_local.z, c.level);
+  const float bottom = -g.half_height;
+  if (g.shape == Shape::kBox) {
+    glUniform4f(u.shape, 1, g.half.x, g.half.z, bottom);
+  } else {
+    // A round container is taken as a cylinder of its radius halfway up the liquid (on the
+    // axis; the level plane meets the axis at level / up.y).
+    const float up_y = c.up_local.y > 0.05f ? c.up_local.y : 0.05f;
+    float top = c.level / up_y;
+    top = top < bottom ? bottom : top > g.half_height ? g.half_height : top;
+    glUniform4f(u.shape, 0, RadiusAt(g, 0.5f * (bottom + top)), 0, bottom);
+  }
+}
+
 }  // namespace
+
+void Dyes_Build(Renderer* r, const SceneDesc& scene) {
+  if ((scene.features & kFeatureColor) == 0) return;
+  memset(r->dye_texels, 0, sizeof r->dye_texels);
+  for (int i = 0; i < scene.container_count; ++i) {
+    glGenTextures(1, &r->dye_texture[i]);
+    glBindTexture(GL_TEXTURE_2D, r->dye_texture[i]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, kDyeTextureWidth, kDyeTextureHeight, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, r->dye_texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+}
+
+void Dyes_Destroy(Renderer* r) {
+  for (GLuint& t : r->dye_texture) {
+    if (t != 0) glDeleteTextures(1, &t);
+    t = 0;
+  }
+}
 
 // Liquid bodies of every container, into one dynamic buffer (container frames).
 void Containers_Upload(Renderer* r, const RenderFrame& f) {
@@ -25,6 +127,7 @@ void Containers_Upload(Renderer* r, const RenderFrame& f) {
     const RenderContainer& c = f.containers[i];
     r->liquid_first[i] = used;
     r->liquid_count[i] = r->surface_count[i] = 0;
+    r->dye_drawn[i] = false;
     if (!L.liquid || !(c.volume_ml > 0)) continue;
     MeshVertex* out = r->liquid + used;
     const uint32_t room = kRenderLiquidVertices - used;
@@ -46,6 +149,11 @@ void Containers_Upload(Renderer* r, const RenderFrame& f) {
     r->liquid_count[i] = info.vertices;
     r->stats.surface_vertices += r->surface_count[i];
     used += info.vertices;
+    if (HasDyeGrid(r, c, i)) {
+      UploadDyeGrid(r, c, i);
+      r->dye_drawn[i] = true;
+      ++r->stats.dye_grids_drawn;
+    }
   }
   r->stats.liquid_vertices = used;
   if (used > 0) {
@@ -112,15 +220,19 @@ void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
         dyed[3] = r->palette.liquid[i][3];
         liquid = dyed;
       }
-      UseLit(r, &r->pixel_lit);
+      // With a dye grid the colour is the texture's (the alpha stays the palette's).
+      const bool grid = r->dye_drawn[i];
+      UseLit(r, grid ? &r->pixel_dyed : &r->pixel_lit);
       SetModel(r, model);
+      if (grid) SetDyeUniforms(r, c, i, eye);
       BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
       SetMaterial(r, liquid, liquid[3], kMatLiquid);
       glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(body));
       ++r->stats.draw_calls;
       if (r->surface_count[i] > 0) {
-        UseLit(r, &r->surface_lit);
+        UseLit(r, grid ? &r->surface_dyed : &r->surface_lit);
         SetModel(r, model);
+        if (grid) SetDyeUniforms(r, c, i, eye);
         // The sky this surface mirrors: where its level self would reflect the eye's ray
         // through its centre (that ray reflected about world up).
         const V3 ray = V3_Normalize(c.position + V3{0, c.level, 0} - eye);

@@ -11,6 +11,8 @@ namespace shizuku {
 namespace {
 
 using render_detail::ContainerParts;
+using render_detail::Dyes_Build;
+using render_detail::Dyes_Destroy;
 using render_detail::E6;
 using render_detail::Hud_Build;
 using render_detail::kRodSectors;
@@ -182,6 +184,7 @@ Renderer* Renderer_Create(const SceneDesc& scene, const RenderConfig& config, ch
     return nullptr;
   }
   BuildStatic(r, scene);
+  Dyes_Build(r, scene);
   if (!BuildDynamic(r)) {
     snprintf(error, error_size, "render: out of memory");
     Renderer_Destroy(r);
@@ -204,6 +207,7 @@ void Renderer_Destroy(Renderer* r) {
     if (b != 0) glDeleteBuffers(1, &b);
   }
   if (r->font_texture != 0) glDeleteTextures(1, &r->font_texture);
+  Dyes_Destroy(r);
   Programs_Destroy(r);
   delete[] r->envelope_cpu;
   delete[] r->envelope_cpu_indices;

@@ -52,11 +52,28 @@ struct ContainerParts {
   Part outer, inner, rim;
 };
 
+// Dye textures (docs/rendering.md "Dye textures"): each container's grid in one RGBA8
+// texture of this fixed size (powers of two, so nothing depends on GLES2's limits on other
+// sizes): column i at s texel i, layer L's row j at t texel L * n + j; n x n * layers used.
+constexpr int kDyeTextureWidth = kRenderDyeGridMax;
+constexpr int kDyeTextureHeight = kRenderDyeGridMax * kRenderDyeLayersMax;
+// cm: the eye ray's path d through the liquid (kDyeFragment's estimate) is drawn as
+// D (1 - e^(-d / D)) with D this: d itself for thin liquid, never more than D. The scenes'
+// dyes are strong (a blue tap of 0.1 0.2 1 per cm): through a whole glass's 7 cm they would
+// be drawn black.
+constexpr float kDyePathMax = 2.0f;
+
+// The dye programs' locations (-1 in the programs without DYE).
+struct DyeUniforms {
+  GLint texture, map, clamp, layers, eye, up, shape;
+};
+
 // A lit program's locations. Every lit program binds a_position to 0 and a_normal to 1.
 // `sky` (the mirrored sky's direction and strength) is the surface program's; -1 elsewhere.
 struct LitProgram {
   GLuint id;
   GLint model, view_proj, color, eye, light, material, flip, sky;
+  DyeUniforms dye;
 };
 constexpr GLuint kAttribPosition = 0, kAttribNormal = 1;
 
@@ -84,10 +101,19 @@ struct Renderer {
   float rod_half[kMaxRods], rod_radius[kMaxRods];  // cm: half its length, its radius
 
   render_detail::LitProgram pixel_lit, vertex_lit, surface_lit;
+  // The liquid and its surface coloured by a dye texture (DYE defined).
+  render_detail::LitProgram pixel_dyed, surface_dyed;
   render_detail::LitProgram* lit;  // the one in use
   render_detail::TextProgram text;
   GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
   GLuint font_texture;
+  // With `color`: a dye texture per container (0 without), and what it holds: uploaded yet,
+  // and the version, columns and layers of the grid uploaded last.
+  GLuint dye_texture[kMaxContainers];
+  bool dye_loaded[kMaxContainers];
+  uint32_t dye_version[kMaxContainers];
+  int dye_n[kMaxContainers], dye_layers[kMaxContainers];
+  bool dye_drawn[kMaxContainers];  // this frame: the liquid takes its colour from the texture
   GLuint bound_vbo;
   uint32_t envelope_vertices, envelope_indices;  // capacities of the falling liquid's buffers
   MeshVertex* envelope_cpu;
@@ -105,6 +131,7 @@ struct Renderer {
   uint32_t liquid_first[kMaxContainers], liquid_count[kMaxContainers];
   uint32_t surface_count[kMaxContainers];
   float text_vertices[kRenderHudChars * 16];
+  uint8_t dye_texels[render_detail::kDyeTextureWidth * render_detail::kDyeTextureHeight * 4];
   MeshVertex static_vertices[render_detail::kStaticVertices];
   uint16_t static_indices[render_detail::kStaticIndices];
 };
@@ -134,6 +161,11 @@ M4 ContainerModel(const RenderContainer& c);
 // nearest.
 void Containers_Upload(Renderer* r, const RenderFrame& f);
 void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward);
+
+// renderer_containers.cpp: the dye textures, one per container, when the scene lists
+// `color` (GL errors are Renderer_Create's check), and their deletion.
+void Dyes_Build(Renderer* r, const SceneDesc& scene);
+void Dyes_Destroy(Renderer* r);
 
 // renderer_hud.cpp: the text's buffers and font (false: out of memory), and its pass.
 bool Hud_Build(Renderer* r);

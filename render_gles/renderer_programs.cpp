@@ -7,6 +7,9 @@ namespace shizuku {
 namespace render_detail {
 namespace {
 
+// With DYE defined (the liquid of a container with a dye grid, docs/rendering.md "Dye
+// textures") it also passes the vertex's container-local position (the liquid's mesh is in
+// the container's frame, placed by u_model).
 const char* const kLitVertex = R"(
 attribute vec3 a_position;
 attribute vec3 a_normal;
@@ -14,16 +17,91 @@ uniform mat4 u_model;
 uniform mat4 u_view_proj;
 varying vec3 v_normal;
 varying vec3 v_world;
+#ifdef DYE
+varying vec3 v_local;
+#endif
 void main() {
   vec4 w = u_model * vec4(a_position, 1.0);
   v_world = w.xyz;
   v_normal = mat3(u_model[0].xyz, u_model[1].xyz, u_model[2].xyz) * a_normal;
+#ifdef DYE
+  v_local = a_position;
+#endif
   gl_Position = u_view_proj * w;
 }
 )";
 
+// The liquid's colour from its dye texture (prepended to a lit fragment shader with DYE), at
+// the fragment's container-local position p:
+//  - the path: the eye's ray (in the container's frame, from u_dye_eye through p, where it
+//    enters the liquid) to where it first leaves the liquid: through the side wall (a
+//    cylinder of radius u_dye_shape.y about the axis, or the box's half extents y, z), the
+//    level plane dot(q, up) = level above, or the bottom (local y = u_dye_shape.w) below;
+//    drawn as D (1 - e^(-path / D)), D = DYE_PATH_MAX: the path itself while it is short,
+//    never more than D (a soft clamp: a longer path is still a little darker);
+//  - the layers' 1-cm absorbances at p's column (bilinear within a layer) and depth (lerped
+//    between the two nearest layers by hand: GLES2 has no 3D textures);
+//  - Beer-Lambert over the path, and Render_LiquidColour's mapping of a transmittance to the
+//    colour liquid is drawn in.
+// u_dye_map: texture coordinate per cm and at the axis (s from local x, t from local z);
+// u_dye_clamp: the s and t of the outermost columns' centres in layer 0's rows (s min, s max,
+// t min, t max); u_dye_layers: layers, and t from one layer's rows to the next; u_dye_up:
+// world up in the container's frame and the level.
+const char* const kDyeFragment = R"(
+#ifdef GL_FRAGMENT_PRECISION_HIGH
+precision highp float;
+#else
+precision mediump float;
+#endif
+uniform sampler2D u_dye;
+uniform vec4 u_dye_map;
+uniform vec4 u_dye_clamp;
+uniform vec2 u_dye_layers;
+uniform vec3 u_dye_eye;
+uniform vec4 u_dye_up;
+uniform vec4 u_dye_shape;
+varying vec3 v_local;
+float DyePath(vec3 p) {
+  vec3 d = normalize(p - u_dye_eye);
+  vec2 q = p.xz, w = d.xz;
+  float side;
+  if (u_dye_shape.x < 0.5) {
+    float r = max(u_dye_shape.y, length(q));
+    float a = max(dot(w, w), 1e-6);
+    float b = dot(q, w);
+    side = (-b + sqrt(max(b * b - a * (dot(q, q) - r * r), 0.0))) / a;
+  } else {
+    vec2 t = (u_dye_shape.yz - q * sign(w)) / max(abs(w), vec2(1e-5));
+    side = min(t.x, t.y);
+  }
+  float rise = dot(d, u_dye_up.xyz);
+  float top = rise > 1e-4 ? max(u_dye_up.w - dot(p, u_dye_up.xyz), 0.0) / rise : 1e4;
+  float bottom = d.y < -1e-4 ? max(p.y - u_dye_shape.w, 0.0) / -d.y : 1e4;
+  float path = max(min(side, min(top, bottom)), 0.0);
+  return DYE_PATH_MAX * (1.0 - exp(-path / DYE_PATH_MAX));
+}
+vec3 DyeColour() {
+  vec3 p = v_local;
+  vec2 st = clamp(p.xz * u_dye_map.xy + u_dye_map.zw, u_dye_clamp.xz, u_dye_clamp.yw);
+  vec3 up = u_dye_up.xyz;
+  float surface = (u_dye_up.w - up.x * p.x - up.z * p.z) / max(up.y, 0.05);
+  float f = clamp((surface - p.y) / max(surface - u_dye_shape.w, 0.01), 0.0, 1.0);
+  float top = u_dye_layers.x - 1.0;
+  float layer = clamp(f * u_dye_layers.x - 0.5, 0.0, top);
+  float l0 = floor(layer);
+  float l1 = min(l0 + 1.0, top);
+  vec3 a0 = texture2D(u_dye, vec2(st.x, st.y + l0 * u_dye_layers.y)).rgb;
+  vec3 a1 = texture2D(u_dye, vec2(st.x, st.y + l1 * u_dye_layers.y)).rgb;
+  vec3 t = exp(-mix(a0, a1, layer - l0) * (DYE_ABSORBANCE_MAX * DyePath(p)));
+  float luma = dot(t, vec3(0.3, 0.59, 0.11));
+  return clamp((vec3(luma) + (t - vec3(luma)) * 2.5) * 0.85, 0.0, 1.0);
+}
+#define LIQUID_RGB DyeColour()
+)";
+
 // Blinn-Phong with a Fresnel-like edge term: glass seen at a grazing angle is brighter and
 // more opaque, which outlines the containers. Back faces are lit as seen (normal flipped).
+// The base colour is u_color's, or, built after kDyeFragment, the dye texture's.
 const char* const kLitFragment = R"(
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
@@ -36,6 +114,9 @@ uniform vec4 u_color;
 uniform vec3 u_eye;
 uniform vec3 u_light;
 uniform vec3 u_material;
+#ifndef LIQUID_RGB
+#define LIQUID_RGB u_color.rgb
+#endif
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
@@ -45,7 +126,7 @@ void main() {
   float spec = u_material.x * pow(max(dot(n, h), 0.0), u_material.y);
   float edge = 1.0 - abs(dot(n, v));
   float fresnel = u_material.z * edge * edge * edge;
-  vec3 rgb = u_color.rgb * (0.42 + 0.58 * diffuse) + vec3(spec + fresnel);
+  vec3 rgb = LIQUID_RGB * (0.42 + 0.58 * diffuse) + vec3(spec + fresnel);
   gl_FragColor = vec4(rgb, clamp(u_color.a + spec + fresnel, 0.0, 1.0));
 }
 )";
@@ -70,6 +151,9 @@ uniform vec3 u_eye;
 uniform vec3 u_light;
 uniform vec3 u_material;
 uniform vec4 u_sky;
+#ifndef LIQUID_RGB
+#define LIQUID_RGB u_color.rgb
+#endif
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
@@ -81,7 +165,7 @@ void main() {
   m *= m; m *= m; m *= m; m *= m; m *= m; m *= m; m *= m;
   float edge = 1.0 - abs(dot(n, v));
   float glow = u_material.x * s + u_sky.w * m + u_material.z * edge * edge * edge;
-  vec3 rgb = u_color.rgb * (0.42 + 0.58 * diffuse) + vec3(glow);
+  vec3 rgb = LIQUID_RGB * (0.42 + 0.58 * diffuse) + vec3(glow);
   gl_FragColor = vec4(rgb, clamp(u_color.a + glow, 0.0, 1.0));
 }
 )";
@@ -145,9 +229,15 @@ void main() {
 }
 )";
 
-GLuint Compile(GLenum type, const char* source, char* error, size_t n) {
+// A shader's source: its parts, concatenated (glShaderSource).
+struct Source {
+  const char* parts[3];
+  GLsizei count;
+};
+
+GLuint Compile(GLenum type, const Source& source, char* error, size_t n) {
   const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
+  glShaderSource(s, source.count, source.parts, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -164,7 +254,7 @@ GLuint Compile(GLenum type, const char* source, char* error, size_t n) {
   return s;
 }
 
-GLuint Link(const char* vs, const char* fs, char* error, size_t n, bool lit = false) {
+GLuint Link(const Source& vs, const Source& fs, char* error, size_t n, bool lit = false) {
   const GLuint v = Compile(GL_VERTEX_SHADER, vs, error, n);
   if (v == 0) return 0;
   const GLuint f = Compile(GL_FRAGMENT_SHADER, fs, error, n);
@@ -194,7 +284,7 @@ GLuint Link(const char* vs, const char* fs, char* error, size_t n, bool lit = fa
   return p;
 }
 
-bool MakeLit(LitProgram* p, const char* vs, const char* fs, char* error, size_t n) {
+bool MakeLit(LitProgram* p, const Source& vs, const Source& fs, char* error, size_t n) {
   p->id = Link(vs, fs, error, n, true);
   if (p->id == 0) return false;
   p->model = glGetUniformLocation(p->id, "u_model");
@@ -205,19 +295,39 @@ bool MakeLit(LitProgram* p, const char* vs, const char* fs, char* error, size_t 
   p->material = glGetUniformLocation(p->id, "u_material");
   p->flip = glGetUniformLocation(p->id, "u_flip");
   p->sky = glGetUniformLocation(p->id, "u_sky");
+  DyeUniforms& d = p->dye;
+  d.texture = glGetUniformLocation(p->id, "u_dye");
+  d.map = glGetUniformLocation(p->id, "u_dye_map");
+  d.clamp = glGetUniformLocation(p->id, "u_dye_clamp");
+  d.layers = glGetUniformLocation(p->id, "u_dye_layers");
+  d.eye = glGetUniformLocation(p->id, "u_dye_eye");
+  d.up = glGetUniformLocation(p->id, "u_dye_up");
+  d.shape = glGetUniformLocation(p->id, "u_dye_shape");
   return true;
 }
 
 }  // namespace
 
 bool Programs_Build(Renderer* r, char* error, size_t n) {
-  if (!MakeLit(&r->pixel_lit, kLitVertex, kLitFragment, error, n) ||
-      !MakeLit(&r->vertex_lit, kVertexLitVertex, kVertexLitFragment, error, n) ||
-      !MakeLit(&r->surface_lit, kLitVertex, kSurfaceFragment, error, n)) {
+  // The dyed liquid's programs are the liquid's and the surface's sources with DYE defined
+  // and the dye texture's colour before them; the plain ones are built from the sources alone.
+  char dye_defines[160];
+  snprintf(dye_defines, sizeof dye_defines,
+           "#define DYE 1\n#define DYE_PATH_MAX %.3f\n#define DYE_ABSORBANCE_MAX %.3f\n",
+           static_cast<double>(kDyePathMax), static_cast<double>(kRenderDyeAbsorbanceMax));
+  const Source lit_vs{{kLitVertex}, 1}, dye_vs{{dye_defines, kLitVertex}, 2};
+  if (!MakeLit(&r->pixel_lit, lit_vs, Source{{kLitFragment}, 1}, error, n) ||
+      !MakeLit(&r->vertex_lit, Source{{kVertexLitVertex}, 1}, Source{{kVertexLitFragment}, 1},
+               error, n) ||
+      !MakeLit(&r->surface_lit, lit_vs, Source{{kSurfaceFragment}, 1}, error, n) ||
+      !MakeLit(&r->pixel_dyed, dye_vs, Source{{dye_defines, kDyeFragment, kLitFragment}, 3}, error,
+               n) ||
+      !MakeLit(&r->surface_dyed, dye_vs, Source{{dye_defines, kDyeFragment, kSurfaceFragment}, 3},
+               error, n)) {
     return false;
   }
   TextProgram& t = r->text;
-  t.id = Link(kTextVertex, kTextFragment, error, n);
+  t.id = Link(Source{{kTextVertex}, 1}, Source{{kTextFragment}, 1}, error, n);
   if (t.id == 0) return false;
   t.position = glGetAttribLocation(t.id, "a_position");
   t.uv = glGetAttribLocation(t.id, "a_uv");
@@ -231,6 +341,8 @@ void Programs_Destroy(Renderer* r) {
   if (r->pixel_lit.id != 0) glDeleteProgram(r->pixel_lit.id);
   if (r->vertex_lit.id != 0) glDeleteProgram(r->vertex_lit.id);
   if (r->surface_lit.id != 0) glDeleteProgram(r->surface_lit.id);
+  if (r->pixel_dyed.id != 0) glDeleteProgram(r->pixel_dyed.id);
+  if (r->surface_dyed.id != 0) glDeleteProgram(r->surface_dyed.id);
   if (r->text.id != 0) glDeleteProgram(r->text.id);
 }
 
