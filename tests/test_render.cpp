@@ -93,7 +93,8 @@ struct Scene {
   SceneDesc desc;
   World<R> world;
   MeshBuffer mesh;
-  std::vector<unsigned char> buffer;  // the world's memory (new[]: aligned for any type)
+  std::vector<unsigned char> buffer;    // the world's memory (new[]: aligned for any type)
+  RenderDyeGrids* dye_grids = nullptr;  // set: the frame passes the core's dye grids
   explicit Scene(const SceneDesc& d, int steps)
       : desc(d), world(), mesh(), buffer(World<R>::BufferBytes(d) + 64) {
     EXPECT_EQ(world.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
@@ -117,7 +118,7 @@ struct Scene {
     f = RenderFrame{};
     PuddleState puddle;
     PuddleState_Init(&puddle, desc);
-    RenderFrame_FromWorld(world, &mesh, &puddle, &f, Renderer_Camera(r));
+    RenderFrame_FromWorld(world, &mesh, &puddle, &f, Renderer_Camera(r), dye_grids);
     f.selected = -1;
     f.hud = nullptr;
     if (edit) edit(&f);
@@ -379,6 +380,334 @@ TEST_F(RenderTest, AStreamOfGreenWaterIsDrawnGreen) {
   EXPECT_GT(green[1], green[2] + 10);
   EXPECT_GT(blue[2], blue[1] + 10);
 }
+
+// ---- dye textures (docs/rendering.md "Dye textures"), from synthetic grids -------------------
+
+// A `color` scene of glasses side by side (x = -spacing ... +spacing about 0), each holding
+// `volume` mL of clear-looking water; `shape` is a container's shape lines.
+SceneDesc DyeScene(const std::vector<std::string>& shapes, double volume, double spacing) {
+  std::string text =
+      "[scene]\nname = dyes\nstep_hz = 60\ngravity = 0 -980.665 0\nground_y = 0\nseed = 3\n"
+      "duration = 1\nfeatures = color\n";
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    const double x =
+        (static_cast<double>(k) - 0.5 * static_cast<double>(shapes.size() - 1)) * spacing;
+    char head[256];
+    snprintf(head, sizeof head,
+             "\n[container c%zu]\n%s\nwall = 0.2\nposition = %.2f 6.2 0\nvolume = %.1f\n"
+             "color = 0.8 0.9 1 0.4\n",
+             k, shapes[k].c_str(), x, volume);
+    text += head;
+  }
+  SceneDesc d{};
+  SceneStatus status{};
+  EXPECT_TRUE(Scene_Parse(text.data(), text.size(), "dyes.scene", &d, &status)) << status.message;
+  return d;
+}
+
+Rgba TestColour(double r, double g, double b) {
+  auto e6 = [](double v) { return Dec{static_cast<int64_t>(v * 1e6 + 0.5)}; };
+  return Rgba{e6(r), e6(g), e6(b), e6(1)};
+}
+
+// A synthetic dye grid of two dyes (0 blue 0.1 0.2 1, 1 yellow 1 0.9 0.1, each the 1-cm
+// transmittance of its own liquid) over a round container of inner radius `radius`: n x n
+// columns, the concentrations from `conc(x, z, layer, c)`; columns whose centre is outside
+// the radius are dry. Dyes_GridAbsorbance makes the absorbances, as the frame's filling does.
+struct TestDyeGrid {
+  int n, layers;
+  float cell;
+  float absorbance[kRenderDyeGridFloats];
+  TestDyeGrid(int n_, int layers_, float radius,
+              const std::function<void(float x, float z, int layer, float* c)>& conc)
+      : n(n_), layers(layers_), cell(2 * radius / static_cast<float>(n_)), absorbance() {
+    DyeState dyes{};
+    dyes.count = 2;
+    dyes.color[0] = TestColour(0.1, 0.2, 1);
+    dyes.color[1] = TestColour(1, 0.9, 0.1);
+    std::vector<float> c(static_cast<size_t>(n * n * layers * 2), 0.0f);
+    std::vector<uint8_t> wet(static_cast<size_t>(n * n), 0);
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const float x = (static_cast<float>(i) + 0.5f - 0.5f * static_cast<float>(n)) * cell;
+        const float z = (static_cast<float>(j) + 0.5f - 0.5f * static_cast<float>(n)) * cell;
+        wet[static_cast<size_t>(j * n + i)] = x * x + z * z <= radius * radius;
+        if (!wet[static_cast<size_t>(j * n + i)]) continue;  // a dry column holds no dye
+        for (int l = 0; l < layers; ++l) conc(x, z, l, &c[((l * n + j) * n + i) * 2]);
+      }
+    }
+    Dyes_GridAbsorbance(dyes, c.data(), wet.data(), n, layers, absorbance);
+  }
+  void Apply(RenderContainer* rc, uint32_t version) const {
+    rc->dye_absorbance = absorbance;
+    rc->dye_n = n;
+    rc->dye_layers = layers;
+    rc->dye_cell_x = rc->dye_cell_z = cell;
+    rc->dye_version = version;
+  }
+};
+
+// The mean colour of the pixels where a differs from b (by 24 or more: the part b leaves
+// out) within columns [x0, x1); how many there are.
+int MeanWhereDifferentIn(const Shot& a, const Shot& b, int x0, int x1, int y0, int y1,
+                         double rgb[3]) {
+  int n = 0;
+  rgb[0] = rgb[1] = rgb[2] = 0;
+  for (int y = std::max(y0, 0); y < std::min(y1, a.h); ++y) {
+    for (int x = std::max(x0, 0); x < std::min(x1, a.w); ++x) {
+      if (MaxDiff(a.At(x, y), b.At(x, y)) < 24) continue;
+      for (int k = 0; k < 3; ++k) rgb[k] += a.At(x, y)[k];
+      ++n;
+    }
+  }
+  for (int k = 0; k < 3; ++k) rgb[k] /= n > 0 ? n : 1;
+  return n;
+}
+
+TEST(RenderDyes, DryColumnsTakeTheNearestWetColumnsDye) {
+  // Blue on the local -x half, yellow on +x: every column, wet or dry, shows the dye of its
+  // side (the dry corners copy the nearest wet column), and each layer its own.
+  const TestDyeGrid g(8, 2, 3.0f, [](float x, float, int layer, float* c) {
+    c[0] = x < 0 ? (layer == 0 ? 1.0f : 0.5f) : 0.0f;
+    c[1] = x < 0 ? 0.0f : 1.0f;
+  });
+  const float blue_r = -std::log(0.1f), yellow_b = -std::log(0.1f);
+  for (int j = 0; j < 8; ++j) {
+    for (int i = 0; i < 8; ++i) {
+      const float* top = &g.absorbance[(j * 8 + i) * 3];
+      const float* low = &g.absorbance[(64 + j * 8 + i) * 3];
+      if (i < 4) {
+        EXPECT_NEAR(top[0], blue_r, 1e-4) << i << " " << j;
+        EXPECT_NEAR(top[2], 0.0f, 1e-6);
+        EXPECT_NEAR(low[0], 0.5f * blue_r, 1e-4);
+      } else {
+        EXPECT_NEAR(top[2], yellow_b, 1e-4) << i << " " << j;
+        EXPECT_NEAR(top[0], 0.0f, 1e-6);
+        EXPECT_NEAR(low[2], yellow_b, 1e-4);
+      }
+    }
+  }
+  // Nothing wet: clear.
+  DyeState dyes{};
+  dyes.count = 1;
+  dyes.color[0] = TestColour(0.1, 0.2, 1);
+  const float c[4] = {1, 1, 1, 1};
+  const uint8_t dry[4] = {0, 0, 0, 0};
+  float out[12];
+  Dyes_GridAbsorbance(dyes, c, dry, 2, 1, out);
+  for (float v : out) EXPECT_EQ(v, 0.0f);
+}
+
+TEST_F(RenderTest, ADyeGridIsDrawnWhereItsDyeIs) {
+  // A glass whose grid holds blue on its local -x half and yellow on +x: the liquid's pixels
+  // left of the axis (the camera looks from +z) are bluer than those right of it.
+  const SceneDesc desc = DyeScene({"shape = cylinder\nradius = 3.5\nheight = 12"}, 250, 0);
+  Scene<Fixed> s(desc, 0);
+  const TestDyeGrid grid(8, 2, 3.5f, [](float x, float, int, float* c) {
+    c[0] = x < 0 ? 1.0f : 0.0f;
+    c[1] = x < 0 ? 0.0f : 1.0f;
+  });
+  RenderLayers no_liquid;
+  no_liquid.liquid = false;
+  const auto with_grid = [&](RenderFrame* f) { grid.Apply(&f->containers[0], 1); };
+  const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, with_grid);
+  const Shot b = s.Render(kMaxW, kMaxH, no_liquid, nullptr, false, with_grid);
+  const Shot plain = s.Render(kMaxW, kMaxH, RenderLayers{});
+  EXPECT_EQ(a.stats.dye_grids_drawn, 1);
+  EXPECT_EQ(a.stats.texture_uploads, 1);
+  EXPECT_EQ(plain.stats.dye_grids_drawn, 0);
+  EXPECT_EQ(plain.stats.texture_uploads, 0);
+  EXPECT_EQ(a.stats.draw_calls, plain.stats.draw_calls);
+  const Camera cam = Render_DefaultCamera(desc, kMaxW, kMaxH);
+  float cx = 0, cy = 0;
+  ASSERT_TRUE(Camera_Project(cam, V3{0, 6.2f, 0}, kMaxW, kMaxH, &cx, &cy));
+  const int mid = static_cast<int>(cx);
+  double left[3], right[3];
+  ASSERT_GT(MeanWhereDifferentIn(a, b, 0, mid - 3, 0, kMaxH, left), 150);
+  ASSERT_GT(MeanWhereDifferentIn(a, b, mid + 3, kMaxW, 0, kMaxH, right), 150);
+  std::printf("liquid left of the axis %.0f %.0f %.0f, right %.0f %.0f %.0f\n", left[0], left[1],
+              left[2], right[0], right[1], right[2]);
+  EXPECT_GT(left[2] - left[0], right[2] - right[0] + 40);  // blue against yellow
+  EXPECT_GT(left[2], left[0] + 30);
+  EXPECT_GT(right[0], right[2] + 30);
+  EXPECT_GT(right[1], right[2] + 20);
+}
+
+TEST_F(RenderTest, AUniformGridOfYellowAndBlueIsDrawnGreen) {
+  // As AGlassOfYellowAndBlueIsDrawnGreen with the core's grid: half each, every column and
+  // layer. Beer-Lambert over the view's path keeps it green (the path is clamped, so that a
+  // whole glass of strong dyes is not drawn black).
+  const SceneDesc desc = DyeScene({"shape = cylinder\nradius = 3.5\nheight = 12"}, 200, 0);
+  Scene<Fixed> s(desc, 0);
+  const TestDyeGrid grid(8, 2, 3.5f, [](float, float, int, float* c) { c[0] = c[1] = 0.5f; });
+  RenderLayers no_liquid;
+  no_liquid.liquid = false;
+  const auto with_grid = [&](RenderFrame* f) { grid.Apply(&f->containers[0], 7); };
+  const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, with_grid);
+  const Shot b = s.Render(kMaxW, kMaxH, no_liquid, nullptr, false, with_grid);
+  double green[3];
+  ASSERT_GT(MeanWhereDifferent(a, b, green), 300);
+  std::printf("liquid pixels' mean %.0f %.0f %.0f\n", green[0], green[1], green[2]);
+  EXPECT_GT(green[1], green[0] + 10);
+  EXPECT_GT(green[1], green[2] + 10);
+}
+
+TEST_F(RenderTest, DyeTexturesAreUploadedOnlyWhenTheirVersionChanges) {
+  const std::string glass = "shape = cylinder\nradius = 2.5\nheight = 10";
+  const SceneDesc desc = DyeScene({glass, glass, glass}, 120, 7);
+  Scene<Fixed> s(desc, 0);
+  const TestDyeGrid grid(6, 3, 2.5f, [](float x, float z, int layer, float* c) {
+    c[0] = x < 0 ? 1.0f : 0.2f * static_cast<float>(layer);
+    c[1] = z < 0 ? 0.5f : 0.0f;
+  });
+  char error[256];
+  Renderer* r = Renderer_Create(desc, RenderConfig_ForRun(desc, RenderRun{}), error, sizeof error);
+  ASSERT_NE(r, nullptr) << error;
+  *Renderer_Camera(r) = Render_DefaultCamera(desc, kMaxW, kMaxH);
+  static RenderFrame f;
+  f = RenderFrame{};
+  RenderFrame_FromWorld(s.world, nullptr, nullptr, &f);
+  f.selected = -1;
+  for (int i = 0; i < 3; ++i) grid.Apply(&f.containers[i], 1);
+  std::vector<uint8_t> first(kMaxW * kMaxH * 3), again(kMaxW * kMaxH * 3);
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 3);
+  EXPECT_EQ(Renderer_Stats(r).dye_grids_drawn, 3);
+  ASSERT_TRUE(Platform_ReadRgb(kMaxW, kMaxH, first.data(), g_scratch));
+  Renderer_Draw(r, f, kMaxW, kMaxH);  // the same versions: nothing to upload
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 0);
+  EXPECT_EQ(Renderer_Stats(r).dye_grids_drawn, 3);
+  ASSERT_TRUE(Platform_ReadRgb(kMaxW, kMaxH, again.data(), g_scratch));
+  EXPECT_EQ(first, again);
+  f.containers[1].dye_version = 2;  // one grid changed
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 1);
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 0);
+  f.containers[0].dye_layers = 2;  // a grid of another size is uploaded too
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 1);
+  f.containers[2].volume_ml = 0;  // no liquid: nothing drawn, nothing uploaded
+  f.containers[2].dye_version = 9;
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 0);
+  EXPECT_EQ(Renderer_Stats(r).dye_grids_drawn, 2);
+  for (int i = 0; i < 3; ++i) f.containers[i].dye_absorbance = nullptr;  // no grids
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 0);
+  EXPECT_EQ(Renderer_Stats(r).dye_grids_drawn, 0);
+  glFinish();
+  EXPECT_EQ(Renderer_GlError(), 0u);
+  Renderer_Destroy(r);
+  // A scene without `color` has no dye textures: a grid in its frame is not drawn.
+  SceneDesc plain = desc;
+  plain.features &= ~static_cast<uint32_t>(kFeatureColor);
+  r = Renderer_Create(plain, RenderConfig_ForRun(plain, RenderRun{}), error, sizeof error);
+  ASSERT_NE(r, nullptr) << error;
+  for (int i = 0; i < 3; ++i) grid.Apply(&f.containers[i], 1);
+  f.containers[2].volume_ml = 1;
+  Renderer_Draw(r, f, kMaxW, kMaxH);
+  EXPECT_EQ(Renderer_Stats(r).texture_uploads, 0);
+  EXPECT_EQ(Renderer_Stats(r).dye_grids_drawn, 0);
+  Renderer_Destroy(r);
+}
+
+TEST_F(RenderTest, DeeperLiquidAlongTheViewIsDarker) {
+  // Two boxes side by side, as wide and as tall, one twice as deep along the view as the
+  // other (1.2 and 2.4 cm along z), with the same uniform absorbance: seen from the front, the
+  // light crosses twice as much liquid in the deep one, whose front is darker (Beer-Lambert).
+  const SceneDesc desc =
+      DyeScene({"shape = box\nsize = 6 8 1.2", "shape = box\nsize = 6 8 2.4"}, 0, 9);
+  Scene<Fixed> s(desc, 0);
+  const TestDyeGrid grid(8, 1, 3.0f, [](float, float, int, float* c) {
+    c[0] = 0.5f;
+    c[1] = 0.5f;
+  });
+  Camera cam{};
+  cam.eye = {0, 14, 40};  // a little above: the boxes are seen against the table
+  cam.target = {0, 5, 0};
+  cam.up = {0, 1, 0};
+  cam.fov_y = 0.6f;
+  cam.aspect = static_cast<float>(kMaxW) / kMaxH;
+  cam.z_near = 1;
+  cam.z_far = 500;
+  RenderLayers no_glass;
+  no_glass.glass = false;
+  const auto with_grid = [&](RenderFrame* f) {
+    for (int i = 0; i < 2; ++i) {
+      // Filled to 6 cm of their 8: the level is 1 cm below C, whatever the core holds.
+      f->containers[i].volume_ml = 1;
+      f->containers[i].level = 1.0f;
+      grid.Apply(&f->containers[i], 1);
+      f->containers[i].dye_cell_z = 0.3f;  // the boxes' grid spans their depth
+    }
+  };
+  RenderLayers nothing = no_glass;
+  nothing.liquid = false;
+  const Shot a = s.Render(kMaxW, kMaxH, no_glass, &cam, false, with_grid);
+  const Shot b = s.Render(kMaxW, kMaxH, nothing, &cam, false, with_grid);
+  EXPECT_EQ(a.stats.dye_grids_drawn, 2);
+  double lum[2];
+  for (int k = 0; k < 2; ++k) {
+    // The middle of each box's front face, on the picture.
+    float px = 0, py = 0;
+    ASSERT_TRUE(Camera_Project(cam, V3{k == 0 ? -4.5f : 4.5f, 4.5f, 1.2f}, kMaxW, kMaxH, &px, &py));
+    double rgb[3];
+    const int x = static_cast<int>(px), y = static_cast<int>(py);
+    ASSERT_GT(MeanWhereDifferentIn(a, b, x - 6, x + 6, y - 6, y + 6, rgb), 100);
+    lum[k] = rgb[0] + rgb[1] + rgb[2];
+    std::printf("box %d (%.1f cm deep): front's mean %.0f %.0f %.0f\n", k, k == 0 ? 1.2 : 2.4,
+                rgb[0], rgb[1], rgb[2]);
+  }
+  EXPECT_LT(lum[1], lum[0] * 0.85) << "the deeper box should be darker";
+}
+
+#ifdef SHIZUKU_HAVE_DYE_FIELD
+// The core's own grids (World::dye_field) through RenderFrame_FromWorld: a glass of yellow
+// water that a blue tap ran into is drawn from its grid, which the frame holds as the
+// absorbances of the field's concentrations, and is green.
+TEST_F(RenderTest, TheCoresDyeGridsAreDrawnFromTheWorld) {
+  const std::string text =
+      "[scene]\nname = mix\nstep_hz = 60\ngravity = 0 -980.665 0\nground_y = 0\nseed = 3\n"
+      "duration = 5\nfeatures = color\n\n"
+      "[container glass]\nshape = cylinder\nradius = 3.5\nheight = 12\nwall = 0.2\n"
+      "position = 0 6.2 0\nvolume = 100\ncolor = 1 0.9 0.1 0.4\n\n"
+      "[source tap]\nposition = 0 20 0\nrate = 50\nvelocity = 0 0 0\ncolor = 0.1 0.2 1 0.6\n"
+      "open = 0-2\n";
+  SceneDesc desc{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "mix.scene", &desc, &status)) << status.message;
+  Scene<Fixed> s(desc, 5 * 60);
+  const DyeField<Fixed>* field = s.world.dye_field(0);
+  ASSERT_NE(field, nullptr);
+  static RenderDyeGrids grids;
+  memset(static_cast<void*>(&grids), 0, sizeof grids);
+  s.dye_grids = &grids;
+  RenderLayers no_liquid;
+  no_liquid.liquid = false;
+  const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, [&](RenderFrame* f) {
+    const RenderContainer& c = f->containers[0];
+    ASSERT_EQ(c.dye_absorbance, grids.absorbance[0]);
+    EXPECT_EQ(c.dye_n, field->n);
+    EXPECT_EQ(c.dye_layers, field->layers);
+    EXPECT_EQ(c.dye_version, field->version);
+    static float expect[kRenderDyeGridFloats];
+    Dyes_GridAbsorbance(*s.world.dyes(), field->c, field->wet, field->n, field->layers, expect);
+    for (int k = 0; k < field->n * field->n * field->layers * 3; ++k) {
+      EXPECT_EQ(c.dye_absorbance[k], expect[k]) << k;
+    }
+  });
+  EXPECT_EQ(a.stats.dye_grids_drawn, 1);
+  EXPECT_EQ(a.stats.texture_uploads, 1);
+  const Shot b = s.Render(kMaxW, kMaxH, no_liquid);
+  double green[3];
+  ASSERT_GT(MeanWhereDifferent(a, b, green), 300);
+  std::printf("liquid pixels' mean from the core's grid %.0f %.0f %.0f\n", green[0], green[1],
+              green[2]);
+  EXPECT_GT(green[1], green[0] + 5);
+  EXPECT_GT(green[1], green[2] + 5);
+}
+#endif
 
 TEST_F(RenderTest, BothModelsDrawWithEveryScalarType) {
   for (ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
