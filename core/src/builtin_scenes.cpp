@@ -282,6 +282,7 @@ const Builtin kBuiltins[] = {
     {"slosh", builtin::kSlosh, builtin::kSloshLength},
     {"ripple", builtin::kRipple, builtin::kRippleLength},
     {"stir", builtin::kStir, builtin::kStirLength},
+    {"dye-mix", builtin::kDyeMix, builtin::kDyeMixLength},
 };
 constexpr int kBuiltinCount = static_cast<int>(sizeof kBuiltins / sizeof kBuiltins[0]);
 

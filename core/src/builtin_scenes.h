@@ -10,6 +10,8 @@ extern const char kSlosh[];
 extern const char kRipple[];
 extern const char kStir[];
 extern const size_t kSloshLength, kRippleLength, kStirLength;
+extern const char kDyeMix[];
+extern const size_t kDyeMixLength;
 
 }  // namespace builtin
 }  // namespace shizuku

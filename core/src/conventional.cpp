@@ -14,6 +14,7 @@ void WorldPhases<R>::EmitGrains(W& w, int e, int64_t volume_ul, Vec3<R> point, V
                                 uint8_t origin) {
   if (volume_ul <= 0) return;
   const Place from = Place::OfOrigin(e, origin);
+  const Crossing<R> at{point, velocity};
   const int64_t n = (volume_ul + w.grain_ul_ - 1) / w.grain_ul_;
   int64_t left = volume_ul;
   for (int64_t i = 0; i < n; ++i) {
@@ -30,7 +31,7 @@ void WorldPhases<R>::EmitGrains(W& w, int e, int64_t volume_ul, Vec3<R> point, V
     g.position = point + jitter;
     g.previous = g.position - velocity * w.dt_ + w.gdt2_ * Lit<R>(0.5);
     g.origin = origin;
-    Transfer(w, from, Place::Grain(h.slot()), share);
+    Transfer(w, from, Place::Grain(h.slot()), share, &at);
     left -= share;
   }
 }
@@ -61,7 +62,8 @@ void WorldPhases<R>::ConvertGrains(W& w) {
     }
     const Place target = TargetAt(w, g.position, g.previous, g.origin, g.flags);
     if (target.IsNowhere()) continue;
-    Transfer(w, Place::Grain(s), target, g.volume_ul);
+    const Crossing<R> at{g.position, (g.position - g.previous) * FromInt<R>(w.step_hz_)};
+    Transfer(w, Place::Grain(s), target, g.volume_ul, &at);
     if (target.IsContainer()) {
       Impact(w, target.index, g.position, (g.position - g.previous) * FromInt<R>(w.step_hz_),
              g.volume_ul);

@@ -2,7 +2,7 @@
 // the ledgers. Amounts change only in Transfer (transfer.cpp).
 #include "shizuku/dyes.h"
 
-#include "world_phases.h"
+#include "dye_field_internal.h"
 
 namespace shizuku {
 
@@ -53,7 +53,10 @@ size_t WorldPhases<R>::DyeBytes(const SceneDesc& desc, const WorldCapacity& cap)
          Arena::BytesFor<int64_t>(count * static_cast<size_t>(desc.container_count)) +
          Arena::BytesFor<int32_t>(count * Slots(cap.particles)) +
          Arena::BytesFor<int32_t>(count * Slots(cap.droplets)) +
-         Arena::BytesFor<int32_t>(count * Slots(cap.grains));
+         Arena::BytesFor<int32_t>(count * Slots(cap.grains)) +
+         static_cast<size_t>(desc.container_count) *
+             DyeField_Bytes<R>(desc, static_cast<int>(count)) +
+         DyeField_ScratchBytes<R>(desc, static_cast<int>(count));
 }
 
 template <class R>
@@ -96,7 +99,7 @@ bool WorldPhases<R>::InitDyes(W& w, const SceneDesc& desc) {
     s->initial[d] += c.volume_ul;
   }
   w.dyes_ = s;
-  return true;
+  return InitDyeFields(w, desc);
 }
 
 template <class R>

@@ -124,7 +124,8 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
     // (floor), so the last corner takes exactly what is left.
     const int64_t v0 = p.entry_volume_ul;
     const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
-    Transfer(w, self, target, moved);
+    const Crossing<R> at{p.position, motion * FromInt<R>(w.step_hz_)};
+    Transfer(w, self, target, moved, &at);
     // The landing excites the surface at the particle's centre (its landing point), the
     // ring's corners only share its volume out.
     if (target.IsContainer()) {

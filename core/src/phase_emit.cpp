@@ -85,6 +85,7 @@ void WorldPhases<R>::Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R>
                           uint8_t origin) {
   typename W::Emitter& em = w.emitters_[e];
   const Place from = Place::OfOrigin(e, origin);
+  const Crossing<R> at{point, velocity};
   if (volume_ul <= 0) {
     // Nothing left this step: the next outflow starts a new segment (MODEL.md §6).
     if (Segment<R>* s = w.segments_.Get(em.segment)) s->emitter = kSegmentDetached;
@@ -105,7 +106,7 @@ void WorldPhases<R>::Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R>
   em.flowed = true;
   // Creation rule (eq. 3.1): the newest particle takes the outflow while within D of F.
   if (rear_has_room && !(Length(w.particles_.At(rear).position - point) > w.params_.key_distance)) {
-    Transfer(w, from, Place::Particle(rear), volume_ul);
+    Transfer(w, from, Place::Particle(rear), volume_ul, &at);
     return;
   }
   if (seg == nullptr) {
@@ -123,7 +124,7 @@ void WorldPhases<R>::Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R>
   if (ph.IsNull()) {
     ++w.degrade_.particle_pool_full;
     if (rear_has_room) {  // the newest particle takes it, wherever it is
-      Transfer(w, from, Place::Particle(rear), volume_ul);
+      Transfer(w, from, Place::Particle(rear), volume_ul, &at);
       return;
     }
     if (seg->count == 0) {
@@ -148,7 +149,7 @@ void WorldPhases<R>::Emit(W& w, int e, int64_t volume_ul, Vec3<R> point, Vec3<R>
     seg->front = ph.slot();
   seg->rear = ph.slot();
   ++seg->count;
-  Transfer(w, from, Place::Particle(ph.slot()), volume_ul);
+  Transfer(w, from, Place::Particle(ph.slot()), volume_ul, &at);
 }
 
 #define SHIZUKU_X(R)                                             \

@@ -321,7 +321,7 @@ bool Reader::KeyValue(Str s) {
     if (Eq(key, keys[i].name)) id = i;
   }
   if (id < 0) {
-    const char* names[kCkCount];
+    const char* names[kMaxSectionKeys];
     for (int i = 0; i < count; ++i) names[i] = keys[i].name;
     TextBuilder d = Detail();
     if (const char* guess = Suggest(key, names, count)) {

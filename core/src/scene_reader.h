@@ -200,6 +200,11 @@ enum SceneKey {
   kSkModel,
   kSkFeatures,
   kSkWaveGrid,
+  kSkDyeGrid,
+  kSkDyeLayers,
+  kSkDyeSweeps,
+  kSkDyeDiffusion,
+  kSkDyeHz,
   kSkCount
 };
 inline constexpr KeyInfo kSceneKeys[kSkCount] = {
@@ -213,6 +218,11 @@ inline constexpr KeyInfo kSceneKeys[kSkCount] = {
     {"model", 0, false, 0, 0, nullptr},
     {"features", 0, false, 0, 0, nullptr},
     {"wave_grid", 1, true, int64_t{kWaveGridMin} * kE6, int64_t{kWaveGridMax} * kE6, nullptr},
+    {"dye_grid", 1, true, int64_t{kDyeGridMin} * kE6, int64_t{kDyeGridMax} * kE6, nullptr},
+    {"dye_layers", 1, true, int64_t{kDyeLayersMin} * kE6, int64_t{kDyeLayersMax} * kE6, nullptr},
+    {"dye_sweeps", 1, true, int64_t{kDyeSweepsMin} * kE6, int64_t{kDyeSweepsMax} * kE6, nullptr},
+    {"dye_diffusion", 1, false, 0, 100 * kE6, nullptr},
+    {"dye_hz", 1, true, 1 * kE6, 240 * kE6, nullptr},
 };
 
 enum ContainerKey {
@@ -288,11 +298,13 @@ inline constexpr KeyInfo kRodKeys[kRkCount] = {
     {"movable", 0, false, 0, 0, nullptr},
 };
 // KeyValue's list of key names, seen_ and key_line_ are sized for the longest section.
-static_assert(static_cast<int>(kRkCount) <= static_cast<int>(kCkCount) &&
-                  static_cast<int>(kSkCount) <= static_cast<int>(kCkCount) &&
-                  static_cast<int>(kSoCount) <= static_cast<int>(kCkCount),
-              "the container's keys are the most of any section");
-static_assert(kCkCount <= 32, "seen_ holds one bit per key");
+inline constexpr int kMaxSectionKeys = static_cast<int>(kSkCount) > static_cast<int>(kCkCount)
+                                           ? static_cast<int>(kSkCount)
+                                           : static_cast<int>(kCkCount);
+static_assert(static_cast<int>(kRkCount) <= kMaxSectionKeys &&
+                  static_cast<int>(kSoCount) <= kMaxSectionKeys,
+              "the scene's or the container's keys are the most of any section");
+static_assert(kMaxSectionKeys <= 32, "seen_ holds one bit per key");
 
 inline constexpr int kTrackColumns = 7;
 inline constexpr KeyInfo kTrackColumn[kTrackColumns] = {
@@ -431,7 +443,7 @@ class Reader {
   int index_ = 0;        // of the current container, source, rod or track
   int header_line_ = 0;  // of the current section
   uint32_t seen_ = 0;    // keys given in the current section
-  int key_line_[kCkCount] = {};
+  int key_line_[kMaxSectionKeys] = {};
   int scene_line_ = 0;
   int last_row_line_ = 0;
   int track_count_ = 0;

@@ -18,6 +18,11 @@ void Reader::SetDefaults() {
   out_->model = ModelKind::kKey;
   out_->features = 0;
   out_->wave_grid = kWaveGridDefault;
+  out_->dye_grid = kDyeGridDefault;
+  out_->dye_layers = kDyeLayersDefault;
+  out_->dye_sweeps = kDyeSweepsDefault;
+  out_->dye_diffusion.e6 = kDyeDiffusionDefaultE6;
+  out_->dye_hz = kDyeHzDefault;
 }
 
 bool Reader::SceneValue(int id, Str key, Str value) {
@@ -54,6 +59,21 @@ bool Reader::SceneValue(int id, Str key, Str value) {
       return true;
     case kSkWaveGrid:
       out_->wave_grid = static_cast<int>(v[0] / kE6);
+      return true;
+    case kSkDyeGrid:
+      out_->dye_grid = static_cast<int>(v[0] / kE6);
+      return true;
+    case kSkDyeLayers:
+      out_->dye_layers = static_cast<int>(v[0] / kE6);
+      return true;
+    case kSkDyeSweeps:
+      out_->dye_sweeps = static_cast<int>(v[0] / kE6);
+      return true;
+    case kSkDyeDiffusion:
+      out_->dye_diffusion.e6 = v[0];
+      return true;
+    case kSkDyeHz:
+      out_->dye_hz = static_cast<int>(v[0] / kE6);
       return true;
     case kSkModel: {
       int m = 0;

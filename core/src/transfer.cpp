@@ -56,27 +56,27 @@ struct DyeRow {
 }  // namespace
 
 template <class R>
-void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul) {
+void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul, const Crossing<R>* at) {
   DyeState& s = *w.dyes_;
   const int k = s.count;
   auto row = [&](Place p) {
     DyeRow r;
-    const size_t at = static_cast<size_t>(p.index) * k;
+    const size_t first = static_cast<size_t>(p.index) * k;
     switch (p.kind) {
       case PlaceKind::kContainer:
-        r.volume = w.containers_[p.index].volume_ul, r.wide = s.container + at;
+        r.volume = w.containers_[p.index].volume_ul, r.wide = s.container + first;
         break;
       case PlaceKind::kGround:
         r.volume = w.ground_ul_, r.wide = s.ground;
         break;
       case PlaceKind::kParticle:
-        r.volume = w.particles_.At(p.index).volume_ul, r.narrow = s.particle + at;
+        r.volume = w.particles_.At(p.index).volume_ul, r.narrow = s.particle + first;
         break;
       case PlaceKind::kDroplet:
-        r.volume = w.droplets_.At(p.index).volume_ul, r.narrow = s.droplet + at;
+        r.volume = w.droplets_.At(p.index).volume_ul, r.narrow = s.droplet + first;
         break;
       case PlaceKind::kGrain:
-        r.volume = w.grains_.At(p.index).volume_ul, r.narrow = s.grain + at;
+        r.volume = w.grains_.At(p.index).volume_ul, r.narrow = s.grain + first;
         break;
       default:
         break;
@@ -90,32 +90,50 @@ void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul) {
     if (d >= 0) moved[d] = ul, s.emitted[d] += ul;
   } else {
     DyeRow a = row(from);
-    for (int d = 0; d < k; ++d) {
+    int64_t have[kMaxDyes] = {}, held = 0, sum = 0;
+    for (int d = 0; d < k; ++d) have[d] = a.At(d), held += have[d];
+    if (!(from.IsContainer() && DyeDepart(w, from.index, at, ul, moved))) {
       // The share of `ul` out of the volume, floor: amounts <= volume <= 2000 L (2e9 µL,
       // the reader's limit), so have x ul < 4e18 fits 64 bits. All of it with the last µL.
-      const int64_t have = a.At(d);
-      moved[d] = ul >= a.volume ? have : a.volume > 0 ? have * ul / a.volume : 0;
-      a.Add(d, -moved[d]);
+      // (Poured at a point of a container whose grid is awake: what is there, DyeDepart.)
+      for (int d = 0; d < k; ++d) {
+        moved[d] = ul >= a.volume ? have[d] : a.volume > 0 ? have[d] * ul / a.volume : 0;
+      }
     }
+    // Never more dye than liquid, in what leaves nor in what stays: rounding (floors of
+    // shares that add up to the whole, concentrations that add up to about 1) moves a unit
+    // from one to the other. Both hold together because amounts never exceed the volume.
+    for (int d = 0; d < k; ++d) sum += moved[d];
+    for (int d = 0; d < k && sum > ul; ++d) {
+      const int64_t cut = Min(moved[d], sum - ul);
+      moved[d] -= cut, sum -= cut;
+    }
+    int64_t excess = held - sum - (a.volume - ul);
+    for (int d = 0; d < k && excess > 0; ++d) {
+      const int64_t more = Min(have[d] - moved[d], excess);
+      moved[d] += more, excess -= more;
+    }
+    for (int d = 0; d < k; ++d) a.Add(d, -moved[d]);
   }
+  if (to.IsContainer()) DyeArrive(w, to.index, at, ul, moved);
   DyeRow b = row(to);
   for (int d = 0; d < k; ++d) b.Add(d, moved[d]);
 }
 
 template <class R>
-void WorldPhases<R>::Transfer(W& w, Place from, Place to, int64_t ul) {
+void WorldPhases<R>::Transfer(W& w, Place from, Place to, int64_t ul, const Crossing<R>* at) {
   if (ul == 0 || from.IsNowhere() || to.IsNowhere()) return;
   if (w.dyes_ != nullptr) {
     // (A negative amount moves the other way, for the dyes as for Credit.)
-    ul > 0 ? MoveDyes(w, from, to, ul) : MoveDyes(w, to, from, -ul);
+    ul > 0 ? MoveDyes(w, from, to, ul, at) : MoveDyes(w, to, from, -ul, at);
   }
   Credit(w, from, -ul);
   Credit(w, to, ul);
 }
 
-#define SHIZUKU_X(R)                                                        \
-  template void WorldPhases<R>::Transfer(World<R>&, Place, Place, int64_t); \
-  template void WorldPhases<R>::MoveDyes(World<R>&, Place, Place, int64_t); \
+#define SHIZUKU_X(R)                                                                            \
+  template void WorldPhases<R>::Transfer(World<R>&, Place, Place, int64_t, const Crossing<R>*); \
+  template void WorldPhases<R>::MoveDyes(World<R>&, Place, Place, int64_t, const Crossing<R>*); \
   template void WorldPhases<R>::Credit(World<R>&, Place, int64_t);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

@@ -375,6 +375,9 @@ void World<R>::Step() {
     Phase::Stir(*this);   // rods and dipped containers crossing a surface: waves, the vortex
     Phase::Waves(*this);  // the surfaces' height fields step (waves.h); crests over a rim
   }
+  if (dyes_ != nullptr) {
+    Phase::Dyes(*this);  // the dye grids: arrivals spread, the swirl, diffusion (dye_field.h)
+  }
   Phase::EmitOverflow(*this);  // over-full containers pour the excess at F (eq. 2.12-2.14),
                                // and crests their spill, after what landed this step
   Phase::Split(*this);         // stretched segments break up (capillary time, 3.2.3)

@@ -11,6 +11,7 @@
 //   phase_split.cpp       stretched segments break up; the segments' topology
 //   phase_vortex.cpp      stirring rods and dipped containers: waves, spin, the vortex
 //   phase_waves.cpp       the surfaces' height fields: excitation, sub-steps, crest spills
+//   phase_dyes.cpp        the dye grids: arrivals spread, the swirl, diffusion (with `color`)
 //   conventional.cpp      the conventional model's own phases (emit, move, convert grains)
 //
 // Every change of a volume between two places (a tap, a container, a particle, a droplet,
@@ -59,6 +60,14 @@ struct Place {
   constexpr bool IsContainer() const { return kind == PlaceKind::kContainer; }
 };
 
+/// Where and how fast liquid crosses into or out of a container (world, cm and cm/s):
+/// Transfer's optional hint for the dye grids.
+template <class R>
+struct Crossing {
+  Vec3<R> point;
+  Vec3<R> velocity;
+};
+
 template <class R>
 struct WorldPhases {
   using W = World<R>;
@@ -86,22 +95,33 @@ struct WorldPhases {
   static void Stir(W& w);  // phase_vortex.cpp
   /// The surfaces' height fields step; crests above a rim are marked to spill.
   static void Waves(W& w);  // phase_waves.cpp
+  /// The dye grids: what arrived spreads, the swirl turns them, they diffuse (with `color`).
+  static void Dyes(W& w);  // phase_dyes.cpp
   /// The conventional model: its particles fly with a random spread ...
   static void MoveGrains(W& w);  // conventional.cpp
   /// ... and convert whole when they reach a surface.
   static void ConvertGrains(W& w);  // conventional.cpp
 
   // ---- What the phases share -------------------------------------------------------------
-  /// The one primitive that moves liquid: `ul` µL from one place to another.
-  static void Transfer(W& w, Place from, Place to, int64_t ul);  // transfer.cpp
+  /// The one primitive that moves liquid: `ul` µL from one place to another. `at`, when
+  /// given, is where (and how fast) the liquid leaves or enters a container: with `color` a
+  /// container's dye grid gives or takes the dye there (null: the container's mean).
+  static void Transfer(W& w, Place from, Place to, int64_t ul,
+                       const Crossing<R>* at = nullptr);  // transfer.cpp
   /// Transfer's half: adds `ul` (negative: takes) to a place and its kind's ledger total.
   static void Credit(W& w, Place at, int64_t ul);  // transfer.cpp
   /// Transfer's dyes (with `color`): the amounts `ul` of the place's volume carries (in
   /// proportion, floor; all of them when it is all the volume) leave it for `to`.
-  static void MoveDyes(W& w, Place from, Place to, int64_t ul);  // transfer.cpp
+  static void MoveDyes(W& w, Place from, Place to, int64_t ul, const Crossing<R>* at);
   /// The dyes' share of the world buffer, and their set-up (dyes.cpp).
   static size_t DyeBytes(const SceneDesc& desc, const WorldCapacity& cap);
   static bool InitDyes(W& w, const SceneDesc& desc);
+  /// The containers' dye grids (dye_field.cpp): set-up; liquid of `ul` µL carrying `moved`
+  /// arriving at `at` (kept for the next update); and the amounts `ul` leaving at `at`
+  /// carries (false: the grid sleeps or has no say, the container's mean applies).
+  static bool InitDyeFields(W& w, const SceneDesc& desc);
+  static void DyeArrive(W& w, int i, const Crossing<R>* at, int64_t ul, const int64_t* moved);
+  static bool DyeDepart(W& w, int i, const Crossing<R>* at, int64_t ul, int64_t* moved);
 
   /// The script's time: steps so far, wrapped by the loop period (phase_tracks.cpp).
   static int64_t ScriptTime(const W& w);

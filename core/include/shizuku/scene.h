@@ -29,6 +29,22 @@ constexpr int kMaxRods = 4;            ///< [rod NAME] sections of one scene
 constexpr int kWaveGridMin = 8;
 constexpr int kWaveGridMax = 32;
 constexpr int kWaveGridDefault = 16;
+/// With `color`, the dye grids (dye_field.h): their knobs' limits and defaults.
+constexpr int kDyeGridMin = 2;
+constexpr int kDyeGridMax = 16;
+constexpr int kDyeGridDefault = 8;  ///< `[scene] dye_grid`
+constexpr int kDyeLayersMin = 1;
+constexpr int kDyeLayersMax = 4;
+constexpr int kDyeLayersDefault = 2;  ///< `[scene] dye_layers`
+constexpr int kDyeSweepsMin = 1;
+constexpr int kDyeSweepsMax = 16;
+constexpr int kDyeSweepsDefault = 2;  ///< `[scene] dye_sweeps`
+/// `[scene] dye_diffusion`, cm^2/s x 10^6: 1 cm^2/s. Molecular diffusion of a dye is about
+/// 1e-5 cm^2/s; this stands for that plus the mixing a pour's plunge and its currents cause
+/// (a plume widening to a glass's width in about 10 s, as poured dye does).
+constexpr int64_t kDyeDiffusionDefaultE6 = 1000000;
+/// `[scene] dye_hz`: updates of the grids a second (the step rate if it is higher).
+constexpr int kDyeHzDefault = 30;
 
 /// A decimal number from a scene file: the value times 10^6, rounded half away from zero.
 struct Dec {
@@ -125,6 +141,13 @@ struct SceneDesc {
   int particles_per_ml;  ///< N of the conventional model: equal particles per mL, 1..1000
   uint32_t features;     ///< Feature bits
   int wave_grid;         ///< surface-wave cells per side, kWaveGridMin..kWaveGridMax
+  // With `color`, the dye grids (dye_field.h): columns per side, layers, Gauss-Seidel
+  // sweeps per update, diffusion constant (cm^2/s) and updates per second.
+  int dye_grid;
+  int dye_layers;
+  int dye_sweeps;
+  Dec dye_diffusion;
+  int dye_hz;
   int container_count;
   ContainerDesc containers[kMaxContainers];
   int source_count;

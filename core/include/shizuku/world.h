@@ -13,6 +13,7 @@
 
 #include "shizuku/angle.h"
 #include "shizuku/container.h"
+#include "shizuku/dye_field.h"
 #include "shizuku/dyes.h"
 #include "shizuku/particles.h"
 #include "shizuku/pool.h"
@@ -22,6 +23,8 @@
 
 /// World<R>::SetContainerPose exists (for platform code that predates it).
 #define SHIZUKU_HAVE_SET_POSE 1
+/// World<R>::dye_field exists.
+#define SHIZUKU_HAVE_DYE_FIELD 1
 
 namespace shizuku {
 
@@ -93,6 +96,7 @@ struct ContainerState {
   uint16_t track_count;
   bool movable;
   WaveField<R>* surface;  ///< into the world buffer, with `waves` or `vortex`; else null
+  DyeField<R>* dye_field;  ///< into the world buffer, with `color` and a dye; else null
 };
 
 /// A stirring rod (`[rod NAME]`): a solid cylinder of `radius` and `length` along its local
@@ -276,6 +280,8 @@ class World {
   VolumeLedger Ledger() const;
   /// The dyes (dyes.h) with `color`, else nullptr.
   const DyeState* dyes() const { return dyes_; }
+  /// Where container i's dye is (dye_field.h), with `color` and a dye; else nullptr.
+  const DyeField<R>* dye_field(int i) const { return containers_[i].dye_field; }
   /// Dye d's ledger (all zero without `color`); its error must be 0 at every step.
   DyeLedger DyeLedgerOf(int d) const;
   DegradeCounters degrade() const { return degrade_; }

@@ -1,0 +1,99 @@
+// What the dye grids' code shares (dye_field.cpp, phase_dyes.cpp, transfer.cpp): private to
+// core/src.
+#pragma once
+
+#include <cstdint>
+
+#include "shizuku/dye_field.h"
+#include "world_phases.h"
+
+namespace shizuku {
+
+/// The scene's dye_grid and dye_layers, within the build's limits.
+int DyeGrid(const SceneDesc& d);
+int DyeLayers(const SceneDesc& d);
+
+/// Bytes of one container's grid, and of the scratch all grids share.
+template <class R>
+size_t DyeField_Bytes(const SceneDesc& d, int count);
+template <class R>
+size_t DyeField_ScratchBytes(const SceneDesc& d, int count);
+
+/// Every cell of the grid at the mean of these amounts in this volume.
+template <class R>
+void DyeField_Fill(DyeField<R>& f, const int64_t* amounts, int64_t volume_ul);
+
+/// The arithmetic of concentrations: C, what they are computed in (float, double, or in
+/// Q16.16 worlds an int64 of 2^-30 units), loaded from and saved to the grid's store, and
+/// multiplied or divided only by weights in R (Q16.16: products stay below 2^60 while a
+/// concentration is below 2^13 and a weight below 2^26, as every use here keeps them).
+template <class R>
+struct DyeMath {
+  using C = R;
+  using S = R;
+  static C Load(S s) { return s; }
+  static S Save(C c) { return c; }
+  static C Mul(C c, R w) { return c * w; }
+  static C Div(C c, R w) { return c / w; }
+  static C One() { return FromInt<R>(1); }
+  static C Zero() { return R(); }
+  static C Ratio(int64_t a, int64_t b) { return FromRatio<R>(a, b); }
+  /// floor(c x ul) for a concentration c in [0, 1].
+  static int64_t Part(C c, int64_t ul) {
+    const double v = ToDouble(c) * static_cast<double>(ul);
+    return v <= 0 ? 0 : static_cast<int64_t>(v);
+  }
+  static double ToReal(C c) { return ToDouble(c); }
+  static C Abs(C c) { return c < C() ? -c : c; }
+  /// a / b as a weight (b > 0).
+  static R Scale(C a, C b) { return a / b; }
+};
+template <>
+struct DyeMath<Fixed> {
+  using C = int64_t;
+  using S = DyeQ30;
+  static constexpr int kBits = 30;
+  static C Load(S s) { return s.raw; }
+  static S Save(C c) { return DyeQ30{static_cast<int32_t>(c)}; }
+  static C Mul(C c, Fixed w) { return (c * w.raw()) >> 16; }
+  static C Div(C c, Fixed w) { return w.raw() > 0 ? (c << 16) / w.raw() : c; }
+  static C One() { return C{1} << kBits; }
+  static C Zero() { return 0; }
+  static C Ratio(int64_t a, int64_t b) { return b > 0 ? (a << kBits) / b : 0; }
+  static int64_t Part(C c, int64_t ul) { return c <= 0 ? 0 : (c * ul) >> kBits; }
+  static double ToReal(C c) { return static_cast<double>(c) / static_cast<double>(One()); }
+  static C Abs(C c) { return c < 0 ? -c : c; }
+  static Fixed Scale(C a, C b) { return FromRatio<Fixed>(a, b); }
+};
+
+/// A concentration amount / volume in [0, 1] (0 for no volume).
+template <class R>
+typename DyeMath<R>::C DyeField_Mean(int64_t amount, int64_t volume) {
+  using M = DyeMath<R>;
+  if (volume <= 0 || amount <= 0) return M::Zero();
+  if (amount >= volume) return M::One();
+  return M::Ratio(amount, volume);
+}
+
+/// floor(share x ul) for a weight in [0, 1] of R.
+template <class R>
+int64_t DyeField_Part(R w, int64_t ul) {
+  const double v = ToDouble(w) * static_cast<double>(ul);
+  return v <= 0 ? 0 : static_cast<int64_t>(v);
+}
+template <>
+inline int64_t DyeField_Part<Fixed>(Fixed w, int64_t ul) {
+  return w.raw() <= 0 ? 0 : (int64_t{w.raw()} * ul) >> 16;
+}
+
+/// The whole part of a non-negative R.
+template <class R>
+int ToIndex(R v) {
+  return static_cast<int>(v);
+}
+template <>
+inline int ToIndex<Fixed>(Fixed v) {
+  return v.Floor();
+}
+
+}  // namespace shizuku
