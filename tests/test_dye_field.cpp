@@ -108,10 +108,8 @@ TYPED_TEST(DyeGrid, DyeMixKeepsEveryLedgerAndEveryConcentrationInRange) {
   ASSERT_TRUE(Scene_LoadBuiltin("dye-mix", &desc, &status)) << status.message;
   World<R> w;
   ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
-  const int blue = 1;  // yellow is dye 0 (the glass), blue dye 1? sources come first
   const int b = Dyes_Find(w.dyes()->color, w.dyes()->count, desc.sources[0].color);
   ASSERT_GE(b, 0);
-  (void)blue;
   RunChecked(w, 90);  // 1.5 s: the tap has just closed
   if (::testing::Test::HasFatalFailure()) return;
   const Moments m = MomentsOf(w, 0, b);
@@ -120,8 +118,17 @@ TYPED_TEST(DyeGrid, DyeMixKeepsEveryLedgerAndEveryConcentrationInRange) {
   EXPECT_LT(m.x, -0.4) << "the blue is on the side where the stream lands";
   RunChecked(w, 12 * 60 - 90);
   if (::testing::Test::HasFatalFailure()) return;
-  // The third glass has filled from the mixing glass and holds green.
+  // The third glass has filled from the mixing glass, with its mixture by then: two parts of
+  // yellow to one of blue, T1^(2/3) T2^(1/3) per channel, within 0.02.
   EXPECT_GT(w.container(1).volume_ul, 100000);
+  const DyeState& y = *w.dyes();
+  double rgb[3];
+  Dyes_Transmittance(y, y.container + 1 * y.count, w.container(1).volume_ul, rgb);
+  const double yellow[3] = {1, 0.9, 0.1}, blue_t[3] = {0.1, 0.2, 1};
+  for (int ch = 0; ch < 3; ++ch) {
+    EXPECT_NEAR(rgb[ch], std::pow(yellow[ch], 2.0 / 3) * std::pow(blue_t[ch], 1.0 / 3), 0.02)
+        << "channel " << ch;
+  }
 }
 
 // A point release on a wide shallow tank spreads as sigma^2 = sigma0^2 + 4 D t over the

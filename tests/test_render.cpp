@@ -1159,7 +1159,8 @@ TEST_F(RenderTest, RodsAreDrawnAsTheirOwnCylinders) {
 // Scenes whose golden image must exist; other built-in scenes are compared when theirs does.
 bool IsPinned(const char* name) {
   for (const char* p :
-       {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle", "slosh", "stir"}) {
+       {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle", "slosh", "stir",
+        "dye-mix"}) {
     if (strcmp(p, name) == 0) return true;
   }
   return false;
@@ -1167,9 +1168,11 @@ bool IsPinned(const char* name) {
 
 // When a scene's golden image is taken: 40 % into its duration (streams running, containers
 // on their way), except where the picture is about the surface: the slosh in mid-swing
-// (1.5 s, just after the shaking stops) and the stirred vortex while the rod turns (5 s).
+// (1.5 s, just after the shaking stops), the stirred vortex while the rod turns (5 s), and
+// dye-mix's blue plume spreading on the yellow where the stream lands (1.2 s; its pour into
+// the third glass is a second image, dye-mix-pour, at 8.5 s).
 int GoldenSteps(const SceneDesc& desc) {
-  const std::map<std::string, double> moments = {{"slosh", 1.5}, {"stir", 5.0}};
+  const std::map<std::string, double> moments = {{"slosh", 1.5}, {"stir", 5.0}, {"dye-mix", 1.2}};
   const auto at = moments.find(desc.name);
   if (at != moments.end()) return static_cast<int>(at->second * desc.step_hz + 0.5);
   return static_cast<int>(static_cast<double>(desc.duration.e6) / 1e6 * 0.4 * desc.step_hz);
@@ -1188,10 +1191,19 @@ bool UpdateGolden(const char* name) {
 TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
   constexpr int w = 160, h = 120;
   static uint8_t golden[w * h * 3];
+  // Every built-in scene at its moment, and dye-mix once more while it pours.
+  std::vector<std::pair<std::string, int>> shots;
   for (int k = 0; k < Scene_BuiltinCount(); ++k) {
-    const char* name = Scene_BuiltinName(k);
-    const SceneDesc desc = LoadScene(name);
-    Scene<Fixed> s(desc, GoldenSteps(desc));
+    const SceneDesc desc = LoadScene(Scene_BuiltinName(k));
+    shots.emplace_back(Scene_BuiltinName(k), GoldenSteps(desc));
+    if (shots.back().first == "dye-mix") shots.emplace_back("dye-mix-pour", 8.5 * desc.step_hz);
+  }
+  for (const auto& [image, steps] : shots) {
+    const char* name = image.c_str();
+    const SceneDesc desc = LoadScene(image == "dye-mix-pour" ? "dye-mix" : name);
+    Scene<Fixed> s(desc, steps);
+    static RenderDyeGrids grids;  // the dye grids are drawn (scenes with `color`)
+    s.dye_grids = &grids;
     const Shot shot = s.Render(w, h, RenderLayers{});
     const std::string path = std::string(SHIZUKU_SOURCE_DIR) + "/tests/golden/" + name + ".png";
     char error[512];
@@ -1201,7 +1213,7 @@ TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
       continue;
     }
     int gw = 0, gh = 0;
-    const bool pinned = IsPinned(name);
+    const bool pinned = IsPinned(name) || image == "dye-mix-pour";
     if (!pinned && access(path.c_str(), R_OK) != 0) {
       // A built-in scene added after these images were made: reported, not failed.
       printf(

@@ -27,11 +27,14 @@ void Put(MeshVertex* v, Vec3<R> p, Vec3<R> n) {
 }  // namespace
 
 template <class R>
-void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
+void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
+                        MeshSources* sources) {
   mesh->vertex_count = 0;
   mesh->index_count = 0;
   mesh->segments_drawn = 0;
   mesh->segments_dropped = 0;
+  mesh->droplets_drawn = 0;
+  uint16_t* const slot_of = sources != nullptr ? sources->slot : nullptr;
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
   const Pool<Segment<R>>& segments = w.segments();
   for (uint16_t ss = 1; ss <= segments.capacity(); ++ss) {
@@ -57,12 +60,17 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
         const Vec3<R> dir =
             r.ref * w.ring_cos(static_cast<int>(k)) + r.side * w.ring_sin(static_cast<int>(k));
         Put(v + ring * a + k, r.center + dir * r.radius, dir);
+        if (slot_of != nullptr) slot_of[base + ring * a + k] = r.slot;
       }
       ++ring;
     });
     const uint32_t tip_front = base + s.count * a, tip_rear = tip_front + 1;
     Put(v + s.count * a, ends.front, -first_normal);
     Put(v + s.count * a + 1, ends.rear, last_normal);
+    if (slot_of != nullptr) {
+      slot_of[tip_front] = s.front;
+      slot_of[tip_rear] = s.rear;
+    }
     auto vi = [base, a](uint32_t ring_index, uint32_t k) {
       return static_cast<uint16_t>(base + ring_index * a + (k % a));
     };
@@ -91,6 +99,7 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
     ++mesh->segments_drawn;
   }
   // Droplets: one ring each, closed by two cones of height r (a segment of one particle).
+  if (sources != nullptr) sources->droplet_first = mesh->vertex_count;
   const Pool<KeyParticle<R>>& droplets = w.droplets();
   for (uint16_t ds = 1; ds <= droplets.capacity(); ++ds) {
     if (!droplets.AliveAt(ds)) continue;
@@ -115,6 +124,9 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
     }
     Put(v + a, p.position - n * tip, -n);
     Put(v + a + 1, p.position + n * tip, n);
+    if (slot_of != nullptr) {
+      for (uint32_t k = 0; k < nv; ++k) slot_of[base + k] = ds;
+    }
     uint16_t* idx = mesh->indices + mesh->index_count;
     for (uint32_t k = 0; k < a; ++k) {
       *idx++ = static_cast<uint16_t>(base + a);
@@ -132,9 +144,9 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts) {
   }
 }
 
-template void Envelope_BuildMesh<Fixed>(const World<Fixed>&, MeshBuffer*, bool);
-template void Envelope_BuildMesh<float>(const World<float>&, MeshBuffer*, bool);
-template void Envelope_BuildMesh<double>(const World<double>&, MeshBuffer*, bool);
+template void Envelope_BuildMesh<Fixed>(const World<Fixed>&, MeshBuffer*, bool, MeshSources*);
+template void Envelope_BuildMesh<float>(const World<float>&, MeshBuffer*, bool, MeshSources*);
+template void Envelope_BuildMesh<double>(const World<double>&, MeshBuffer*, bool, MeshSources*);
 
 double Mesh_EnclosedVolume(const MeshBuffer& mesh) {
   double six_v = 0;
@@ -157,7 +169,7 @@ namespace shizuku {
 
 template <class R>
 void Conventional_BuildQuads(const World<R>& w, const float right[3], const float up[3],
-                             float half_size, MeshBuffer* mesh) {
+                             float half_size, MeshBuffer* mesh, MeshSources* sources) {
   mesh->vertex_count = 0;
   mesh->index_count = 0;
   mesh->segments_drawn = 0;
@@ -180,6 +192,7 @@ void Conventional_BuildQuads(const World<R>& w, const float right[3], const floa
     static constexpr float kCorner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     for (int k = 0; k < 4; ++k) {
       MeshVertex& v = mesh->vertices[base + static_cast<uint32_t>(k)];
+      if (sources != nullptr) sources->slot[base + static_cast<uint32_t>(k)] = s;
       for (int i = 0; i < 3; ++i) {
         v.position[i] = c[i] + half_size * (kCorner[k][0] * right[i] + kCorner[k][1] * up[i]);
         v.normal[i] = n[i];
@@ -197,14 +210,15 @@ void Conventional_BuildQuads(const World<R>& w, const float right[3], const floa
     mesh->index_count += 6;
     ++mesh->segments_drawn;
   }
+  if (sources != nullptr) sources->droplet_first = mesh->vertex_count;
 }
 
 template void Conventional_BuildQuads<Fixed>(const World<Fixed>&, const float*, const float*, float,
-                                             MeshBuffer*);
+                                             MeshBuffer*, MeshSources*);
 template void Conventional_BuildQuads<float>(const World<float>&, const float*, const float*, float,
-                                             MeshBuffer*);
+                                             MeshBuffer*, MeshSources*);
 template void Conventional_BuildQuads<double>(const World<double>&, const float*, const float*,
-                                              float, MeshBuffer*);
+                                              float, MeshBuffer*, MeshSources*);
 
 // ---- Tube radii and the segment's end points (MODEL.md §7) ------------------------------
 

@@ -5,6 +5,16 @@
 
 namespace shizuku {
 
+namespace {
+void AddConcentration(Hasher* h, DyeQ30 c) {
+  h->AddU32(static_cast<uint32_t>(c.raw));
+}
+template <class T>
+void AddConcentration(Hasher* h, T c) {
+  h->Add(c);
+}
+}  // namespace
+
 template <class R>
 uint64_t World<R>::StateHash() const {
   Hasher h;
@@ -63,6 +73,13 @@ uint64_t World<R>::StateHash() const {
     add_rows(dyes_->droplet, droplets_);
     add_rows(dyes_->grain, grains_);
     for (int d = 0; d < k; ++d) h.AddI64(dyes_->ground[d]), h.AddI64(dyes_->emitted[d]);
+    // Where the dye is in each container: every concentration of its grid.
+    for (int i = 0; i < container_count_; ++i) {
+      const DyeField<R>* f = containers_[i].dye_field;
+      if (f == nullptr) continue;
+      h.AddU8(f->asleep ? 1 : 0);
+      for (int q = 0; q < f->n * f->n * f->layers * k; ++q) AddConcentration(&h, f->c[q]);
+    }
   }
   for (int i = 0; i < source_count_; ++i) {
     h.AddU8(sources_[i].is_open ? 1 : 0);

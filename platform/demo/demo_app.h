@@ -54,11 +54,12 @@ struct DemoApp {
   PuddleState puddle;
   MeshBuffer mesh;  ///< over the renderer's buffer for the falling liquid
   RenderFrame frame;
-  bool running;         ///< a run has begun and not yet been reported
-  int64_t step;         ///< steps since the run began (input logs count them)
-  int64_t total_steps;  ///< -1: until quit
-  int planned_frames;   ///< headless: frames spread over the run
-  int frame_index;      ///< frames made in this run
+  RenderDyeGrids dye_grids;  ///< with `color`: the dye grids as drawn, kept between frames
+  bool running;              ///< a run has begun and not yet been reported
+  int64_t step;              ///< steps since the run began (input logs count them)
+  int64_t total_steps;       ///< -1: until quit
+  int planned_frames;        ///< headless: frames spread over the run
+  int frame_index;           ///< frames made in this run
   StepClock clock{60, kMaxStepsPerFrame};
   int64_t start_ns, frame_start_ns;
   /// Pose, rod and tap commands the world refused (no such container, rod or tap, not

@@ -35,6 +35,8 @@ bool InitWorld(DemoApp* a, World<R>* w) {
   if (a->options.loop && a->scene.duration.e6 > 0) w->SetLoop(a->scene.duration.e6);
   Control_Reset(&a->input.control);
   PuddleState_Init(&a->puddle, a->scene);
+  // A new world may reuse the old one's grids' addresses and versions: convert afresh.
+  for (int i = 0; i < kMaxContainers; ++i) a->dye_grids.field[i] = nullptr;
   return true;
 }
 
@@ -108,7 +110,8 @@ void Draw(DemoApp* a, World<R>* w) {
   a->mesh = Renderer_EnvelopeBuffer(a->renderer);
   Control_Sync(&a->input.control, *w);
   const int64_t t0 = MonotonicNs();
-  RenderFrame_FromWorld(*w, &a->mesh, &a->puddle, &a->frame, Renderer_Camera(a->renderer));
+  RenderFrame_FromWorld(*w, &a->mesh, &a->puddle, &a->frame, Renderer_Camera(a->renderer),
+                        &a->dye_grids);
   a->stats.falling_ns[1] += MonotonicNs() - t0;
   // The renderer highlights a container's rim; a selected rod is named by the heads-up text.
   const Control& control = a->input.control;

@@ -110,12 +110,27 @@ constexpr uint32_t Envelope_SegmentIndices(uint32_t n, uint32_t corners) {
   return 6 * corners * n;
 }
 
+/// Optional, beside a MeshBuffer: which particle each vertex was made from (for drawing each
+/// particle in its own colour, docs/rendering.md "Falling liquid in its particles' colour").
+/// The caller provides `slot` with room for the mesh's vertex_capacity entries.
+struct MeshSources {
+  /// Per vertex: the pool slot of the particle it belongs to. Vertices [0, droplet_first) are
+  /// key particles' (World::particles: a segment's rings and its two end points, m_f taking
+  /// the front's slot and m_r the rear's), or for Conventional_BuildQuads grains'
+  /// (World::grains); vertices [droplet_first, vertex_count) are splash droplets'
+  /// (World::droplets).
+  uint16_t* slot;
+  uint32_t droplet_first;  ///< filled by the builder
+};
+
 /// Builds the envelope of every segment, then of every droplet: A-gon rings joined into a closed
 /// tube, the ends closed on m_f and m_r, outward winding (counter-clockwise seen from outside).
 /// Segments that do not fit are left out whole and counted. `hold_fronts` draws a landed stream
-/// joined to the surface it runs into (for display; false measures the tube alone).
+/// joined to the surface it runs into (for display; false measures the tube alone). With
+/// `sources`, each vertex's particle slot is written too (the mesh itself is the same).
 template <class R>
-void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts = true);
+void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts = true,
+                        MeshSources* sources = nullptr);
 
 /// The volume a closed, outward-wound mesh encloses (divergence theorem), cm^3.
 double Mesh_EnclosedVolume(const MeshBuffer& mesh);
@@ -127,9 +142,10 @@ namespace shizuku {
 /// The conventional model's particles as camera-facing quads (MODEL.md §9): 4 vertices and
 /// 6 indices each, centred on the particle, spanning +-half_size along the camera's unit
 /// `right` and `up` vectors, normals towards the camera (right x up). Particles that do not fit are
-/// left out and counted in segments_dropped.
+/// left out and counted in segments_dropped. With `sources`, each vertex's grain slot is written
+/// too (droplet_first = vertex_count: there are no droplets).
 template <class R>
 void Conventional_BuildQuads(const World<R>& w, const float right[3], const float up[3],
-                             float half_size, MeshBuffer* mesh);
+                             float half_size, MeshBuffer* mesh, MeshSources* sources = nullptr);
 
 }  // namespace shizuku
