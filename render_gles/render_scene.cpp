@@ -48,6 +48,11 @@ RenderPalette Render_Palette(const SceneDesc& scene) {
     float c[4];
     SetRgba(c, scene.containers[i].color);
     for (int k = 0; k < 4; ++k) p.glass[i][k] = c[k];
+    if ((scene.features & kFeatureColor) != 0) {
+      // With dyes a container's `color` is its liquid's (CONTRACT.md): the glass itself is
+      // clear, tinted as a pale water glass, with the scene's A as its opacity hint.
+      p.glass[i][0] = 0.85f, p.glass[i][1] = 0.93f, p.glass[i][2] = 1.0f;
+    }
     // The liquid comes from the taps; without taps it is the container's own colour.
     Render_LiquidColour(scene.source_count > 0 ? source_mean : c, p.liquid[i]);
   }
