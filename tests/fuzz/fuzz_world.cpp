@@ -92,6 +92,13 @@ void CheckWorld(const World<R>& w) {
         sum += y->container[i * y->count + d];
       }
       FUZZ_CHECK(sum <= w.container(i).volume_ul);
+      // Its dye grid: every concentration in [0, 1].
+      if (const DyeField<R>* f = w.dye_field(i)) {
+        for (int q = 0; q < f->n * f->n * f->layers * f->count; ++q) {
+          const double c = ToDouble(f->c[q]);
+          FUZZ_CHECK(c >= 0 && c <= 1);
+        }
+      }
     }
   }
   for (int i = 0; i < w.container_count(); ++i) {
