@@ -97,12 +97,10 @@ void Spread(DyeField<R>& f, int s, int64_t ul, const int64_t* amounts, int64_t p
       if (got <= 0) continue;
       // The layers it plunges through (from the top) share it alike.
       const R thick = f.depth[at] / FromInt<R>(f.layers);
-      const int reach =
-          thick > R()
-              ? Min(f.layers, 1 + ToIndex(Min(FromRatio<R>(Min<int64_t>(plunge_mm, 100000), 10) /
-                                                  Max(thick, Lit<R>(0.01)),
-                                              FromInt<R>(f.layers))))
-              : 1;
+      const R plunge = FromRatio<R>(Min<int64_t>(plunge_mm, 100000), 10);  // cm
+      const int reach = !(plunge < f.depth[at]) || !(thick > R())
+                            ? f.layers
+                            : Min(f.layers, 1 + ToIndex(plunge / thick));  // < layers + 1
       const int64_t volume = DyeField_Part(f.share[at], before_ul) / f.layers;
       const int64_t keep = Min(got, DyeField_Part(f.share[at], ul));
       const int64_t part = got / reach;
