@@ -34,6 +34,10 @@ constexpr Command kCommands[] = {
      "waves [--csv FILE] [--svg FILE] [--rounds N] [--quick]\n"
      "      surface waves: each knob's cost against the closed-form errors, fixed/float/double;\n"
      "      lab with and without waves"},
+    {"dyes", shizuku::bench::RunDyes,
+     "dyes [--csv FILE] [--svg FILE] [--rounds N] [--quick]\n"
+     "      dye grids: each knob's cost against the colour and spreading errors on dye-mix,\n"
+     "      fixed/float/double; lab with and without color"},
     {"memory", shizuku::bench::RunMemory,
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
     {"all", shizuku::bench::RunAll,

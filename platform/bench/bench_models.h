@@ -13,6 +13,10 @@
 //       the surface waves' knobs (grid, Courant bound, decay, step rate): cost against the
 //       errors of closed-form experiments, Fixed/float/double side by side; waves' cost on
 //       lab (bench_waves.cpp)
+//   shizuku-bench dyes    [--csv FILE] [--svg FILE] [--rounds N] [--quick]
+//       the dye grids' knobs (grid, layers, sweeps) on dye-mix: cost against the colour error
+//       and a point release's spreading, Fixed/float/double; color's cost on lab
+//       (bench_dyes.cpp)
 //   shizuku-bench memory  [--csv FILE]
 //       bytes of every built-in scene's world per scalar type and capacity profile
 //   shizuku-bench all     [--out DIR] [--quick]
@@ -38,6 +42,7 @@ int RunScalars(int argc, char** argv);
 int RunKnobs(int argc, char** argv);
 int RunMemory(int argc, char** argv);
 int RunWaves(int argc, char** argv);
+int RunDyes(int argc, char** argv);
 int RunAll(int argc, char** argv);
 
 /// One of the targets with the measured value beside it.
@@ -62,6 +67,7 @@ void Scalars(const Options& o, Report* report);
 void Knobs(const Options& o, Report* report);
 void Memory(const Options& o, Report* report);
 void Waves(const Options& o, Report* report);
+void Dyes(const Options& o, Report* report);
 
 /// A subcommand's run: parses argv for the flags in `allowed`, checks the output paths
 /// (--csv, --svg, or the defaults given), prints the command line and the machine, runs
