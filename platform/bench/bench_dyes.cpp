@@ -3,7 +3,7 @@
 // what the grids cost `lab` (the target: at most 1.5x the step without `color`).
 //
 //  settings  around the default 8/2/2 (grid/layers/sweeps) one knob at a time: dye_grid 4, 6,
-//            12, 16; dye_layers 1, 4; dye_sweeps 1, 4, 8; and the cheapest (4/1/1) and the
+//            12, 16; dye_layers 1, 4; dye_sweeps 1, 4, 8; 8/1/1, the cheapest (4/1/1) and the
 //            reference's (16/4/16). dye_diffusion and dye_hz at their defaults (1 cm^2/s,
 //            30 Hz).
 //  cost      the built-in `dye-mix` (yellow glass, blue stream, poured into a third glass):
@@ -87,6 +87,7 @@ std::vector<Setting> AllSettings() {
     k.sweeps = w;
     s.push_back({"dye_sweeps", Fmt("%d", w), k});
   }
+  s.push_back({"lean", "8/1/1", DyeKnobs{8, 1, 1}});
   s.push_back({"cheapest", "4/1/1", DyeKnobs{4, 1, 1}});
   s.push_back({"reference", KnobsText(kReference), kReference});
   return s;
@@ -674,11 +675,11 @@ void Dyes(const Options& o, Report* report) {
            Fmt("%.3g", r.colour.field_rms), Plain(r.spread.worst), Signed(r.spread.fixed)});
     if (r.s.knob == "reference") continue;  // what the errors are against: not plotted
     const int ri = r.real == Real::kFixed ? 0 : r.real == Real::kFloat ? 1 : 2;
-    const std::string label =
-        (r.s.knob == "default" || r.s.knob == "cheapest" || r.s.knob == "reference"
-             ? r.s.label
-             : r.s.knob.substr(4) + " " + r.s.label) +
-        "/" + RealLetter(r.real);
+    const std::string label = (r.s.knob == "default" || r.s.knob == "cheapest" ||
+                                       r.s.knob == "lean" || r.s.knob == "reference"
+                                   ? r.s.label
+                                   : r.s.knob.substr(4) + " " + r.s.label) +
+                              "/" + RealLetter(r.real);
     panels[static_cast<size_t>(ri)].points.push_back({label, r.core_mean, r.colour.outflow, false});
     panels[static_cast<size_t>(3 + ri)].points.push_back(
         {label, r.core_mean, r.colour.field_rms, false});
