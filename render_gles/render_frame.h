@@ -59,14 +59,54 @@ SurfaceField Render_SurfaceOf(const World<R>& w, int i) {
 }
 
 /// Where RenderFrame_FromWorld keeps each container's dye grid as the renderer draws it
-/// (RenderContainer::dye_absorbance points here): fixed size, owned by the caller and kept
-/// from frame to frame, so that a grid is converted again only when its version changes.
-/// About 196 KiB: keep it static or in a long-lived struct, not on a small stack.
+/// (RenderContainer::dye_absorbance points here), and the falling liquid's colours
+/// (RenderFrame::falling_rgba points here): fixed size, owned by the caller and kept from
+/// frame to frame, so that a grid is converted again only when its version changes.
+/// About 580 KiB: keep it static or in a long-lived struct, not on a small stack.
 struct RenderDyeGrids {
   float absorbance[kMaxContainers][kRenderDyeGridFloats];  ///< 1/cm, RenderContainer's layout
   const void* field[kMaxContainers];  ///< the core's DyeField<R> converted last (null: none)
   uint32_t version[kMaxContainers];   ///< its version then
+  /// The falling liquid's mesh (at most kRenderEnvelopeMaxVertices vertices; a larger one
+  /// is drawn in the mean mixture): each vertex's particle (MeshSources::slot), and the
+  /// colour it is drawn in, RGBA8 (Render_FallingColours).
+  uint16_t falling_slot[kRenderEnvelopeMaxVertices];
+  uint8_t falling_rgba[kRenderEnvelopeMaxVertices * 4];
 };
+
+/// Each vertex's colour, RGBA8 into `rgba` (4 bytes a vertex, A = 255): its particle's 1-cm
+/// transmittance from its dye amounts and volume (Dyes_Transmittance), mapped as
+/// Render_LiquidColour maps the mean mixture. Vertices [0, droplet_first) of `sources` are
+/// those of `pool` (key particles or grains, amounts `rows`), the rest splash droplets' (amounts
+/// dyes.droplet). A particle's consecutive vertices take the colour computed for its first.
+template <class P, class D>
+void Render_FallingColours(const DyeState& dyes, const int32_t* rows, const Pool<P>& pool,
+                           const Pool<D>& droplets, const MeshBuffer& mesh,
+                           const MeshSources& sources, uint8_t* rgba) {
+  uint32_t last_key = 0xffffffffu;  // the particle (pool bit 16, slot) coloured last
+  uint8_t colour[4] = {255, 255, 255, 255};
+  for (uint32_t k = 0; k < mesh.vertex_count; ++k) {
+    const bool droplet = k >= sources.droplet_first;
+    const uint16_t slot = sources.slot[k];
+    const uint32_t key = (droplet ? 0x10000u : 0u) | slot;
+    if (key != last_key) {
+      last_key = key;
+      const int32_t* amounts = droplet ? dyes.droplet : rows;
+      const int64_t volume =
+          droplet ? droplets.At(slot).volume_ul : static_cast<int64_t>(pool.At(slot).volume_ul);
+      double t[3] = {1, 1, 1};
+      if (amounts != nullptr) {
+        Dyes_Transmittance(dyes, amounts + static_cast<size_t>(slot) * dyes.count, volume, t);
+      }
+      const float mix[4] = {static_cast<float>(t[0]), static_cast<float>(t[1]),
+                            static_cast<float>(t[2]), 1.0f};
+      float out[4];
+      Render_LiquidColour(mix, out);
+      for (int c = 0; c < 3; ++c) colour[c] = static_cast<uint8_t>(out[c] * 255.0f + 0.5f);
+    }
+    for (int c = 0; c < 4; ++c) rgba[k * 4 + c] = colour[c];
+  }
+}
 
 #ifdef SHIZUKU_HAVE_DYE_FIELD
 static_assert(kRenderDyeGridMax == kDyeGridMax && kRenderDyeLayersMax == kDyeLayersMax,
@@ -102,7 +142,9 @@ void Render_DyeGridOf(const World<R>& w, int i, RenderDyeGrids* grids, RenderCon
 /// none drawn): the envelope tubes of the key-particle model, or, for the conventional
 /// model, a quad per particle facing `camera` (needed then). With `dye_grids` (kept by the
 /// caller from frame to frame) each container's dye grid is passed too, so that its liquid
-/// is drawn from it; without, in its mean mixture. `hud` and `selected` are left as they were.
+/// is drawn from it, and each falling particle's colour, so that every stream and drop is
+/// drawn in its own mixture; without, both in their mean mixtures. `hud` and `selected` are
+/// left as they were.
 template <class R>
 void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState* puddle,
                            RenderFrame* f, const Camera* camera = nullptr,
@@ -137,8 +179,8 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     (void)dye_grids;
 #endif
   }
-  // With dyes, falling liquid is drawn in the mean mixture of all that is in the air (one
-  // colour for every stream of the frame).
+  // With dyes, the mean mixture of all that is in the air: the falling liquid's colour when
+  // the frame has no colour per particle (below).
   f->falling_dyed = false;
   if (const DyeState* y = w.dyes()) {
     int64_t amounts[kMaxDyes] = {}, volume = 0;
@@ -192,7 +234,15 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
   }
   f->ground_ml = static_cast<float>(static_cast<double>(ground) / 1000.0);
   f->conventional = w.model() == ModelKind::kConventional;
-  if (envelope != nullptr && !f->conventional) Envelope_BuildMesh(w, envelope, true);
+  // With dyes and a store for them, which particle each vertex is, then its colour.
+  const DyeState* dyes = w.dyes();
+  f->falling_rgba = nullptr;
+  MeshSources sources{dye_grids != nullptr ? dye_grids->falling_slot : nullptr, 0};
+  MeshSources* per_particle = dyes != nullptr && dye_grids != nullptr && envelope != nullptr &&
+                                      envelope->vertex_capacity <= kRenderEnvelopeMaxVertices
+                                  ? &sources
+                                  : nullptr;
+  if (envelope != nullptr && !f->conventional) Envelope_BuildMesh(w, envelope, true, per_particle);
   if (envelope != nullptr && f->conventional) {
     envelope->vertex_count = envelope->index_count = 0;
     if (camera != nullptr) {
@@ -210,8 +260,20 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
       const V3 right = V3_Normalize(V3_Cross(fwd, camera->up));
       const V3 up = V3_Cross(right, fwd);
       const float r3[3] = {right.x, right.y, right.z}, u3[3] = {up.x, up.y, up.z};
-      Conventional_BuildQuads(w, r3, u3, half, envelope);
+      Conventional_BuildQuads(w, r3, u3, half, envelope, per_particle);
+    } else {
+      per_particle = nullptr;  // no quads, no sources
     }
+  }
+  if (per_particle != nullptr && envelope->vertex_count > 0) {
+    if (f->conventional) {
+      Render_FallingColours(*dyes, dyes->grain, w.grains(), w.droplets(), *envelope, sources,
+                            dye_grids->falling_rgba);
+    } else {
+      Render_FallingColours(*dyes, dyes->particle, w.particles(), w.droplets(), *envelope, sources,
+                            dye_grids->falling_rgba);
+    }
+    f->falling_rgba = dye_grids->falling_rgba;
   }
   f->envelope = envelope;
 }

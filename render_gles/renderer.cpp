@@ -63,6 +63,7 @@ using render_detail::DrawPart;
 using render_detail::Hud_Draw;
 using render_detail::kAttribNormal;
 using render_detail::kAttribPosition;
+using render_detail::kAttribRgb;
 using render_detail::kMatLiquid;
 using render_detail::kMatMetal;
 using render_detail::kMatRim;
@@ -146,8 +147,8 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   glEnableVertexAttribArray(kAttribNormal);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->static_ibo);
   // The vertex-lit program last: it is the one in use for the opaque pass.
-  for (LitProgram* p :
-       {&r->pixel_lit, &r->surface_lit, &r->pixel_dyed, &r->surface_dyed, &r->vertex_lit}) {
+  for (LitProgram* p : {&r->pixel_lit, &r->surface_lit, &r->pixel_dyed, &r->surface_dyed,
+                        &r->falling_rgb, &r->vertex_lit}) {
     glUseProgram(p->id);
     glUniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.m);
     glUniform3f(p->eye, eye.x, eye.y, eye.z);
@@ -220,10 +221,21 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->envelope_ibo);
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(ni * sizeof(uint16_t)),
                     m.indices);
+    // With a colour per vertex (and a buffer for them: a `color` scene), each particle in its
+    // own mixture's colour: the vertex colours as a third attribute, the palette's alpha.
+    const bool per_vertex = f.falling_rgba != nullptr && r->envelope_rgb_vbo != 0;
+    if (per_vertex) {
+      glBindBuffer(GL_ARRAY_BUFFER, r->envelope_rgb_vbo);
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(nv * 4), f.falling_rgba);
+      glVertexAttribPointer(kAttribRgb, 3, GL_UNSIGNED_BYTE, GL_TRUE, 4, nullptr);
+      glEnableVertexAttribArray(kAttribRgb);
+      UseLit(r, &r->falling_rgb);
+      SetModel(r, identity);
+    }
     BindMesh(r, r->envelope_vbo, 0);
     float dyed[4];
     const float* stream = r->palette.stream;
-    if (f.falling_dyed) {
+    if (f.falling_dyed && !per_vertex) {
       const float mix[4] = {f.falling_mix[0], f.falling_mix[1], f.falling_mix[2], stream[3]};
       Render_LiquidColour(mix, dyed);
       dyed[3] = stream[3];
@@ -233,6 +245,11 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
                 f.conventional ? kMatRim : kMatLiquid);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(ni), GL_UNSIGNED_SHORT, nullptr);
     ++r->stats.draw_calls;
+    if (per_vertex) {
+      glDisableVertexAttribArray(kAttribRgb);
+      UseLit(r, &r->pixel_lit);
+      r->stats.falling_per_particle = true;
+    }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->static_ibo);
     r->stats.envelope_vertices = nv;
     r->stats.envelope_segments_dropped = m.segments_dropped;

@@ -5,7 +5,8 @@
 //   opaque:       the table, the taps (a pipe per source, its knob green when open), the
 //                 stirring rods
 //   translucent:  the spilled puddle; the falling liquid (the core's envelope meshes, or the
-//                 conventional model's camera-facing particle quads); then
+//                 conventional model's camera-facing particle quads; with dyes each
+//                 particle in its own mixture's colour where the frame gives one); then
 //                 the containers from the farthest to the nearest, each as glass back faces,
 //                 the liquid body (its inner solid below the level plane, with the flat
 //                 top; with surface waves below the displaced surface, whose mesh is lit
@@ -16,7 +17,8 @@
 // GPU memory is fixed at Renderer_Create: one static vertex/index buffer pair for all the
 // scene's fixed geometry, one dynamic pair for the envelope meshes, one dynamic vertex
 // buffer for the liquid bodies and one for the text; with `color`, a dye texture per
-// container (updated only when its grid's version changes). Nothing is allocated per frame.
+// container (updated only when its grid's version changes) and a dynamic buffer of the
+// envelope meshes' vertex colours. Nothing is allocated per frame.
 #pragma once
 
 #include <cstddef>
@@ -89,9 +91,12 @@ struct RenderFrame {
   const MeshBuffer* envelope;  ///< the falling liquid (Envelope_BuildMesh), or null
   bool falling_dyed;           ///< with `color` and liquid in the air: drawn in `falling_mix`
   float falling_mix[3];        ///< 1-cm transmittance of all the liquid in the air (mean)
-  bool conventional;           ///< `envelope` holds the conventional model's particle quads
-  int selected;                ///< container drawn with a highlighted rim; -1: none
-  const char* hud;             ///< heads-up text, lines split by '\n'; null: none
+  /// With `color`: each of `envelope`'s vertices' colour, RGBA8 (its particle's mixture as
+  /// Render_LiquidColour draws it; A unused), which then replaces `falling_mix`; null: none.
+  const uint8_t* falling_rgba;
+  bool conventional;  ///< `envelope` holds the conventional model's particle quads
+  int selected;       ///< container drawn with a highlighted rim; -1: none
+  const char* hud;    ///< heads-up text, lines split by '\n'; null: none
 };
 
 /// What to draw (tests turn parts off to find the pixels each part covers).
@@ -121,6 +126,7 @@ struct RenderStats {
   int texture_uploads;        ///< dye grids uploaded (only those whose version changed)
   int dye_grids_drawn;        ///< containers whose liquid took its colour from a dye texture
   bool table_as_background;   ///< the table went without the depth test this frame
+  bool falling_per_particle;  ///< the falling liquid took each vertex's colour (falling_rgba)
   /// With Renderer_TimeFallingPass on: the falling liquid's pass (upload + draw), from a
   /// glFinish before it to a glFinish after it, nanoseconds; 0 otherwise.
   int64_t falling_pass_ns;

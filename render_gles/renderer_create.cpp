@@ -129,13 +129,18 @@ void BuildStatic(Renderer* r, const SceneDesc& scene) {
                r->static_indices, GL_STATIC_DRAW);
 }
 
-// The per-frame buffers (the falling liquid, the liquid bodies) and the text's. False: out of
-// memory.
-bool BuildDynamic(Renderer* r) {
+// The per-frame buffers (the falling liquid, with `color` its vertex colours too, the liquid
+// bodies) and the text's. False: out of memory.
+bool BuildDynamic(Renderer* r, const SceneDesc& scene) {
   glGenBuffers(1, &r->envelope_vbo);
   glBindBuffer(GL_ARRAY_BUFFER, r->envelope_vbo);
   glBufferData(GL_ARRAY_BUFFER, r->envelope_vertices * sizeof(MeshVertex), nullptr,
                GL_DYNAMIC_DRAW);
+  if ((scene.features & kFeatureColor) != 0) {
+    glGenBuffers(1, &r->envelope_rgb_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, r->envelope_rgb_vbo);
+    glBufferData(GL_ARRAY_BUFFER, r->envelope_vertices * 4, nullptr, GL_DYNAMIC_DRAW);
+  }
   glGenBuffers(1, &r->envelope_ibo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->envelope_ibo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, r->envelope_indices * sizeof(uint16_t), nullptr,
@@ -185,7 +190,7 @@ Renderer* Renderer_Create(const SceneDesc& scene, const RenderConfig& config, ch
   }
   BuildStatic(r, scene);
   Dyes_Build(r, scene);
-  if (!BuildDynamic(r)) {
+  if (!BuildDynamic(r, scene)) {
     snprintf(error, error_size, "render: out of memory");
     Renderer_Destroy(r);
     return nullptr;
@@ -201,8 +206,8 @@ Renderer* Renderer_Create(const SceneDesc& scene, const RenderConfig& config, ch
 
 void Renderer_Destroy(Renderer* r) {
   if (r == nullptr) return;
-  const GLuint buffers[7] = {r->static_vbo, r->static_ibo, r->envelope_vbo, r->envelope_ibo,
-                             r->liquid_vbo, r->text_vbo,   r->text_ibo};
+  const GLuint buffers[8] = {r->static_vbo,       r->static_ibo, r->envelope_vbo, r->envelope_ibo,
+                             r->envelope_rgb_vbo, r->liquid_vbo, r->text_vbo,     r->text_ibo};
   for (GLuint b : buffers) {
     if (b != 0) glDeleteBuffers(1, &b);
   }

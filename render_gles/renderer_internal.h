@@ -68,14 +68,15 @@ struct DyeUniforms {
   GLint texture, map, clamp, layers, eye, up, shape;
 };
 
-// A lit program's locations. Every lit program binds a_position to 0 and a_normal to 1.
+// A lit program's locations. Every lit program binds a_position to 0, a_normal to 1 and
+// a_rgb (the falling liquid's vertex colour: only the program with VERTEX_RGB has it) to 2.
 // `sky` (the mirrored sky's direction and strength) is the surface program's; -1 elsewhere.
 struct LitProgram {
   GLuint id;
   GLint model, view_proj, color, eye, light, material, flip, sky;
   DyeUniforms dye;
 };
-constexpr GLuint kAttribPosition = 0, kAttribNormal = 1;
+constexpr GLuint kAttribPosition = 0, kAttribNormal = 1, kAttribRgb = 2;
 
 // The text program's locations.
 struct TextProgram {
@@ -103,9 +104,14 @@ struct Renderer {
   render_detail::LitProgram pixel_lit, vertex_lit, surface_lit;
   // The liquid and its surface coloured by a dye texture (DYE defined).
   render_detail::LitProgram pixel_dyed, surface_dyed;
+  // The falling liquid in each vertex's colour (the liquid's program with VERTEX_RGB).
+  render_detail::LitProgram falling_rgb;
   render_detail::LitProgram* lit;  // the one in use
   render_detail::TextProgram text;
   GLuint static_vbo, static_ibo, envelope_vbo, envelope_ibo, liquid_vbo, text_vbo, text_ibo;
+  // With `color`: the falling liquid's vertex colours, RGBA8, as many as envelope_vbo's
+  // vertices (0 without).
+  GLuint envelope_rgb_vbo;
   GLuint font_texture;
   // With `color`: a dye texture per container (0 without), and what it holds: uploaded yet,
   // and the version, columns and layers of the grid uploaded last.

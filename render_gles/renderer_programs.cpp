@@ -9,7 +9,8 @@ namespace {
 
 // With DYE defined (the liquid of a container with a dye grid, docs/rendering.md "Dye
 // textures") it also passes the vertex's container-local position (the liquid's mesh is in
-// the container's frame, placed by u_model).
+// the container's frame, placed by u_model); with VERTEX_RGB (the falling liquid in its
+// particles' colours) the vertex's colour.
 const char* const kLitVertex = R"(
 attribute vec3 a_position;
 attribute vec3 a_normal;
@@ -20,12 +21,19 @@ varying vec3 v_world;
 #ifdef DYE
 varying vec3 v_local;
 #endif
+#ifdef VERTEX_RGB
+attribute vec3 a_rgb;
+varying vec3 v_rgb;
+#endif
 void main() {
   vec4 w = u_model * vec4(a_position, 1.0);
   v_world = w.xyz;
   v_normal = mat3(u_model[0].xyz, u_model[1].xyz, u_model[2].xyz) * a_normal;
 #ifdef DYE
   v_local = a_position;
+#endif
+#ifdef VERTEX_RGB
+  v_rgb = a_rgb;
 #endif
   gl_Position = u_view_proj * w;
 }
@@ -101,7 +109,8 @@ vec3 DyeColour() {
 
 // Blinn-Phong with a Fresnel-like edge term: glass seen at a grazing angle is brighter and
 // more opaque, which outlines the containers. Back faces are lit as seen (normal flipped).
-// The base colour is u_color's, or, built after kDyeFragment, the dye texture's.
+// The base colour is u_color's, or, built after kDyeFragment, the dye texture's, or, with
+// VERTEX_RGB, the vertex's (u_color's alpha stays).
 const char* const kLitFragment = R"(
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
@@ -114,6 +123,10 @@ uniform vec4 u_color;
 uniform vec3 u_eye;
 uniform vec3 u_light;
 uniform vec3 u_material;
+#ifdef VERTEX_RGB
+varying vec3 v_rgb;
+#define LIQUID_RGB v_rgb
+#endif
 #ifndef LIQUID_RGB
 #define LIQUID_RGB u_color.rgb
 #endif
@@ -268,6 +281,7 @@ GLuint Link(const Source& vs, const Source& fs, char* error, size_t n, bool lit 
   if (lit) {
     glBindAttribLocation(p, kAttribPosition, "a_position");
     glBindAttribLocation(p, kAttribNormal, "a_normal");
+    glBindAttribLocation(p, kAttribRgb, "a_rgb");
   }
   glLinkProgram(p);
   glDeleteShader(v);
@@ -316,6 +330,8 @@ bool Programs_Build(Renderer* r, char* error, size_t n) {
            "#define DYE 1\n#define DYE_PATH_MAX %.3f\n#define DYE_ABSORBANCE_MAX %.3f\n",
            static_cast<double>(kDyePathMax), static_cast<double>(kRenderDyeAbsorbanceMax));
   const Source lit_vs{{kLitVertex}, 1}, dye_vs{{dye_defines, kLitVertex}, 2};
+  const char* const rgb_define = "#define VERTEX_RGB 1\n";
+  const Source rgb_vs{{rgb_define, kLitVertex}, 2}, rgb_fs{{rgb_define, kLitFragment}, 2};
   if (!MakeLit(&r->pixel_lit, lit_vs, Source{{kLitFragment}, 1}, error, n) ||
       !MakeLit(&r->vertex_lit, Source{{kVertexLitVertex}, 1}, Source{{kVertexLitFragment}, 1},
                error, n) ||
@@ -323,7 +339,8 @@ bool Programs_Build(Renderer* r, char* error, size_t n) {
       !MakeLit(&r->pixel_dyed, dye_vs, Source{{dye_defines, kDyeFragment, kLitFragment}, 3}, error,
                n) ||
       !MakeLit(&r->surface_dyed, dye_vs, Source{{dye_defines, kDyeFragment, kSurfaceFragment}, 3},
-               error, n)) {
+               error, n) ||
+      !MakeLit(&r->falling_rgb, rgb_vs, rgb_fs, error, n)) {
     return false;
   }
   TextProgram& t = r->text;
@@ -343,6 +360,7 @@ void Programs_Destroy(Renderer* r) {
   if (r->surface_lit.id != 0) glDeleteProgram(r->surface_lit.id);
   if (r->pixel_dyed.id != 0) glDeleteProgram(r->pixel_dyed.id);
   if (r->surface_dyed.id != 0) glDeleteProgram(r->surface_dyed.id);
+  if (r->falling_rgb.id != 0) glDeleteProgram(r->falling_rgb.id);
   if (r->text.id != 0) glDeleteProgram(r->text.id);
 }
 

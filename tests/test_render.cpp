@@ -464,6 +464,66 @@ int MeanWhereDifferentIn(const Shot& a, const Shot& b, int x0, int x1, int y0, i
   return n;
 }
 
+// Falling liquid in its particles' colours (docs/rendering.md "Falling liquid in its
+// particles' colour"): a yellow tap and a blue tap side by side into one box draw a yellow
+// stream on the left and a blue one on the right, in both models. The mean mixture of all
+// that is in the air (the frame built without a RenderDyeGrids) draws both in one colour.
+TEST_F(RenderTest, TwoStreamsAreDrawnEachInItsOwnColour) {
+  const std::string text =
+      "[scene]\nname = two-taps\nstep_hz = 60\ngravity = 0 -980.665 0\nground_y = 0\nseed = 3\n"
+      "duration = 4\nfeatures = color\n\n"
+      "[container box]\nshape = box\nsize = 30 6 12\nwall = 0.3\nposition = 0 3.3 0\n"
+      "volume = 0\ncolor = 1 1 1 0.3\n\n"
+      "[source yellow]\nposition = -7 30 0\nrate = 40\nvelocity = 0 0 0\n"
+      "color = 1 0.9 0.1 0.6\nopen = 0-4\n\n"
+      "[source blue]\nposition = 7 30 0\nrate = 40\nvelocity = 0 0 0\ncolor = 0.1 0.2 1 0.6\n"
+      "open = 0-4\n";
+  SceneDesc desc{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "two-taps.scene", &desc, &status))
+      << status.message;
+  static RenderDyeGrids grids;
+  for (const ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
+    SceneDesc d = desc;
+    d.model = model;
+    Scene<Fixed> s(d, 60);  // 1 s: both streams run into the box
+    ASSERT_GT(s.world.Ledger().falling_ul, 5000);
+    const Camera cam = Render_DefaultCamera(d, kMaxW, kMaxH);
+    float mid = 0, py = 0;
+    ASSERT_TRUE(Camera_Project(cam, V3{0, 15, 0}, kMaxW, kMaxH, &mid, &py));
+    const int split = static_cast<int>(mid);
+    // The streams' pixels left and right of the middle, each side's mean colour.
+    auto streams = [&](RenderDyeGrids* g, double left[3], double right[3], RenderStats* stats) {
+      s.dye_grids = g;
+      const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+      const Shot b = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+      *stats = a.stats;
+      const int nl = MeanWhereDifferentIn(a, b, 0, split - 2, 0, kMaxH, left);
+      const int nr = MeanWhereDifferentIn(a, b, split + 2, kMaxW, 0, kMaxH, right);
+      return std::min(nl, nr);
+    };
+    double left[3], right[3], mean_left[3], mean_right[3];
+    RenderStats own{}, mean{};
+    ASSERT_GT(streams(&grids, left, right, &own), 30);
+    ASSERT_GT(streams(nullptr, mean_left, mean_right, &mean), 30);
+    std::printf(
+        "%s: streams' pixels left %.0f %.0f %.0f, right %.0f %.0f %.0f; in the mean "
+        "mixture left %.0f %.0f %.0f, right %.0f %.0f %.0f\n",
+        model == ModelKind::kKey ? "key" : "conventional", left[0], left[1], left[2], right[0],
+        right[1], right[2], mean_left[0], mean_left[1], mean_left[2], mean_right[0], mean_right[1],
+        mean_right[2]);
+    EXPECT_TRUE(own.falling_per_particle);
+    EXPECT_FALSE(mean.falling_per_particle);
+    EXPECT_EQ(own.draw_calls, mean.draw_calls);  // no draw call added
+    // Yellow on the left, blue on the right.
+    EXPECT_GT(left[0], left[2] + 30);
+    EXPECT_GT(left[1], left[2] + 30);
+    EXPECT_GT(right[2], right[0] + 30);
+    // One colour for both in the mean: their sides differ by far less than the two colours.
+    EXPECT_LT(std::fabs((mean_left[2] - mean_left[0]) - (mean_right[2] - mean_right[0])), 30);
+  }
+}
+
 TEST(RenderDyes, DryColumnsTakeTheNearestWetColumnsDye) {
   // Blue on the local -x half, yellow on +x: every column, wet or dry, shows the dye of its
   // side (the dry corners copy the nearest wet column), and each layer its own.
@@ -1158,9 +1218,8 @@ TEST_F(RenderTest, RodsAreDrawnAsTheirOwnCylinders) {
 
 // Scenes whose golden image must exist; other built-in scenes are compared when theirs does.
 bool IsPinned(const char* name) {
-  for (const char* p :
-       {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle", "slosh", "stir",
-        "dye-mix"}) {
+  for (const char* p : {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle",
+                        "slosh", "stir", "dye-mix"}) {
     if (strcmp(p, name) == 0) return true;
   }
   return false;
