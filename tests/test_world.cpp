@@ -169,7 +169,7 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
       {"slosh", UINT64_C(0x41d1500438bdd357)},      {"ripple", UINT64_C(0x3fa3bb8812c32de5)},
-      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0x5dc1f77831b0a1d2)},
+      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0xca79476b09df5452)},
   };
   static SceneDesc desc;
   static World<Fixed> w;

@@ -34,7 +34,8 @@ size_t DyeField_Bytes(const SceneDesc& d, int count) {
 template <class R>
 size_t DyeField_ScratchBytes(const SceneDesc& d, int count) {
   const size_t cells = static_cast<size_t>(DyeGrid(d) * DyeGrid(d));
-  return Arena::BytesFor<typename DyeStore<R>::type>(cells * static_cast<size_t>(count));
+  return Arena::BytesFor<typename DyeStore<R>::type>(cells * static_cast<size_t>(count)) +
+         Arena::BytesFor<typename DyeStore<R>::type>(cells * kDyeWeights);
 }
 
 template <class R>
@@ -113,6 +114,7 @@ bool WorldPhases<R>::InitDyeFields(W& w, const SceneDesc& desc) {
   const size_t cells = static_cast<size_t>(n * n);
   using S = typename DyeStore<R>::type;
   S* scratch = w.arena_.template TakeArray<S>(cells * static_cast<size_t>(k));
+  S* weights = w.arena_.template TakeArray<S>(cells * kDyeWeights);
   // Steps between updates: the step rate over dye_hz, at least one.
   const int hz = desc.dye_hz > 0 ? desc.dye_hz : kDyeHzDefault;
   const int every = Max(1, w.step_hz_ / hz);
@@ -132,11 +134,11 @@ bool WorldPhases<R>::InitDyeFields(W& w, const SceneDesc& desc) {
     f->c = w.arena_.template TakeArray<S>(cells * static_cast<size_t>(layers * k));
     f->pending = w.arena_.template TakeArray<int64_t>(cells * static_cast<size_t>(2 + k));
     f->scratch = scratch;
+    f->weights = weights;
     if (!w.arena_.Ok()) return false;
     f->every = every;
     f->sweeps = sweeps;
     f->diffusion = FromE6<R>(desc.dye_diffusion.e6);
-    f->most_alpha = FromInt<R>(1024);
     const Section<R> sec = SectionOf<R>(desc.containers[i]);
     f->cell_x = sec.half_x * FromInt<R>(2) / FromInt<R>(n);
     f->cell_z = sec.half_z * FromInt<R>(2) / FromInt<R>(n);

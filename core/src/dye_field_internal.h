@@ -47,6 +47,14 @@ struct DyeMath {
   static C Abs(C c) { return c < C() ? -c : c; }
   /// a / b as a weight (b > 0).
   static R Scale(C a, C b) { return a / b; }
+  /// A product of two concentrations (or a concentration and a weight in C).
+  static C Mul2(C a, C b) { return a * b; }
+  /// min(most, num / (a b)) for positive lengths a, b (most when either is 0).
+  static C Alpha(R num, R a, R b, C most) {
+    return a > R() && b > R() ? Min(most, num / a / b) : most;
+  }
+  /// a / den for 0 <= a <= den, den >= 1.
+  static C Weight(C a, C den) { return a / den; }
 };
 template <>
 struct DyeMath<Fixed> {
@@ -55,7 +63,8 @@ struct DyeMath<Fixed> {
   static constexpr int kBits = 30;
   static C Load(S s) { return s.raw; }
   static S Save(C c) { return DyeQ30{static_cast<int32_t>(c)}; }
-  static C Mul(C c, Fixed w) { return (c * w.raw()) >> 16; }
+  // Rounded to nearest: a floor's bias eats a slow diffusion's far tails.
+  static C Mul(C c, Fixed w) { return (c * w.raw() + (C{1} << 15)) >> 16; }
   static C Div(C c, Fixed w) { return w.raw() > 0 ? (c << 16) / w.raw() : c; }
   static C One() { return C{1} << kBits; }
   static C Zero() { return 0; }
@@ -64,6 +73,17 @@ struct DyeMath<Fixed> {
   static double ToReal(C c) { return static_cast<double>(c) / static_cast<double>(One()); }
   static C Abs(C c) { return c < 0 ? -c : c; }
   static Fixed Scale(C a, C b) { return FromRatio<Fixed>(a, b); }
+  // Q2.30 x Q2.30 (a below 2^31, b at most 2^30: below 2^61).
+  static C Mul2(C a, C b) { return (a * b + (C{1} << (kBits - 1))) >> kBits; }
+  // num (Q16.16, below 2^23) over a b (Q16.16 each, formed in 64 bits): Q30, at most most.
+  static C Alpha(Fixed num, Fixed a, Fixed b, C most) {
+    const int64_t ab = (int64_t{a.raw()} * b.raw()) >> 16;
+    if (ab <= 0) return most;
+    const C q = (int64_t{num.raw()} << kBits) / ab;
+    return q < most ? q : most;
+  }
+  // a (below 2^41) over den (at least 2^30), to 2^-30 within 2^-20 of den's precision.
+  static C Weight(C a, C den) { return (a << 20) / (den >> 10); }
 };
 
 /// A concentration amount / volume in [0, 1] (0 for no volume).

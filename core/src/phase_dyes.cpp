@@ -12,13 +12,9 @@ namespace shizuku {
 
 namespace {
 
-// min(most, num / a / b) for positive a and b, without passing Q16.16's range.
-template <class R>
-R Alpha(R num, R a, R b, R most) {
-  if (!(a > R()) || !(b > R())) return most;
-  const R q = num / Max(a, num / most);
-  return q > most * b ? most : Min(most, q / b);
-}
+// The largest D dt / dx^2 of a sub-step: beyond it a sweep mixes a cell with its neighbours
+// all but completely anyway.
+constexpr int kDyeMostAlpha = 1024;
 
 template <class R>
 R CellOffset(int index, int n, R cell) {
@@ -176,54 +172,87 @@ void Swirl(DyeField<R>& f, const WaveField<R>& w, R dt) {
   }
 }
 
-// 4. Diffusion: backward Euler, D dt / dx^2 between neighbouring cells of a layer (as much
-// as the thinner of the two passes), D dt / thickness^2 between the layers of a column.
+// 4. Diffusion: backward Euler, split (Lie) into the layers' plane and the columns'
+// vertical: D dt / dx^2 between neighbouring cells of a layer (as much as the thinner of the
+// two columns passes), D dt / thickness^2 between the layers of a column. Each sub-step is
+// one Gauss-Seidel sweep of each part, every cell a weighted mean of itself and its
+// neighbours; the weights are formed once an update (no division in the sweeps).
 template <class R>
 void Diffuse(DyeField<R>& f, R dt) {
   using M = DyeMath<R>;
   using C = typename M::C;
+  using S = typename DyeStore<R>::type;
   const int n = f.n, k = f.count, cells = n * n, layers = f.layers;
-  const R one = FromInt<R>(1);
-  const R sub = dt / FromInt<R>(f.sweeps);
-  const R num = f.diffusion * sub;
+  const R num = f.diffusion * (dt / FromInt<R>(f.sweeps));
   if (!(num > R())) return;
-  const R ax = Alpha(num, f.cell_x, f.cell_x, f.most_alpha);
-  const R az = Alpha(num, f.cell_z, f.cell_z, f.most_alpha);
-  const R per_layer = one / FromInt<R>(layers);
+  const C one = M::One(), most = M::Ratio(kDyeMostAlpha, 1);
+  const C ax = M::Alpha(num, f.cell_x, f.cell_x, most);
+  const C az = M::Alpha(num, f.cell_z, f.cell_z, most);
+  const R per_layer = FromInt<R>(1) / FromInt<R>(layers);
+  // The weights: [0] itself, [1..4] its -x, +x, -z, +z neighbours (0: none); with layers,
+  // [5], [6] itself and its neighbour at an end layer, [7], [8] between two.
+  S* wt = f.weights;
+  for (int at = 0; at < cells; ++at) {
+    S* w = wt + at * kDyeWeights;
+    if (!(f.share[at] > R())) continue;
+    const int i = at % n, j = at / n;
+    const R th = f.depth[at] * per_layer;
+    C a[4] = {};
+    auto side = [&](int q, int ni, int nj, C base) {
+      if (ni < 0 || nj < 0 || ni >= n || nj >= n || !(f.share[nj * n + ni] > R())) return;
+      const R other = f.depth[nj * n + ni] * per_layer;
+      a[q] = other < th ? M::Mul(base, other / th) : base;
+    };
+    side(0, i - 1, j, ax);
+    side(1, i + 1, j, ax);
+    side(2, i, j - 1, az);
+    side(3, i, j + 1, az);
+    const C den = one + a[0] + a[1] + a[2] + a[3];
+    w[0] = M::Save(M::Weight(one, den));
+    for (int q = 0; q < 4; ++q) w[1 + q] = M::Save(M::Weight(a[q], den));
+    if (layers > 1) {
+      const C av = M::Alpha(num, th, th, most);
+      w[5] = M::Save(M::Weight(one, one + av)), w[6] = M::Save(M::Weight(av, one + av));
+      w[7] = M::Save(M::Weight(one, one + av + av)), w[8] = M::Save(M::Weight(av, one + av + av));
+    }
+  }
+  const int step[4] = {-1, 1, -n, n};
   for (int s = 0; s < f.sweeps; ++s) {
     const bool forward = (s & 1) == 0;
-    for (int step = 0; step < cells; ++step) {
-      const int at = forward ? step : cells - 1 - step;
-      if (!(f.share[at] > R())) continue;
-      const int i = at % n, j = at / n;
-      const R th = f.depth[at] * per_layer;
-      R a[4] = {};
-      int nb[4] = {-1, -1, -1, -1};
-      auto side = [&](int q, int ni, int nj, R base) {
-        if (ni < 0 || nj < 0 || ni >= n || nj >= n || !(f.share[nj * n + ni] > R())) return;
-        nb[q] = nj * n + ni;
-        const R other = f.depth[nb[q]] * per_layer;
-        a[q] = other < th ? base * (other / th) : base;
-      };
-      side(0, i - 1, j, ax);
-      side(1, i + 1, j, ax);
-      side(2, i, j - 1, az);
-      side(3, i, j + 1, az);
-      const R av = layers > 1 ? Alpha(num, th, th, f.most_alpha) : R();
-      for (int l = 0; l < layers; ++l) {
-        typename DyeStore<R>::type* cell = f.c + (static_cast<size_t>(l) * cells + at) * k;
-        const size_t layer0 = static_cast<size_t>(l) * cells;
+    for (int l = 0; l < layers; ++l) {
+      S* layer = f.c + static_cast<size_t>(l) * cells * k;
+      for (int q = 0; q < cells; ++q) {
+        const int at = forward ? q : cells - 1 - q;
+        if (!(f.share[at] > R())) continue;
+        const S* w = wt + at * kDyeWeights;
+        C wq[5];
+        for (int e = 0; e < 5; ++e) wq[e] = M::Load(w[e]);
         for (int d = 0; d < k; ++d) {
-          C sum = M::Load(cell[d]);
-          R den = one;
-          for (int q = 0; q < 4; ++q) {
-            if (nb[q] < 0) continue;
-            sum += M::Mul(M::Load(f.c[(layer0 + nb[q]) * k + d]), a[q]);
-            den += a[q];
+          C sum = M::Mul2(M::Load(layer[at * k + d]), wq[0]);
+          for (int e = 0; e < 4; ++e) {
+            if (wq[1 + e] != C()) sum += M::Mul2(M::Load(layer[(at + step[e]) * k + d]), wq[1 + e]);
           }
-          if (l > 0) sum += M::Mul(M::Load(cell[d - cells * k]), av), den += av;
-          if (l + 1 < layers) sum += M::Mul(M::Load(cell[d + cells * k]), av), den += av;
-          cell[d] = M::Save(Clamp(M::Div(sum, den), M::Zero(), M::One()));
+          layer[at * k + d] = M::Save(Clamp(sum, M::Zero(), one));
+        }
+      }
+    }
+    if (layers == 1) continue;
+    for (int at = 0; at < cells; ++at) {
+      if (!(f.share[at] > R())) continue;
+      const S* w = wt + at * kDyeWeights;
+      const C end_self = M::Load(w[5]), end_nb = M::Load(w[6]);
+      const C mid_self = M::Load(w[7]), mid_nb = M::Load(w[8]);
+      for (int d = 0; d < k; ++d) {
+        S* c = f.c + static_cast<size_t>(at) * k + d;  // layer l at c[l * cells * k]
+        const size_t stride = static_cast<size_t>(cells) * k;
+        for (int l0 = 0; l0 < layers; ++l0) {
+          const int l = forward ? l0 : layers - 1 - l0;
+          const bool end = l == 0 || l == layers - 1;
+          C sum = M::Mul2(M::Load(c[l * stride]), end ? end_self : mid_self);
+          const C nb = end ? end_nb : mid_nb;
+          if (l > 0) sum += M::Mul2(M::Load(c[(l - 1) * stride]), nb);
+          if (l + 1 < layers) sum += M::Mul2(M::Load(c[(l + 1) * stride]), nb);
+          c[l * stride] = M::Save(Clamp(sum, M::Zero(), one));
         }
       }
     }

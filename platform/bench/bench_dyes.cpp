@@ -398,16 +398,19 @@ Spread MeasureSpread(const DyeKnobs& k) {
   const int hz = desc->step_hz, every = hz / 2;
   const int64_t steps = SceneSteps(*desc);
   Spread sp;
-  double t0 = -1, v0 = 0, v_1s = -1, worst = 0;
+  double t0 = -1, v0 = 0, v_1s = -1, t_1s = 1, worst = 0;
   bool window_done = false;
   for (int64_t s = 1; s <= steps && b >= 0; ++s) {
     w.Step();
     if (s % every != 0) continue;
     const double t = static_cast<double>(s) / hz;
+    // The grid holds the state of its last update (every dye_hz-th of a second), which need
+    // not fall on this sample: its time is what the variance is measured against.
+    const double tg = static_cast<double>(s - w.dye_field(0)->since_update) / hz;
     const Moments m = MomentsOf(w, 0, b);
-    if (std::fabs(t - 1.0) < 1e-9) v_1s = m.variance;
+    if (std::fabs(t - 1.0) < 1e-9) v_1s = m.variance, t_1s = tg;
     if (std::fabs(t - 6.0) < 1e-9 && v_1s >= 0) {
-      sp.fixed = ((m.variance - v_1s) / (4 * D * 5.0) - 1) * 100;
+      sp.fixed = ((m.variance - v_1s) / (4 * D * (tg - t_1s)) - 1) * 100;
     }
     if (window_done || w.dye_field(0)->asleep) {
       if (t >= 6.0) break;
@@ -415,14 +418,14 @@ Spread MeasureSpread(const DyeKnobs& k) {
     }
     const double sigma = std::sqrt(m.variance);
     if (t0 < 0) {
-      if (sigma > cell && sigma <= kBox / 5 && t > 0.5) t0 = t, v0 = m.variance;
+      if (sigma > cell && sigma <= kBox / 5 && t > 0.5) t0 = tg, v0 = m.variance;
       continue;
     }
     if (sigma > kBox / 5) {  // the walls start to hold it back
       window_done = true;
       continue;
     }
-    const double expect = 4 * D * (t - t0);
+    const double expect = 4 * D * (tg - t0);
     const double err = ((m.variance - v0) - expect) / expect;
     worst = std::max(worst, std::fabs(err));
     sp.end = err * 100;

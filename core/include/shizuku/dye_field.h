@@ -55,6 +55,10 @@ struct DyeStore<Fixed> {
   using type = DyeQ30;
 };
 
+/// Diffusion weights per column (phase_dyes.cpp): itself and its 4 neighbours within a
+/// layer; itself and its neighbour above or below at a column's end layer, and in between.
+constexpr int kDyeWeights = 9;
+
 /// A field spreading less than this from its mean (concentration, µL per µL) sleeps.
 constexpr int kDyeUniformInverse = 1024;
 
@@ -74,6 +78,8 @@ struct DyeField {
   /// c[((layer * n*n) + j * n + i) * count + d].
   typename DyeStore<R>::type* c;
   typename DyeStore<R>::type* scratch;  ///< n*n*count: a layer's copy for the swirl (shared)
+  /// n*n*kDyeWeights: each column's diffusion weights during an update (shared)
+  typename DyeStore<R>::type* weights;
   /// n*n * (2 + count): what arrived since the update: µL, each dye's µL, and µL x the
   /// depth (mm) it plunges to
   int64_t* pending;
@@ -84,7 +90,6 @@ struct DyeField {
   int every;         ///< steps between updates (the scene's dye_hz)
   int sweeps;        ///< Gauss-Seidel sub-steps of an update (the scene's dye_sweeps)
   R diffusion;       ///< cm^2/s (the scene's dye_diffusion)
-  R most_alpha;      ///< the largest D dt / dx^2 a sub-step uses (Q16.16's range)
 };
 
 /// A column's index for the container-local point (x, z), cm: the nearest wet column.

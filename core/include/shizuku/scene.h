@@ -44,7 +44,7 @@ constexpr int kDyeSweepsDefault = 2;  ///< `[scene] dye_sweeps`
 /// (a plume widening to a glass's width in about 10 s, as poured dye does).
 constexpr int64_t kDyeDiffusionDefaultE6 = 1000000;
 /// `[scene] dye_hz`: updates of the grids a second (the step rate if it is higher).
-constexpr int kDyeHzDefault = 30;
+constexpr int kDyeHzDefault = 15;
 
 /// A decimal number from a scene file: the value times 10^6, rounded half away from zero.
 struct Dec {

@@ -95,7 +95,7 @@ struct ContainerState {
   const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
   uint16_t track_count;
   bool movable;
-  WaveField<R>* surface;  ///< into the world buffer, with `waves` or `vortex`; else null
+  WaveField<R>* surface;   ///< into the world buffer, with `waves` or `vortex`; else null
   DyeField<R>* dye_field;  ///< into the world buffer, with `color` and a dye; else null
 };
 
