@@ -137,6 +137,14 @@ if(NOT CMAKE_CROSSCOMPILING)
     --svg ${CMAKE_CURRENT_BINARY_DIR}/waves.svg
     STDOUT "ledger error at the end 0 uL at most; every wave figure finite: yes.*lab world with waves \\(fixed\\): [0-9]+ bytes")
 endif()
+# shizuku-bench dyes --quick: the dye grids' knobs in every scalar type, every ledger exact
+# and every concentration in range, and lab's cost and bytes with and without color.
+if(NOT CMAKE_CROSSCOMPILING)
+  shizuku_program_test(bench_dyes_quick PROGRAM shizuku-bench
+    ARGS dyes --quick --rounds 1 --csv ${CMAKE_CURRENT_BINARY_DIR}/dyes.csv
+    --svg ${CMAKE_CURRENT_BINARY_DIR}/dyes.svg
+    STDOUT "volume and dye ledger errors 0 uL at most; every concentration in \\[0, 1\\] at every sample: yes.*lab world with color \\(fixed\\): [0-9]+ bytes")
+endif()
 
 # ---- Surfaces (waves, vortex) and rods in the report and the trace (CONTRACT.md) ----------------
 # A check script of this file's own, written at configure time: runs a program, then checks
