@@ -210,6 +210,14 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
   f->source_count = w.source_count();
   for (int i = 0; i < w.source_count(); ++i) f->source_open[i] = w.source(i).is_open;
   const int64_t ground = w.ground_ul();
+  // With dyes, the spilled liquid's own mixture (the ground holds its dye amounts too).
+  f->puddle_dyed = false;
+  if (const DyeState* y = w.dyes(); y != nullptr && ground > 0) {
+    double rgb[3];
+    Dyes_Transmittance(*y, y->ground, ground, rgb);
+    f->puddle_dyed = true;
+    for (int k = 0; k < 3; ++k) f->puddle_mix[k] = static_cast<float>(rgb[k]);
+  }
   if (puddle != nullptr) {
     if (ground > puddle->last_ground_ul) {
       const Pool<KeyParticle<R>>& pool = w.particles();

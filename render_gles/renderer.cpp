@@ -198,7 +198,14 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
     const float radius = std::sqrt(f.ground_ml / (kPuddleDepth * 3.14159265f));
     SetModel(r,
              M4_TranslateScale({f.puddle_x, r->ground_y + 0.03f, f.puddle_z}, {radius, 1, radius}));
-    SetMaterial(r, r->palette.stream, 0.8f, kMatLiquid);
+    float dyed[4];
+    const float* colour = r->palette.stream;
+    if (f.puddle_dyed) {
+      const float mix[4] = {f.puddle_mix[0], f.puddle_mix[1], f.puddle_mix[2], colour[3]};
+      Render_LiquidColour(mix, dyed);
+      colour = dyed;
+    }
+    SetMaterial(r, colour, 0.8f, kMatLiquid);
     DrawPart(r, r->puddle);
     SetModel(r, identity);
   }

@@ -88,6 +88,8 @@ struct RenderFrame {
   RenderRod rods[kMaxRods];
   float ground_ml;             ///< spilled on the table (the puddle's volume)
   float puddle_x, puddle_z;    ///< cm, where the puddle is centred
+  bool puddle_dyed;            ///< with `color`: the puddle is drawn in `puddle_mix`
+  float puddle_mix[3];         ///< 1-cm transmittance of what was spilled (its dye amounts)
   const MeshBuffer* envelope;  ///< the falling liquid (Envelope_BuildMesh), or null
   bool falling_dyed;           ///< with `color` and liquid in the air: drawn in `falling_mix`
   float falling_mix[3];        ///< 1-cm transmittance of all the liquid in the air (mean)

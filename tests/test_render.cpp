@@ -381,6 +381,33 @@ TEST_F(RenderTest, AStreamOfGreenWaterIsDrawnGreen) {
   EXPECT_GT(blue[2], blue[1] + 10);
 }
 
+// With dyes the spilled puddle is drawn in the mixture that was spilled (the ground's dye
+// amounts), not the palette's (the taps' mean, here of a yellow and a blue one): a yellow tap
+// running onto the table makes a yellow puddle.
+TEST_F(RenderTest, APuddleOfYellowIsDrawnYellow) {
+  const std::string text =
+      "[scene]\nname = spill\nduration = 3\nfeatures = color\n\n"
+      "[container cup]\nshape = cylinder\nradius = 3\nheight = 6\nposition = 12 3.2 0\n"
+      "volume = 50\ncolor = 0.2 0.4 1 0.4\n\n"
+      "[source tap]\nposition = 0 12 0\nrate = 60\ncolor = 1 0.85 0.1 0.6\nopen = 0-2\n\n"
+      "[source ink]\nposition = 12 14 0\nrate = 20\ncolor = 0.2 0.4 1 0.6\nopen = 0-2\n";
+  SceneDesc desc{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "spill.scene", &desc, &status))
+      << status.message;
+  Scene<Fixed> s(desc, 150);
+  ASSERT_GT(s.world.ground_ul(), 50000);
+  const Shot with = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+  RenderLayers none = Without(&RenderLayers::envelope);
+  none.puddle = false;
+  const Shot without = s.Render(kMaxW, kMaxH, none);
+  double rgb[3];
+  ASSERT_GT(MeanWhereDifferent(with, without, rgb), 40);
+  std::printf("puddle pixels' mean: %.0f %.0f %.0f\n", rgb[0], rgb[1], rgb[2]);
+  EXPECT_GT(rgb[0], rgb[2] + 30);
+  EXPECT_GT(rgb[1], rgb[2] + 20);
+}
+
 // ---- dye textures (docs/rendering.md "Dye textures"), from synthetic grids -------------------
 
 // A `color` scene of glasses side by side (x = -spacing ... +spacing about 0), each holding
