@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "shizuku/dye_field.h"
 #include "shizuku/dyes.h"
 #include "shizuku/real.h"
 
@@ -84,6 +85,37 @@ void Dyes_GridAbsorbance(const DyeState& dyes, const C* c, const uint8_t* wet, i
       }
     }
   }
+}
+
+/// Where dye d is in a container's grid (dye_field.h), horizontally: its amount (µL, the
+/// concentrations times the columns' volumes, layers averaged), its centroid (cm, container
+/// frame, from the axis) and its variance about it (cm^2, x and z together: a point release
+/// spreading by diffusion D has 4 D t more after t). For reports, benches and tests.
+struct DyeMoments {
+  double amount, x, z, variance;
+};
+template <class R>
+DyeMoments Dyes_GridMoments(const DyeField<R>& f, int64_t volume_ul, int d) {
+  double m = 0, mx = 0, mz = 0, m2 = 0;
+  const int cells = f.n * f.n;
+  for (int col = 0; col < cells; ++col) {
+    const double share = ToDouble(f.share[col]);
+    if (!(share > 0)) continue;
+    double c = 0;
+    for (int l = 0; l < f.layers; ++l) {
+      c += ToDouble(f.c[(static_cast<size_t>(l) * cells + col) * f.count + d]) / f.layers;
+    }
+    const double a = c * share * static_cast<double>(volume_ul);
+    const double x = (col % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell_x);
+    const double z = (col / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell_z);
+    m += a, mx += a * x, mz += a * z, m2 += a * (x * x + z * z);
+  }
+  DyeMoments r{m, 0, 0, 0};
+  if (m > 0) {
+    r.x = mx / m, r.z = mz / m;
+    r.variance = m2 / m - r.x * r.x - r.z * r.z;
+  }
+  return r;
 }
 
 }  // namespace shizuku

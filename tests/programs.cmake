@@ -288,9 +288,16 @@ shizuku_surface_test(sim_slosh_trace PROGRAM shizuku-sim
   TRACE ${CMAKE_CURRENT_BINARY_DIR}/slosh-trace.csv
   TRACE_HEADER "step,time_s,glass_ul,${_old_columns},glass.wave_x_mm,glass.wave_rms_mm"
   ANY "glass.wave_x_mm>0.1" "glass.wave_x_mm<-0.1" "glass.wave_rms_mm>0.1")
+# dye-mix at 1.2 s: the blue (dye 0: sources come first) is on the -x side of the mixing
+# glass's axis where the stream lands, the yellow (dye 1) spread over the glass; tap-cup has
+# no dyes and no dye_spread.
+shizuku_surface_test(sim_dye_mix_spread PROGRAM shizuku-sim ARGS dye-mix --json --seconds 1.2
+  ABOVE "containers.mix.dye_spread.0.variance_cm2>0.5" "containers.mix.dye_spread.1.variance_cm2>2"
+        "dyes.0.error>-1"
+  BELOW "containers.mix.dye_spread.0.x_cm<-0.4" "dyes.0.error<1" "dyes.1.error<1")
 # tap-cup: no waves, no vortex, no rods: the report and the trace as before.
 shizuku_surface_test(sim_tap_cup_no_surface PROGRAM shizuku-sim ARGS tap-cup --json
-  ABSENT containers.cup.surface rods surface wave_ vortex_)
+  ABSENT containers.cup.surface rods surface wave_ vortex_ dye_spread dyes)
 shizuku_surface_test(sim_tap_cup_trace_as_before PROGRAM shizuku-sim
   ARGS tap-cup --seconds 1 --trace ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace-old.csv
   TRACE ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace-old.csv

@@ -33,42 +33,11 @@ class DyeGrid : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
 TYPED_TEST_SUITE(DyeGrid, Reals, RealNames);
 
-template <class R>
-double C(const DyeField<R>& f, int layer, int column, int d) {
-  return ToDouble(f.c[(static_cast<size_t>(layer) * f.n * f.n + column) * f.count + d]);
-}
-
-template <class R>
-double ColumnX(const DyeField<R>& f, int column) {
-  return (column % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell_x);
-}
-template <class R>
-double ColumnZ(const DyeField<R>& f, int column) {
-  return (column / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell_z);
-}
-
-// The grid's amount of dye d (µL: concentrations x the columns' volumes), its centroid and
-// its variance about it (cm^2, the horizontal plane).
-struct Moments {
-  double amount, x, z, variance;
-};
+// The grid's amount of dye d, its centroid and its variance (render_dyes.h).
+using Moments = DyeMoments;
 template <class R>
 Moments MomentsOf(const World<R>& w, int i, int d) {
-  const DyeField<R>& f = *w.dye_field(i);
-  const double volume = static_cast<double>(w.container(i).volume_ul);
-  double m = 0, mx = 0, mz = 0, m2 = 0;
-  for (int col = 0; col < f.n * f.n; ++col) {
-    const double share = ToDouble(f.share[col]);
-    if (!(share > 0)) continue;
-    double c = 0;
-    for (int l = 0; l < f.layers; ++l) c += C(f, l, col, d) / f.layers;
-    const double a = c * share * volume;
-    const double x = ColumnX(f, col), z = ColumnZ(f, col);
-    m += a, mx += a * x, mz += a * z, m2 += a * (x * x + z * z);
-  }
-  Moments r{m, m > 0 ? mx / m : 0, m > 0 ? mz / m : 0, 0};
-  r.variance = m > 0 ? m2 / m - r.x * r.x - r.z * r.z : 0;
-  return r;
+  return Dyes_GridMoments(*w.dye_field(i), w.container(i).volume_ul, d);
 }
 
 // Every dye's ledger balances, and every concentration of every grid lies in [0, 1].

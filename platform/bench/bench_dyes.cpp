@@ -347,31 +347,10 @@ std::string SpreadScene(const DyeKnobs& k) {
       k.grid, k.layers, k.sweeps);
 }
 
-struct Moments {
-  double amount = 0, variance = 0;
-};
-
+// The grid's amount of dye d and its variance (render_dyes.h).
 template <class R>
-Moments MomentsOf(const World<R>& w, int i, int d) {
-  const DyeField<R>& f = *w.dye_field(i);
-  const double volume = static_cast<double>(w.container(i).volume_ul);
-  double m = 0, mx = 0, mz = 0, m2 = 0;
-  for (int col = 0; col < f.n * f.n; ++col) {
-    const double share = ToDouble(f.share[col]);
-    if (!(share > 0)) continue;
-    double c = 0;
-    for (int l = 0; l < f.layers; ++l) {
-      c += ToDouble(f.c[(static_cast<size_t>(l) * f.n * f.n + col) * f.count + d]) / f.layers;
-    }
-    const double a = c * share * volume;
-    const double x = (col % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell_x);
-    const double z = (col / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell_z);
-    m += a, mx += a * x, mz += a * z, m2 += a * (x * x + z * z);
-  }
-  Moments r;
-  r.amount = m;
-  if (m > 0) r.variance = m2 / m - (mx / m) * (mx / m) - (mz / m) * (mz / m);
-  return r;
+DyeMoments MomentsOf(const World<R>& w, int i, int d) {
+  return Dyes_GridMoments(*w.dye_field(i), w.container(i).volume_ul, d);
 }
 
 struct Spread {
@@ -407,7 +386,7 @@ Spread MeasureSpread(const DyeKnobs& k) {
     // The grid holds the state of its last update (every dye_hz-th of a second), which need
     // not fall on this sample: its time is what the variance is measured against.
     const double tg = static_cast<double>(s - w.dye_field(0)->since_update) / hz;
-    const Moments m = MomentsOf(w, 0, b);
+    const DyeMoments m = MomentsOf(w, 0, b);
     if (std::fabs(t - 1.0) < 1e-9) v_1s = m.variance, t_1s = tg;
     if (std::fabs(t - 6.0) < 1e-9 && v_1s >= 0) {
       sp.fixed = ((m.variance - v_1s) / (4 * D * (tg - t_1s)) - 1) * 100;

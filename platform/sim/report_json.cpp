@@ -93,6 +93,19 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
       fputs(", \"color\": ", out);
       WriteTriple(out, c.color, 5);
     }
+    if (c.dye_count > 0) {
+      fputs(",\n      \"dye_spread\": [", out);
+      for (int d = 0; d < c.dye_count; ++d) {
+        fputs(d > 0 ? ", {\"x_cm\": " : "{\"x_cm\": ", out);
+        WriteNumber(out, c.dye_spread[d][0], 5);
+        fputs(", \"z_cm\": ", out);
+        WriteNumber(out, c.dye_spread[d][1], 5);
+        fputs(", \"variance_cm2\": ", out);
+        WriteNumber(out, c.dye_spread[d][2], 5);
+        fputc('}', out);
+      }
+      fputc(']', out);
+    }
     fputc('}', out);
   }
   fputs(r.container_count > 0 ? "\n  },\n" : "},\n", out);

@@ -29,6 +29,10 @@ struct ContainerReport {
   SurfaceReport surface;
   bool has_color;   ///< the scene has `color`: `color` is written
   double color[3];  ///< the 1-cm transmittance of its mean mixture (dyes.h)
+  /// With dyes, where each dye is in its grid (Dyes_GridMoments): centroid x, z (cm from the
+  /// axis, container frame) and variance (cm^2).
+  int dye_count;
+  double dye_spread[kMaxDyes][3];
 };
 
 /// One dye (with `color`): its colour and its ledger (dyes.h), µL of its liquid.

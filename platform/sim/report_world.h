@@ -65,6 +65,14 @@ void Report_FromWorld(const World<R>& w, RunReport* r) {
       const DyeState& y = *w.dyes();
       Dyes_Transmittance(y, y.container + static_cast<size_t>(i) * y.count, c.volume_ul, cr.color);
     }
+    cr.dye_count = 0;
+    if (const DyeField<R>* f = w.dye_field(i)) {
+      cr.dye_count = f->count;
+      for (int d = 0; d < f->count; ++d) {
+        const DyeMoments m = Dyes_GridMoments(*f, c.volume_ul, d);
+        cr.dye_spread[d][0] = m.x, cr.dye_spread[d][1] = m.z, cr.dye_spread[d][2] = m.variance;
+      }
+    }
   }
   r->dye_count = w.dyes() != nullptr ? w.dyes()->count : 0;
   for (int d = 0; d < r->dye_count; ++d) {
