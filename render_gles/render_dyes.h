@@ -98,8 +98,13 @@ template <class R>
 DyeMoments Dyes_GridMoments(const DyeField<R>& f, int64_t volume_ul, int d) {
   double m = 0, mx = 0, mz = 0, m2 = 0;
   const int cells = f.n * f.n;
+  // A grid that has slept since the start has no shares yet: its wet columns alike.
+  double shares = 0;
+  int wet = 0;
+  for (int col = 0; col < cells; ++col) shares += ToDouble(f.share[col]), wet += f.wet[col] != 0;
   for (int col = 0; col < cells; ++col) {
-    const double share = ToDouble(f.share[col]);
+    const double share =
+        shares > 0 ? ToDouble(f.share[col]) : (f.wet[col] != 0 ? 1.0 / (wet > 0 ? wet : 1) : 0);
     if (!(share > 0)) continue;
     double c = 0;
     for (int l = 0; l < f.layers; ++l) {

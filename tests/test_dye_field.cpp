@@ -55,6 +55,13 @@ void CheckGrids(const World<R>& w) {
       ASSERT_TRUE(c >= 0 && c <= 1)
           << "container " << i << " cell " << q << ": " << c << " at step " << w.steps();
     }
+    // No cell holds more dye than liquid (its dyes add up to at most 1) after an update.
+    if (f->since_update != 0) continue;
+    for (int q = 0; q < f->n * f->n * f->layers; ++q) {
+      double sum = 0;
+      for (int d = 0; d < f->count; ++d) sum += ToDouble(f->c[q * f->count + d]);
+      ASSERT_LE(sum, 1 + 1e-4) << "container " << i << " cell " << q << " at step " << w.steps();
+    }
   }
 }
 
@@ -98,6 +105,49 @@ TYPED_TEST(DyeGrid, DyeMixKeepsEveryLedgerAndEveryConcentrationInRange) {
     EXPECT_NEAR(rgb[ch], std::pow(yellow[ch], 2.0 / 3) * std::pow(blue_t[ch], 1.0 / 3), 0.02)
         << "channel " << ch;
   }
+}
+
+// Four dyes poured into an empty glass and on into a second: what is poured is each dye in
+// proportion, not the first dye first (rounding shares its unit out in proportion), and the
+// second glass ends at the first's mixture. A frustum whose radii nearly agree sets up (its
+// columns' bottoms without a division past Q16.16's range).
+TYPED_TEST(DyeGrid, FourDyesPourInProportionAndANearCylinderFrustumSetsUp) {
+  using R = TypeParam;
+  const SceneDesc desc = ParseOk(
+      "[scene]\nname = four\nduration = 9\nfeatures = color\n"
+      "[container a]\nshape = frustum\nradius_bottom = 3\nradius_top = 3.00001\nheight = 9\n"
+      "position = 0 4.7 0\nmovable = yes\n"
+      "[container b]\nshape = cylinder\nradius = 4\nheight = 8\nposition = 14 4.2 0\n"
+      "[source s1]\nposition = -1 20 -1\nrate = 20\ncolor = 1 0.2 0.2 0.5\nopen = 0-2\n"
+      "[source s2]\nposition = 1 20 -1\nrate = 20\ncolor = 0.2 1 0.2 0.5\nopen = 0-2\n"
+      "[source s3]\nposition = -1 20 1\nrate = 20\ncolor = 0.2 0.2 1 0.5\nopen = 0-2\n"
+      "[source s4]\nposition = 1 20 1\nrate = 20\ncolor = 1 1 0.2 0.5\nopen = 0-2\n"
+      "[track a]\n0 0 4.7 0 0 0 0\n4 0 4.7 0 0 0 0\n5 8 16 0 0 0 0\n6 8 16 0 -75 0 0\n"
+      "9 8 16 0 -75 0 0\n");
+  World<R> w;
+  ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
+  const DyeState& y = *w.dyes();
+  ASSERT_EQ(y.count, 4);
+  RunChecked(w, 9 * 60);
+  if (::testing::Test::HasFatalFailure()) return;
+  // Part poured, part left. The taps landed at x = -1 (dyes 0 and 2) and +1 (1 and 3), at
+  // z = -1 and +1, and the glass pours towards +x: each glass holds the two dyes of one x
+  // alike (the pour does not favour a dye for its index), and the poured glass more of the
+  // +x pair than what was left.
+  ASSERT_GT(w.container(1).volume_ul, 50000);
+  ASSERT_GT(w.container(0).volume_ul, 20000);
+  double share[2][4];
+  for (int g = 0; g < 2; ++g) {
+    double total = 0;
+    for (int d = 0; d < 4; ++d) total += static_cast<double>(y.container[g * 4 + d]);
+    for (int d = 0; d < 4; ++d) share[g][d] = static_cast<double>(y.container[g * 4 + d]) / total;
+    std::printf("%s: glass %d (%.1f mL): shares of the four dyes %.3f %.3f %.3f %.3f\n",
+                RealName<R>(), g, static_cast<double>(w.container(g).volume_ul) / 1000.0,
+                share[g][0], share[g][1], share[g][2], share[g][3]);
+    EXPECT_NEAR(share[g][0], share[g][2], 0.02) << "glass " << g;
+    EXPECT_NEAR(share[g][1], share[g][3], 0.02) << "glass " << g;
+  }
+  EXPECT_GT(share[1][1] + share[1][3], share[0][1] + share[0][3]);
 }
 
 // A point release on a wide shallow tank spreads as sigma^2 = sigma0^2 + 4 D t over the

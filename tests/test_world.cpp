@@ -165,11 +165,11 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
     uint64_t hash;
   };
   static constexpr Pin kPins[] = {
-      {"lab", UINT64_C(0x64c75250b47919c0)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
+      {"lab", UINT64_C(0xc21b7d528f90ea86)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
       {"slosh", UINT64_C(0x41d1500438bdd357)},      {"ripple", UINT64_C(0x3fa3bb8812c32de5)},
-      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0xca79476b09df5452)},
+      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0xec90a301c9d0927e)},
   };
   static SceneDesc desc;
   static World<Fixed> w;

@@ -13,7 +13,7 @@ const char kDyeMix[] =
 #
 # The mixing glass (r 3 at the bottom, 4 at the rim, h 10) holds 120 mL of yellow water
 # (1-cm transmittance 1 0.9 0.1). The tap pours 60 mL of blue (0.1 0.2 1) 2 cm to the -x
-# side of its axis from t = 0 to 1.5 s. The plume spreads (dye_diffusion 0.5 cm^2/s, the
+# side of its axis from t = 0 to 1.5 s. The plume spreads (dye_diffusion 1 cm^2/s, the
 # default); at 5 s the glass is lifted over the third glass and tipped towards +x, and the
 # third glass fills with what pours from its rim. Two parts of yellow to one of blue give
 # T1^(2/3) T2^(1/3) per channel, once mixed: (0.46, 0.54, 0.22), a yellowish green.

@@ -66,7 +66,8 @@ struct Section {
     if (c.shape == Shape::kFrustum) {
       const R rb = FromE6<R>(c.radius_bottom.e6), rt = FromE6<R>(c.radius_top.e6);
       if (!(rho > rb) || !(rt > rb)) return base;
-      return base + h * Min(FromInt<R>(1), (rho - rb) / (rt - rb));
+      if (!(rho - rb < rt - rb)) return base + h;  // beyond the rim's radius (and no division)
+      return base + h * ((rho - rb) / (rt - rb));
     }
     if (c.shape == Shape::kProfile && c.profile_count > 1) {
       for (int k = 0; k + 1 < c.profile_count; ++k) {
@@ -214,9 +215,14 @@ void WorldPhases<R>::DyeArrive(W& w, int i, const Crossing<R>* at, int64_t ul,
     return;
   }
   if (w.containers_[i].volume_ul <= 0) {
-    // Into an empty container: all of it is what arrived.
+    // Into an empty container: all of it is what arrived (and nothing else is pending).
     DyeField_Fill(*f, moved, ul);
     f->asleep = true;
+    if (f->any_pending) {
+      const int rows = f->n * f->n * (2 + k);
+      for (int q = 0; q < rows; ++q) f->pending[q] = 0;
+      f->any_pending = false;
+    }
     return;
   }
   if (f->asleep) {
@@ -256,8 +262,9 @@ bool WorldPhases<R>::DyeDepart(W& w, int i, const Crossing<R>* at, int64_t ul, i
   }
   // The composition of the top cell of the column there (the surface is what pours).
   const Vec3<R> p = c.rotation.TransposeMul(at->point - c.pose.position);
-  const typename DyeStore<R>::type* top =
-      f->c + static_cast<size_t>(DyeField_ColumnAt(*f, p.x, p.z)) * k;
+  const int col = DyeField_ColumnAt(*f, p.x, p.z);
+  if (!(f->share[col] > R())) return false;  // no liquid there at the last update: the mean
+  const typename DyeStore<R>::type* top = f->c + static_cast<size_t>(col) * k;
   for (int d = 0; d < k; ++d)
     moved[d] = Min(have[d], DyeMath<R>::Part(DyeMath<R>::Load(top[d]), ul));
   return true;

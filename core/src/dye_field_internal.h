@@ -55,6 +55,8 @@ struct DyeMath {
   }
   /// a / den for 0 <= a <= den, den >= 1.
   static C Weight(C a, C den) { return a / den; }
+  /// 1 / t for a concentration t in (0, 2].
+  static C Inverse(C t) { return FromInt<R>(1) / t; }
 };
 template <>
 struct DyeMath<Fixed> {
@@ -84,6 +86,8 @@ struct DyeMath<Fixed> {
   }
   // a (below 2^41) over den (at least 2^30), to 2^-30 within 2^-20 of den's precision.
   static C Weight(C a, C den) { return (a << 20) / (den >> 10); }
+  // 1 / t in Q2.30 for t in (0, 2^31]: 2^60 / t.
+  static C Inverse(C t) { return t > 0 ? (C{1} << 60) / t : One(); }
 };
 
 /// A concentration amount / volume in [0, 1] (0 for no volume).

@@ -130,8 +130,12 @@ void Swirl(DyeField<R>& f, const WaveField<R>& w, R dt) {
   const int n = f.n, k = f.count, cells = n * n;
   const R one = FromInt<R>(1), half = Lit<R>(0.5), limit = Lit<R>(0.5);
   const R turn = w.omega * dt;
-  const R core_x = w.core / f.cell_x;  // in columns (cm^2 may pass Q16.16's range)
-  const R core2 = core_x * core_x;
+  // Lengths in the longer column side u (cm^2 may pass Q16.16's range; a box's columns need
+  // not be square): a column's centre lies within n/2 of the axis, the core within n.
+  const R u = Max(f.cell_x, f.cell_z);
+  const R sx = f.cell_x / u, sz = f.cell_z / u;
+  const R core_u = Min(w.core / u, FromInt<R>(n));
+  const R core2 = core_u * core_u;
   using M = DyeMath<R>;
   using C = typename M::C;
   for (int l = 0; l < f.layers; ++l) {
@@ -141,16 +145,16 @@ void Swirl(DyeField<R>& f, const WaveField<R>& w, R dt) {
       for (int i = 0; i < n; ++i) {
         const int at = j * n + i;
         if (!(f.share[at] > R())) continue;
-        const R x = FromRatio<R>(2 * i + 1 - n, 2), z = FromRatio<R>(2 * j + 1 - n, 2);
+        const R x = FromRatio<R>(2 * i + 1 - n, 2) * sx, z = FromRatio<R>(2 * j + 1 - n, 2) * sz;
         const R r2 = x * x + z * z;
         const R phi = Clamp(r2 < core2 ? turn : turn * (core2 / Max(r2, one)), -limit, limit);
         const R cs = one - phi * phi * half, sn = phi - phi * phi * phi / FromInt<R>(6);
-        // The departure point (in columns from the grid's corner).
-        const R dx = x * cs - z * sn + FromInt<R>(n) * half - half;
-        const R dz = x * sn + z * cs + FromInt<R>(n) * half - half;
+        // The departure point, in columns from the grid's corner.
+        const R dx = (x * cs - z * sn) / sx + FromInt<R>(n) * half - half;
+        const R dz = (x * sn + z * cs) / sz + FromInt<R>(n) * half - half;
         const R top = FromInt<R>(n - 1);
         const R cx = Clamp(dx, R(), top), cz = Clamp(dz, R(), top);
-        const int i0 = Min(ToIndex(cx), n - 2 < 0 ? 0 : n - 2), j0 = Min(ToIndex(cz), n - 2);
+        const int i0 = Min(ToIndex(cx), n - 2), j0 = Min(ToIndex(cz), n - 2);
         const R tx = cx - FromInt<R>(i0), tz = cz - FromInt<R>(j0);
         const int corner[4] = {j0 * n + i0, j0 * n + i0 + 1, (j0 + 1) * n + i0,
                                (j0 + 1) * n + i0 + 1};
@@ -259,39 +263,67 @@ void Diffuse(DyeField<R>& f, R dt) {
   }
 }
 
-// 5. Scaled to the container's exact amounts (a scale keeps clear water clear); returns
-// the largest difference of any cell from the mean.
+// 5. Scaled to the container's exact amounts (a scale, so that clear water stays clear),
+// with the clear water as one more component: each cell's dyes and clear water are then
+// made to add up to 1 again, so no cell holds more dye than liquid. Columns that hold no
+// liquid now take the mean (what they held when they went dry is not the container's any
+// more: a tipped glass refills them, and pours from them). Returns the largest difference
+// of any cell from the mean.
 template <class R>
 typename DyeMath<R>::C Renormalise(DyeField<R>& f, const int64_t* have, int64_t volume_ul) {
   using M = DyeMath<R>;
   using C = typename M::C;
   const int cells = f.n * f.n, k = f.count;
+  const size_t stride = static_cast<size_t>(cells) * k;
   const R per_layer = FromInt<R>(1) / FromInt<R>(f.layers);
-  C spread = M::Zero();
-  for (int d = 0; d < k; ++d) {
-    const C target = DyeField_Mean<R>(have[d], volume_ul);
-    C implied = M::Zero();
-    for (int at = 0; at < cells; ++at) {
-      if (!(f.share[at] > R())) continue;
-      C column = M::Zero();
-      for (int l = 0; l < f.layers; ++l) {
-        column += M::Load(f.c[(static_cast<size_t>(l) * cells + at) * k + d]);
-      }
-      implied += M::Mul(column, f.share[at] * per_layer);
-    }
-    if (!(implied * 16 > target) || !(implied > M::Zero())) {
-      // The grid has (nearly) none of a dye the container holds: spread it alike.
-      for (int q = 0; q < cells * f.layers; ++q) f.c[q * k + d] = M::Save(target);
-      continue;
-    }
-    const R scale = M::Scale(target, implied);
+  const C one = M::One();
+  // Component k is the clear water: 1 less the cell's dyes.
+  C target[kMaxDyes + 1], implied[kMaxDyes + 1] = {};
+  int64_t held = 0;
+  for (int d = 0; d < k; ++d) target[d] = DyeField_Mean<R>(have[d], volume_ul), held += have[d];
+  target[k] = DyeField_Mean<R>(volume_ul - held, volume_ul);
+  for (int at = 0; at < cells; ++at) {
+    if (!(f.share[at] > R())) continue;
+    C column[kMaxDyes + 1] = {};
     for (int l = 0; l < f.layers; ++l) {
-      for (int at = 0; at < cells; ++at) {
-        if (!(f.share[at] > R())) continue;
-        typename DyeStore<R>::type& c = f.c[(static_cast<size_t>(l) * cells + at) * k + d];
-        const C v = Min(M::One(), M::Mul(M::Load(c), scale));
-        c = M::Save(v);
-        spread = Max(spread, M::Abs(v - target));
+      const typename DyeStore<R>::type* cell = f.c + l * stride + static_cast<size_t>(at) * k;
+      C dyed = M::Zero();
+      for (int d = 0; d < k; ++d) {
+        const C c = M::Load(cell[d]);
+        column[d] += c, dyed += c;
+      }
+      column[k] += Max(M::Zero(), one - dyed);
+    }
+    for (int d = 0; d <= k; ++d) implied[d] += M::Mul(M::Mul(column[d], f.share[at]), per_layer);
+  }
+  // Each component's scale; one the grid has (nearly) none of is spread alike.
+  R scale[kMaxDyes + 1];
+  bool alike[kMaxDyes + 1];
+  for (int d = 0; d <= k; ++d) {
+    alike[d] = !(implied[d] * 16 > target[d]) || !(implied[d] > M::Zero());
+    scale[d] = alike[d] ? R() : M::Scale(target[d], implied[d]);
+  }
+  C spread = M::Zero();
+  for (int l = 0; l < f.layers; ++l) {
+    for (int at = 0; at < cells; ++at) {
+      typename DyeStore<R>::type* cell = f.c + l * stride + static_cast<size_t>(at) * k;
+      if (!(f.share[at] > R())) {
+        for (int d = 0; d < k; ++d) cell[d] = M::Save(target[d]);
+        continue;
+      }
+      C v[kMaxDyes + 1], dyed = M::Zero(), total = M::Zero();
+      for (int d = 0; d < k; ++d) {
+        const C c = M::Load(cell[d]);
+        v[d] = alike[d] ? target[d] : M::Mul(c, scale[d]);
+        dyed += c;
+      }
+      v[k] = alike[k] ? target[k] : M::Mul(Max(M::Zero(), one - dyed), scale[k]);
+      for (int d = 0; d <= k; ++d) total += v[d];
+      const C inverse = total > M::Zero() ? M::Inverse(total) : one;
+      for (int d = 0; d < k; ++d) {
+        const C c = total > M::Zero() ? Clamp(M::Mul2(v[d], inverse), M::Zero(), one) : target[d];
+        cell[d] = M::Save(c);
+        spread = Max(spread, M::Abs(c - target[d]));
       }
     }
   }

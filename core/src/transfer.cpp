@@ -53,6 +53,31 @@ struct DyeRow {
   }
 };
 
+// Adds (sign 1) or takes (sign -1) `units` to or from amounts[0..k), in proportion to
+// weights[0..k) (which sum to at least `units`), largest remainder first: exact, and never
+// taking more of a dye than its weight.
+void Share(int64_t* amounts, const int64_t* weights, int k, int64_t units, int sign) {
+  int64_t total = 0;
+  for (int d = 0; d < k; ++d) total += weights[d];
+  if (total <= 0 || units <= 0) return;
+  int64_t part[kMaxDyes], rest[kMaxDyes], given = 0;
+  for (int d = 0; d < k; ++d) {
+    // units <= total <= 2e9 (the volume's limit) and weights as much: the product fits.
+    part[d] = weights[d] * units / total;
+    rest[d] = weights[d] * units % total;
+    given += part[d];
+  }
+  while (given < units) {
+    int best = -1;
+    for (int d = 0; d < k; ++d) {
+      if (part[d] < weights[d] && (best < 0 || rest[d] > rest[best])) best = d;
+    }
+    if (best < 0) break;
+    ++part[best], ++given, rest[best] = -1;
+  }
+  for (int d = 0; d < k; ++d) amounts[d] += sign * part[d];
+}
+
 }  // namespace
 
 template <class R>
@@ -103,15 +128,17 @@ void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul, const Cros
     // Never more dye than liquid, in what leaves nor in what stays: rounding (floors of
     // shares that add up to the whole, concentrations that add up to about 1) moves a unit
     // from one to the other. Both hold together because amounts never exceed the volume.
+    // The unit is shared out in proportion (to what each dye moves, or has left), so no dye
+    // takes it because of its index.
     for (int d = 0; d < k; ++d) sum += moved[d];
-    for (int d = 0; d < k && sum > ul; ++d) {
-      const int64_t cut = Min(moved[d], sum - ul);
-      moved[d] -= cut, sum -= cut;
-    }
-    int64_t excess = held - sum - (a.volume - ul);
-    for (int d = 0; d < k && excess > 0; ++d) {
-      const int64_t more = Min(have[d] - moved[d], excess);
-      moved[d] += more, excess -= more;
+    if (sum > ul) Share(moved, moved, k, sum - ul, -1);
+    sum = 0;
+    for (int d = 0; d < k; ++d) sum += moved[d];
+    const int64_t excess = held - sum - (a.volume - ul);
+    if (excess > 0) {
+      int64_t left[kMaxDyes] = {};
+      for (int d = 0; d < k; ++d) left[d] = have[d] - moved[d];
+      Share(moved, left, k, excess, 1);
     }
     for (int d = 0; d < k; ++d) a.Add(d, -moved[d]);
   }

@@ -78,6 +78,9 @@ uint64_t World<R>::StateHash() const {
       const DyeField<R>* f = containers_[i].dye_field;
       if (f == nullptr) continue;
       h.AddU8(f->asleep ? 1 : 0);
+      h.AddU8(f->any_pending ? 1 : 0);
+      h.AddI64(f->since_update);
+      for (int q = 0; q < f->n * f->n * (2 + k) && f->any_pending; ++q) h.AddI64(f->pending[q]);
       for (int q = 0; q < f->n * f->n * f->layers * k; ++q) AddConcentration(&h, f->c[q]);
     }
   }

@@ -41,7 +41,8 @@ constexpr int kDyeSweepsMax = 16;
 constexpr int kDyeSweepsDefault = 2;  ///< `[scene] dye_sweeps`
 /// `[scene] dye_diffusion`, cm^2/s x 10^6: 1 cm^2/s. Molecular diffusion of a dye is about
 /// 1e-5 cm^2/s; this stands for that plus the mixing a pour's plunge and its currents cause
-/// (a plume widening to a glass's width in about 10 s, as poured dye does).
+/// (a plume widening to a glass's width, sigma of 3 cm, in about 2 s, as a poured stream's colour
+/// does).
 constexpr int64_t kDyeDiffusionDefaultE6 = 1000000;
 /// `[scene] dye_hz`: updates of the grids a second (the step rate if it is higher).
 constexpr int kDyeHzDefault = 15;
