@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdarg>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 
 #include "platform/common/cli.h"
+#include "shizuku/scene.h"
 
 namespace shizuku {
 namespace bench {
@@ -150,6 +152,26 @@ void ParseOptions(int argc, char** argv, const char* allowed, const char* comman
     }
   }
   if (cl.operand_count() > 0) cl.Fail("unexpected argument '%s'", cl.operand(0));
+}
+
+std::string Signed(double v) {
+  return std::isnan(v) ? std::string("none") : Fmt("%+.3g", v);
+}
+
+std::string FeaturesText(uint32_t f) {
+  const struct {
+    uint32_t bit;
+    const char* name;
+  } names[] = {{kFeatureSplash, "splash"},
+               {kFeatureWaves, "waves"},
+               {kFeatureColor, "color"},
+               {kFeatureVortex, "vortex"},
+               {kFeatureFlows, "flows"}};
+  std::string s;
+  for (const auto& n : names) {
+    if ((f & n.bit) != 0) s += (s.empty() ? "" : " ") + std::string(n.name);
+  }
+  return s.empty() ? "none" : s;
 }
 
 std::string Fmt(const char* fmt, ...) {

@@ -139,6 +139,10 @@ void ParseOptions(int argc, char** argv, const char* allowed, const char* comman
 
 /// printf into a std::string.
 std::string Fmt(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+/// A signed figure to 3 digits ("+1.23"), "none" for NaN.
+std::string Signed(double v);
+/// A scene's features as its `features` line names them ("splash waves color"; "none").
+std::string FeaturesText(uint32_t features);
 /// Creates a directory and its parents (like mkdir -p); false on failure.
 bool MakeDirs(const std::string& dir);
 

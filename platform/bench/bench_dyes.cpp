@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/bench/bench_measure.h"
 #include "platform/bench/bench_models.h"
 #include "platform/bench/bench_svg.h"
 #include "render_gles/render_dyes.h"
@@ -110,48 +111,21 @@ std::unique_ptr<SceneDesc> WithKnobs(const SceneDesc& desc, const DyeKnobs& k, b
 
 // ---- cost -----------------------------------------------------------------------------------
 
-struct Timed {
-  std::vector<double> core_us;   ///< World::Step
-  std::vector<double> total_us;  ///< World::Step + the draw mesh
-};
-
-template <class R>
-Timed TimeRun(const SceneDesc& desc) {
-  static WorldBox<R> box;
-  box.Init(desc);
-  World<R>& w = box.world;
-  MeshBuffer& mesh = SharedMesh();
-  const int64_t steps = SceneSteps(desc);
-  Timed t;
-  t.core_us.reserve(static_cast<size_t>(steps));
-  t.total_us.reserve(static_cast<size_t>(steps));
-  for (int64_t s = 0; s < steps; ++s) {
-    const int64_t t0 = MonotonicNs();
-    w.Step();
-    const int64_t t1 = MonotonicNs();
-    BuildDrawMesh(w, &mesh);
-    const int64_t t2 = MonotonicNs();
-    t.core_us.push_back(static_cast<double>(t1 - t0) / 1000.0);
-    t.total_us.push_back(static_cast<double>(t2 - t0) / 1000.0);
-  }
-  return t;
-}
-
 /// Every variant's run in interleaved rounds (the order reversed every other round) after one
 /// warm-up run each; each variant's per-step medians over the rounds (StepwiseMedian).
-std::vector<Timed> Interleaved(int variants, int rounds, const std::function<Timed(int)>& time) {
+std::vector<Timing> Interleaved(int variants, int rounds, const std::function<Timing(int)>& time) {
   std::vector<std::vector<std::vector<double>>> core(static_cast<size_t>(variants));
   std::vector<std::vector<std::vector<double>>> total(static_cast<size_t>(variants));
   for (int i = 0; i < variants; ++i) time(i);  // warm-up
   for (int r = 0; r < rounds; ++r) {
     for (int k = 0; k < variants; ++k) {
       const int i = r % 2 == 0 ? k : variants - 1 - k;
-      Timed t = time(i);
+      Timing t = time(i);
       core[static_cast<size_t>(i)].push_back(std::move(t.core_us));
       total[static_cast<size_t>(i)].push_back(std::move(t.total_us));
     }
   }
-  std::vector<Timed> m(static_cast<size_t>(variants));
+  std::vector<Timing> m(static_cast<size_t>(variants));
   for (size_t i = 0; i < m.size(); ++i) {
     m[i].core_us = StepwiseMedian(core[i]);
     m[i].total_us = StepwiseMedian(total[i]);
@@ -436,28 +410,8 @@ struct Row {
   Awake awake;
 };
 
-std::string Signed(double v) {
-  return std::isnan(v) ? std::string("none") : Fmt("%+.3g", v);
-}
 std::string Plain(double v) {
   return std::isnan(v) ? std::string("none") : Fmt("%.3g", v);
-}
-
-/// The scene's features as its `features` line names them.
-std::string FeaturesText(uint32_t f) {
-  const struct {
-    uint32_t bit;
-    const char* name;
-  } names[] = {{kFeatureSplash, "splash"},
-               {kFeatureWaves, "waves"},
-               {kFeatureColor, "color"},
-               {kFeatureVortex, "vortex"},
-               {kFeatureFlows, "flows"}};
-  std::string s;
-  for (const auto& n : names) {
-    if ((f & n.bit) != 0) s += (s.empty() ? "" : " ") + std::string(n.name);
-  }
-  return s.empty() ? "none" : s;
 }
 
 // ---- lab ------------------------------------------------------------------------------------
@@ -476,9 +430,9 @@ void Lab(const Options& o, const std::vector<Row>& rows, Report* report) {
   }
   std::unique_ptr<SceneDesc> without(new SceneDesc(*lab));
   without->features &= ~static_cast<uint32_t>(kFeatureColor);
-  const std::vector<Timed> t = Interleaved(2 * kRealCount, RoundsOf(o), [&](int i) {
+  const std::vector<Timing> t = Interleaved(2 * kRealCount, RoundsOf(o), [&](int i) {
     const SceneDesc& d = i % 2 == 0 ? *lab : *without;
-    return SHIZUKU_BENCH_AS(kReals[i / 2], TimeRun, d);
+    return SHIZUKU_BENCH_AS(kReals[i / 2], TimeScene, d, Tweak{});
   });
   report->csv +=
       "\npart,real,variant,median_us,p99_us,mean_us,core_median_us,core_mean_us,ratio_median,"
@@ -488,8 +442,8 @@ void Lab(const Options& o, const std::vector<Row>& rows, Report* report) {
              "target <= 1.5x"});
   for (int r = 0; r < kRealCount; ++r) {
     const Real real = kReals[r];
-    const Timed& a = t[static_cast<size_t>(2 * r)];
-    const Timed& b = t[static_cast<size_t>(2 * r + 1)];
+    const Timing& a = t[static_cast<size_t>(2 * r)];
+    const Timing& b = t[static_cast<size_t>(2 * r + 1)];
     const Ratio total{Median(a.total_us), Median(b.total_us), Mean(a.total_us), Mean(b.total_us)};
     const Ratio core{Median(a.core_us), Median(b.core_us), Mean(a.core_us), Mean(b.core_us)};
     const size_t bytes = SHIZUKU_BENCH_AS(real, WorldBytes, *lab);
@@ -558,9 +512,9 @@ void Dyes(const Options& o, Report* report) {
   std::vector<std::unique_ptr<SceneDesc>> descs;
   for (const Setting& s : settings) descs.push_back(WithKnobs(*mix, s.k, true));
   descs.push_back(WithKnobs(*mix, DyeKnobs(), false));
-  const std::vector<Timed> timed = Interleaved(variants, RoundsOf(o), [&](int v) {
-    return SHIZUKU_BENCH_AS(kReals[v % kRealCount], TimeRun,
-                            *descs[static_cast<size_t>(v / kRealCount)]);
+  const std::vector<Timing> timed = Interleaved(variants, RoundsOf(o), [&](int v) {
+    return SHIZUKU_BENCH_AS(kReals[v % kRealCount], TimeScene,
+                            *descs[static_cast<size_t>(v / kRealCount)], Tweak{});
   });
   const ColourTrace ref = ColourRun<double>(*WithKnobs(*mix, kReference, true));
   std::vector<Row> rows;
@@ -568,8 +522,8 @@ void Dyes(const Options& o, Report* report) {
     Row r;
     r.s = settings[static_cast<size_t>(v / kRealCount)];
     r.real = kReals[v % kRealCount];
-    const Timed& t = timed[static_cast<size_t>(v)];
-    const Timed& base = timed[static_cast<size_t>(ns * kRealCount + v % kRealCount)];
+    const Timing& t = timed[static_cast<size_t>(v)];
+    const Timing& base = timed[static_cast<size_t>(ns * kRealCount + v % kRealCount)];
     r.core_median = Median(t.core_us);
     r.core_mean = Mean(t.core_us);
     r.total_median = Median(t.total_us);

@@ -416,27 +416,6 @@ void KnobRows(const Options& o, const SceneDesc& slosh, const Knob& knob, std::v
   }
 }
 
-std::string Signed(double v) {
-  return std::isnan(v) ? std::string("none") : Fmt("%+.3g", v);
-}
-
-/// The scene's features as its `features` line names them.
-std::string FeaturesText(uint32_t f) {
-  const struct {
-    uint32_t bit;
-    const char* name;
-  } names[] = {{kFeatureSplash, "splash"},
-               {kFeatureWaves, "waves"},
-               {kFeatureColor, "color"},
-               {kFeatureVortex, "vortex"},
-               {kFeatureFlows, "flows"}};
-  std::string s;
-  for (const auto& n : names) {
-    if ((f & n.bit) != 0) s += (s.empty() ? "" : " ") + std::string(n.name);
-  }
-  return s.empty() ? "none" : s;
-}
-
 // ---- lab with and without waves ---------------------------------------------------------------
 
 /// A variant of `lab`: its waves as they are, removed, or with other knobs.
