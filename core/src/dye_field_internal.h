@@ -110,14 +110,4 @@ inline int64_t DyeField_Part<Fixed>(Fixed w, int64_t ul) {
   return w.raw() <= 0 ? 0 : (int64_t{w.raw()} * ul) >> 16;
 }
 
-/// The whole part of a non-negative R.
-template <class R>
-int ToIndex(R v) {
-  return static_cast<int>(v);
-}
-template <>
-inline int ToIndex<Fixed>(Fixed v) {
-  return v.Floor();
-}
-
 }  // namespace shizuku

@@ -129,6 +129,16 @@ constexpr R Clamp(R v, R lo, R hi) {
   return v < lo ? lo : hi < v ? hi : v;
 }
 
+/// The whole part of a non-negative R (an index into a table or a grid).
+template <class R>
+constexpr int ToIndex(R v) {
+  return static_cast<int>(v);
+}
+template <>
+constexpr int ToIndex<Fixed>(Fixed v) {
+  return v.Floor();
+}
+
 /// Cube root for the scalar types (x >= 0; 0 for x <= 0). Defined in math.cpp for Fixed,
 /// float and double.
 template <class R>
