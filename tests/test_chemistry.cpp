@@ -19,17 +19,17 @@ class Chemistry : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
 TYPED_TEST_SUITE(Chemistry, Reals, RealNames);
 
-// A solute given by its amount (µmol) in a volume (µL), as the engine will hold them.
+// A solute given by its amount (pmol) in a volume (µL), as the engine holds them.
 struct Amount {
   SoluteKind kind;
-  int64_t umol_e3;  ///< nmol: 1e-8 M in 25 L is 250 nmol
+  int64_t pmol;  ///< 1e-8 M in 25 mL is 250 pmol
   double pka;
 };
 
 template <class R>
 R PhOf(const std::vector<Amount>& mix, int64_t volume_ul) {
   std::vector<Solute<R>> t;
-  for (const Amount& a : mix) t.push_back({a.kind, a.umol_e3, Lit<R>(a.pka)});
+  for (const Amount& a : mix) t.push_back({a.kind, a.pmol, Lit<R>(a.pka)});
   return Chem_Ph(t.data(), static_cast<int>(t.size()), volume_ul);
 }
 
@@ -39,7 +39,7 @@ double ReferencePh(const std::vector<Amount>& mix, int64_t volume_ul) {
     const double h = std::pow(10.0, -ph), oh = 1e-14 / h;
     double pos = h, neg = oh;
     for (const Amount& a : mix) {
-      const double c = static_cast<double>(a.umol_e3) / (1000.0 * static_cast<double>(volume_ul));
+      const double c = static_cast<double>(a.pmol) / (1e6 * static_cast<double>(volume_ul));
       switch (a.kind) {
         case SoluteKind::kStrongAcid:
           neg += c;
@@ -76,20 +76,20 @@ TYPED_TEST(Chemistry, TheIssuesValuesWithinAHundredth) {
     double ph;
   };
   const Case cases[] = {
-      {"0.01 M HCl", {{SoluteKind::kStrongAcid, 250000, 0}}, 25000, 2.000},
-      {"1e-8 M HCl", {{SoluteKind::kStrongAcid, 250, 0}}, 25000000, 6.978},  // 25 L: 250 nmol
-      {"0.01 M NaOH", {{SoluteKind::kStrongBase, 250000, 0}}, 25000, 12.000},
-      {"0.1 M acetic acid", {{SoluteKind::kWeakAcid, 2500000, kAcetic}}, 25000, 2.881},
+      {"0.01 M HCl", {{SoluteKind::kStrongAcid, 250000000, 0}}, 25000, 2.000},
+      {"1e-8 M HCl", {{SoluteKind::kStrongAcid, 250, 0}}, 25000, 6.978},  // 25 mL: 250 pmol
+      {"0.01 M NaOH", {{SoluteKind::kStrongBase, 250000000, 0}}, 25000, 12.000},
+      {"0.1 M acetic acid", {{SoluteKind::kWeakAcid, 2500000000, kAcetic}}, 25000, 2.881},
       {"25 mL 0.1 M HCl + 24.9 mL 0.1 M NaOH",
-       {{SoluteKind::kStrongAcid, 2500000, 0}, {SoluteKind::kStrongBase, 2490000, 0}},
+       {{SoluteKind::kStrongAcid, 2500000000, 0}, {SoluteKind::kStrongBase, 2490000000, 0}},
        49900,
        3.698},
       {"25 mL 0.1 M HCl + 25.1 mL 0.1 M NaOH",
-       {{SoluteKind::kStrongAcid, 2500000, 0}, {SoluteKind::kStrongBase, 2510000, 0}},
+       {{SoluteKind::kStrongAcid, 2500000000, 0}, {SoluteKind::kStrongBase, 2510000000, 0}},
        50100,
        10.300},
       {"25 mL 0.1 M acetic acid + 25 mL 0.1 M NaOH",
-       {{SoluteKind::kWeakAcid, 2500000, kAcetic}, {SoluteKind::kStrongBase, 2500000, 0}},
+       {{SoluteKind::kWeakAcid, 2500000000, kAcetic}, {SoluteKind::kStrongBase, 2500000000, 0}},
        50000,
        8.728},
       {"pure water", {}, 1000, 7.000},
@@ -124,19 +124,19 @@ TYPED_TEST(Chemistry, RandomMixturesAgainstTheReference) {
       const SoluteKind kind = static_cast<SoluteKind>(next() % 5);
       const double log_c =
           kind == SoluteKind::kIndicator ? -5.0 : -7.0 + 7.0 * (next() % 1000) / 1000.0;
-      const int64_t nmol =
-          static_cast<int64_t>(std::pow(10.0, log_c) * 1000.0 * static_cast<double>(volume));
-      mix.push_back({kind, nmol > 0 ? nmol : 1, pkas[next() % 6]});
+      const int64_t pmol =
+          static_cast<int64_t>(std::pow(10.0, log_c) * 1e6 * static_cast<double>(volume));
+      mix.push_back({kind, pmol > 0 ? pmol : 1, pkas[next() % 6]});
     }
     if (trial % 4 == 0) {
       // Near an equivalence point, where the large terms cancel: a weak acid and a strong
       // base (or a weak base and a strong acid) of nearly the same amount.
       const bool acid = (next() & 1) != 0;
-      const int64_t nmol = mix[0].umol_e3 * 10 + 1000;
+      const int64_t pmol = mix[0].pmol * 10 + 1000000;
       mix.push_back(
-          {acid ? SoluteKind::kWeakAcid : SoluteKind::kWeakBase, nmol, acid ? 4.756 : 9.25});
+          {acid ? SoluteKind::kWeakAcid : SoluteKind::kWeakBase, pmol, acid ? 4.756 : 9.25});
       mix.push_back({acid ? SoluteKind::kStrongBase : SoluteKind::kStrongAcid,
-                     nmol + static_cast<int64_t>(next() % 3) - 1, 0});
+                     pmol + static_cast<int64_t>(next() % 3000) - 1500, 0});
     }
     const double ph = ToDouble(PhOf<R>(mix, volume));
     const double ref = ReferencePh(mix, volume);

@@ -283,6 +283,7 @@ const Builtin kBuiltins[] = {
     {"ripple", builtin::kRipple, builtin::kRippleLength},
     {"stir", builtin::kStir, builtin::kStirLength},
     {"dye-mix", builtin::kDyeMix, builtin::kDyeMixLength},
+    {"ph-lab", builtin::kPhLab, builtin::kPhLabLength},
 };
 constexpr int kBuiltinCount = static_cast<int>(sizeof kBuiltins / sizeof kBuiltins[0]);
 

@@ -12,6 +12,8 @@ extern const char kStir[];
 extern const size_t kSloshLength, kRippleLength, kStirLength;
 extern const char kDyeMix[];
 extern const size_t kDyeMixLength;
+extern const char kPhLab[];
+extern const size_t kPhLabLength;
 
 }  // namespace builtin
 }  // namespace shizuku

@@ -56,25 +56,25 @@ R Chem_Softplus10(R x) {
 
 template <class R>
 R Chem_Ph(const Solute<R>* solutes, int count, int64_t volume_ul) {
-  const int64_t per_litre = 1000 * (volume_ul > 0 ? volume_ul : 1);  // nmol / this = mol/L
+  const int64_t per_litre = 1000000 * (volume_ul > 0 ? volume_ul : 1);  // pmol / this = mol/L
   // log10 P - log10 N at pH: decreasing in pH.
   auto balance = [&](R ph) {
     R pos = -ph, neg = ph - FromInt<R>(kPkw);  // [H3O+], [OH-]
-    int64_t net = 0;                           // exact: cations less anions, nmol
+    int64_t net = 0;                           // exact: cations less anions, pmol
     for (int k = 0; k < count; ++k) {
       const Solute<R>& s = solutes[k];
-      if (s.nmol <= 0) continue;
-      const R log_c = Chem_Log10Ratio<R>(s.nmol, per_litre);
+      if (s.pmol <= 0) continue;
+      const R log_c = Chem_Log10Ratio<R>(s.pmol, per_litre);
       switch (s.kind) {
         case SoluteKind::kStrongAcid:
-          net -= s.nmol;
+          net -= s.pmol;
           break;
         case SoluteKind::kStrongBase:
-          net += s.nmol;
+          net += s.pmol;
           break;
         case SoluteKind::kWeakBase:
           if (ph < s.pka) {  // BH+ = c - B, B = c / (1 + 10^(pKa - pH))
-            net += s.nmol;
+            net += s.pmol;
             neg = LogSum(neg, log_c - Chem_Softplus10(s.pka - ph));
           } else {  // BH+ = c / (1 + 10^(pH - pKa))
             pos = LogSum(pos, log_c - Chem_Softplus10(ph - s.pka));
@@ -82,7 +82,7 @@ R Chem_Ph(const Solute<R>* solutes, int count, int64_t volume_ul) {
           break;
         default:             // weak acids and indicators
           if (ph > s.pka) {  // A- = c - HA, HA = c / (1 + 10^(pH - pKa))
-            net -= s.nmol;
+            net -= s.pmol;
             pos = LogSum(pos, log_c - Chem_Softplus10(ph - s.pka));
           } else {  // A- = c / (1 + 10^(pKa - pH))
             neg = LogSum(neg, log_c - Chem_Softplus10(s.pka - ph));

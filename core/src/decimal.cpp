@@ -15,7 +15,7 @@ int DigitOf(char c) {
 
 }  // namespace
 
-DecimalResult Decimal_Parse(const char* p, size_t n, int64_t* out) {
+DecimalResult Decimal_ParseScaled(const char* p, size_t n, int digits10, int64_t* out) {
   size_t i = 0;
   bool negative = false;
   if (i < n && (p[i] == '+' || p[i] == '-')) {
@@ -73,7 +73,7 @@ DecimalResult Decimal_Parse(const char* p, size_t n, int64_t* out) {
     *out = 0;
     return DecimalResult::kOk;
   }
-  const int64_t shift = exp10 + 6;  // value x 10^6 = m x 10^shift
+  const int64_t shift = exp10 + digits10;  // value x 10^digits10 = m x 10^shift
   uint64_t v = m;
   if (shift >= 0) {
     for (int64_t k = 0; k < shift; ++k) {
@@ -99,6 +99,10 @@ DecimalResult Decimal_Parse(const char* p, size_t n, int64_t* out) {
   if (v > static_cast<uint64_t>(INT64_MAX)) return DecimalResult::kTooBig;
   *out = negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v);
   return DecimalResult::kOk;
+}
+
+DecimalResult Decimal_Parse(const char* p, size_t n, int64_t* out) {
+  return Decimal_ParseScaled(p, n, 6, out);
 }
 
 }  // namespace shizuku

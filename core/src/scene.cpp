@@ -47,6 +47,7 @@ bool Reader::Run() {
   }
   if (!EndSection()) return false;
   if (!BindTracks()) return false;
+  if (!BindSpecies()) return false;
   if ((out_->features & kFeatureColor) != 0) {
     const int dyes = Dyes_Collect(*out_, nullptr);
     if (dyes > kMaxDyes) {
@@ -163,16 +164,22 @@ bool Reader::Header(Str s) {
     return Begin(Section::kScene, "scene", nullptr);
   }
   const bool container = Eq(word, "container"), source = Eq(word, "source"), rod = Eq(word, "rod"),
-             track = Eq(word, "track");
-  if (!container && !source && !rod && !track) {
+             track = Eq(word, "track"), species = Eq(word, "species");
+  if (!container && !source && !rod && !track && !species) {
     TextBuilder d = Detail();
     if (const char* guess = Suggest(word, kSectionWords, kSectionWordCount)) {
       d.Text("did you mean [").Text(guess).Text("]? ");
     }
-    d.Text("sections are [scene], [container NAME], [source NAME], [rod NAME] and [track NAME]");
+    d.Text(
+        "sections are [scene], [container NAME], [source NAME], [rod NAME], [track NAME] and "
+        "[species NAME]");
     return Fail(SceneError::kUnknownSection, line_, word, true);
   }
-  const char* kind = container ? "container" : source ? "source" : rod ? "rod" : "track";
+  const char* kind = container ? "container"
+                     : source  ? "source"
+                     : rod     ? "rod"
+                     : track   ? "track"
+                               : "species";
   if (rest.n == 0) {
     Detail().Text("a [").Text(kind).Text("] needs a name: [").Text(kind).Text(" NAME]");
     return FailSection(SceneError::kBadName, line_, kind);
@@ -184,6 +191,7 @@ bool Reader::Header(Str s) {
     return FailSection(SceneError::kBadName, line_, kind);
   }
   if (track) return BeginTrack(rest);
+  if (species) return BeginSpecies(rest);
   for (int i = 0; i < out_->container_count; ++i) {
     if (Eq(rest, out_->containers[i].name)) {
       Detail()
@@ -277,6 +285,29 @@ bool Reader::BeginTrack(Str name) {
   return Begin(Section::kTrack, "track", t.name);
 }
 
+bool Reader::BeginSpecies(Str name) {
+  for (int i = 0; i < out_->species_count; ++i) {
+    if (Eq(name, out_->species[i].name)) {
+      Detail()
+          .Text("[species ")
+          .Text(name.p, name.n)
+          .Text("] is on line ")
+          .Int(out_->species[i].line);
+      return FailSection(SceneError::kDuplicateName, line_, "species");
+    }
+  }
+  if (out_->species_count >= kMaxSpecies) {
+    Detail().Text("this build holds at most ").Int(kMaxSpecies).Text(" species in one scene");
+    return FailSection(SceneError::kTooMany, line_, "species");
+  }
+  index_ = out_->species_count++;
+  SpeciesDesc& sp = out_->species[index_];
+  CopyTo(sp.name, sizeof sp.name, name);
+  sp.color_acid = sp.color_base = Rgba{{kE6}, {kE6}, {kE6}, {kE6}};
+  sp.line = line_;
+  return Begin(Section::kSpecies, "species", sp.name);
+}
+
 bool Reader::Begin(Section kind, const char* word, const char* name) {
   kind_ = kind;
   header_line_ = line_;
@@ -311,10 +342,12 @@ bool Reader::KeyValue(Str s) {
   const KeyInfo* keys = kind_ == Section::kScene       ? kSceneKeys
                         : kind_ == Section::kContainer ? kContainerKeys
                         : kind_ == Section::kRod       ? kRodKeys
+                        : kind_ == Section::kSpecies   ? kSpeciesKeys
                                                        : kSourceKeys;
   const int count = kind_ == Section::kScene       ? static_cast<int>(kSkCount)
                     : kind_ == Section::kContainer ? static_cast<int>(kCkCount)
                     : kind_ == Section::kRod       ? static_cast<int>(kRkCount)
+                    : kind_ == Section::kSpecies   ? static_cast<int>(kSpCount)
                                                    : static_cast<int>(kSoCount);
   int id = -1;
   for (int i = 0; i < count && id < 0; ++i) {
@@ -345,6 +378,8 @@ bool Reader::KeyValue(Str s) {
       return ContainerValue(id, key, value);
     case Section::kRod:
       return RodValue(id, key, value);
+    case Section::kSpecies:
+      return SpeciesValue(id, key, value);
     default:
       return SourceValue(id, key, value);
   }
@@ -450,6 +485,8 @@ bool Reader::EndSection() {
       return true;
     case Section::kRod:
       return EndRod();
+    case Section::kSpecies:
+      return EndSpecies();
     case Section::kTrack:
       if (tracks_[index_].count == 0) {
         Detail().Text("a [track] needs at least one row \"t x y z theta phi psi\"");

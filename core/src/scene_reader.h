@@ -178,7 +178,7 @@ int64_t InnerCapacityUl(const ContainerDesc& c);
 
 // ---- What each section accepts ----------------------------------------------------------
 
-enum class Section : uint8_t { kNone, kScene, kContainer, kSource, kRod, kTrack };
+enum class Section : uint8_t { kNone, kScene, kContainer, kSource, kRod, kTrack, kSpecies };
 
 /// A key whose value is numbers (count > 0), or words / a special list (count == 0).
 struct KeyInfo {
@@ -240,6 +240,7 @@ enum ContainerKey {
   kCkVolume,
   kCkColor,
   kCkMovable,
+  kCkSolution,
   kCkCount
 };
 inline constexpr int64_t kMinSize = kE6 / 10, kMaxSize = 200 * kE6;  // 0.1..200 cm
@@ -258,6 +259,7 @@ inline constexpr KeyInfo kContainerKeys[kCkCount] = {
     {"volume", 1, false, 0, kMaxCapacityUl / 1000 * kE6, nullptr},
     {"color", 4, false, 0, kE6, "r g b a"},
     {"movable", 0, false, 0, 0, nullptr},
+    {"solution", 0, false, 0, 0, nullptr},
 };
 /// Keys that give a container's dimensions; which of them a shape takes.
 inline constexpr uint32_t kDimensionKeys = (1u << kCkRadius) | (1u << kCkRadiusBottom) |
@@ -278,14 +280,27 @@ inline constexpr const char* kShapeNeeds[kShapeCount] = {
     "a profile needs profile = z r, z r, ... (from the bottom up)",
 };
 
-enum SourceKey { kSoPosition, kSoRate, kSoVelocity, kSoColor, kSoOpen, kSoCount };
+enum SourceKey { kSoPosition, kSoRate, kSoVelocity, kSoColor, kSoOpen, kSoSolution, kSoCount };
 inline constexpr KeyInfo kSourceKeys[kSoCount] = {
     {"position", 3, false, -10000 * kE6, 10000 * kE6, "x y z"},
     {"rate", 1, false, 0, 5000 * kE6, nullptr},
     {"velocity", 3, false, -kMaxSpeedCmS* kE6, kMaxSpeedCmS* kE6, "x y z"},
     {"color", 4, false, 0, kE6, "r g b a"},
     {"open", 0, false, 0, 0, nullptr},
+    {"solution", 0, false, 0, 0, nullptr},
 };
+
+/// [species NAME] (CONTRACT.md, with `chemistry`): a species beyond the built-ins.
+enum SpeciesKey { kSpKind, kSpPka, kSpColorAcid, kSpColorBase, kSpCount };
+inline constexpr KeyInfo kSpeciesKeys[kSpCount] = {
+    {"kind", 0, false, 0, 0, nullptr},
+    {"pka", 1, false, -10 * kE6, 30 * kE6, nullptr},
+    {"color_acid", 0, false, 0, kE6, "r g b [a]"},
+    {"color_base", 0, false, 0, kE6, "r g b [a]"},
+};
+inline constexpr int kSpeciesKindCount = 5;
+inline constexpr const char* kSpeciesKindWords[kSpeciesKindCount] = {
+    "strong_acid", "strong_base", "weak_acid", "weak_base", "indicator"};
 
 /// [rod NAME] (CONTRACT.md): a stirring rod, a solid cylinder; radius 0.05..20 cm.
 enum RodKey { kRkRadius, kRkLength, kRkPosition, kRkTilt, kRkHeading, kRkMovable, kRkCount };
@@ -302,7 +317,8 @@ inline constexpr int kMaxSectionKeys = static_cast<int>(kSkCount) > static_cast<
                                            ? static_cast<int>(kSkCount)
                                            : static_cast<int>(kCkCount);
 static_assert(static_cast<int>(kRkCount) <= kMaxSectionKeys &&
-                  static_cast<int>(kSoCount) <= kMaxSectionKeys,
+                  static_cast<int>(kSoCount) <= kMaxSectionKeys &&
+                  static_cast<int>(kSpCount) <= kMaxSectionKeys,
               "the scene's or the container's keys are the most of any section");
 static_assert(kMaxSectionKeys <= 32, "seen_ holds one bit per key");
 
@@ -318,14 +334,20 @@ inline constexpr KeyInfo kTrackColumn[kTrackColumns] = {
 };
 
 inline constexpr const char* kModelWords[] = {"key", "conventional"};
-inline constexpr const char* kFeatureWords[] = {"splash", "waves", "color",
-                                                "vortex", "flows", "none"};
-inline constexpr uint32_t kFeatureBits[] = {kFeatureSplash, kFeatureWaves, kFeatureColor,
-                                            kFeatureVortex, kFeatureFlows, 0u};
+inline constexpr int kFeatureWordCount = 7;
+inline constexpr const char* kFeatureWords[kFeatureWordCount] = {
+    "splash", "waves", "color", "vortex", "flows", "chemistry", "none"};
+inline constexpr uint32_t kFeatureBits[kFeatureWordCount] = {kFeatureSplash,
+                                                             kFeatureWaves,
+                                                             kFeatureColor,
+                                                             kFeatureVortex,
+                                                             kFeatureFlows,
+                                                             kFeatureChemistry | kFeatureColor,
+                                                             0u};
 inline constexpr const char* kBoolWords[] = {"yes", "no", "true", "false", "1", "0"};
-inline constexpr int kSectionWordCount = 5;
+inline constexpr int kSectionWordCount = 6;
 inline constexpr const char* kSectionWords[kSectionWordCount] = {"scene", "container", "source",
-                                                                 "rod", "track"};
+                                                                 "rod",   "track",     "species"};
 
 inline constexpr int64_t kMaxOpenTime = 86400 * kE6;
 inline constexpr Rgba kWaterColor = {{800000}, {900000}, {1000000}, {350000}};
@@ -386,6 +408,7 @@ class Reader {
   bool Line(Str s);
   bool Header(Str s);
   bool BeginTrack(Str name);
+  bool BeginSpecies(Str name);
   bool Begin(Section kind, const char* word, const char* name);
   bool KeyValue(Str s);
 
@@ -405,6 +428,13 @@ class Reader {
   bool Profile(ContainerDesc& c, Str key, Str value);
   bool SourceValue(int id, Str key, Str value);
   bool RodValue(int id, Str key, Str value);
+  bool SpeciesValue(int id, Str key, Str value);
+
+  /// solution = SPECIES MOLAR, ...: names are bound to species when the file has been read
+  /// (a [species] may come later), by BindSpecies.
+  bool Solution(SolutionDesc& sol, Str key, Str value);
+  /// color_acid / color_base = r g b [a], each 0..1.
+  bool Transmittance(Rgba* out, Str key, Str value);
 
   /// open = a-b c-d ...: seconds, 0 <= a < b <= 86400, in order, not overlapping.
   bool Open(SourceDesc& src, Str key, Str value);
@@ -424,6 +454,11 @@ class Reader {
   bool ForeignDimension(const ContainerDesc& c);
   bool EndContainer();
   bool EndRod();
+  bool EndSpecies();
+
+  /// After the whole file: every species a solution names is a [species] or a built-in;
+  /// SceneDesc::species becomes the [species] sections, then the built-ins in use.
+  bool BindSpecies();
 
   /// After the whole file: every track names a movable container or rod; keys stay in file
   /// order, which is already contiguous per track (a container or rod has at most one track
@@ -448,6 +483,12 @@ class Reader {
   int last_row_line_ = 0;
   int track_count_ = 0;
   TrackSection tracks_[kMaxTracks] = {};
+  // Species names the solutions use, in order of first use (SolutionPart::species indexes
+  // them until BindSpecies), and the [species] sections (in SceneDesc::species as read).
+  char species_ref_[kMaxSpecies][kNameCapacity] = {};
+  int species_ref_line_[kMaxSpecies] = {};
+  int species_ref_count_ = 0;
+  int solution_line_ = 0;  // the first solution = (refused without `chemistry`)
 
   char label_[64] = {};
   char detail_[200] = {};

@@ -86,10 +86,10 @@ bool Reader::SceneValue(int id, Str key, Str value) {
       Str rest = value, token;
       while (NextToken(&rest, &token)) {
         int f = -1;
-        for (int i = 0; i < 6 && f < 0; ++i) {
+        for (int i = 0; i < kFeatureWordCount && f < 0; ++i) {
           if (Eq(token, kFeatureWords[i])) f = i;
         }
-        if (f < 0) return BadWord(key, token, kFeatureWords, 6);
+        if (f < 0) return BadWord(key, token, kFeatureWords, kFeatureWordCount);
         bits |= kFeatureBits[f];
       }
       out_->features = bits;
@@ -151,6 +151,8 @@ bool Reader::ContainerKeyValue(int id, Str key, Str value) {
     case kCkColor:
       c.color = Rgba{{v[0]}, {v[1]}, {v[2]}, {v[3]}};
       return true;
+    case kCkSolution:
+      return Solution(c.solution, key, value);
     default: {  // movable
       int b = 0;
       if (!OneWord(key, value, kBoolWords, 6, &b)) return false;
@@ -234,6 +236,8 @@ bool Reader::SourceValue(int id, Str key, Str value) {
     case kSoColor:
       src.color = Rgba{{v[0]}, {v[1]}, {v[2]}, {v[3]}};
       return true;
+    case kSoSolution:
+      return Solution(src.solution, key, value);
     default:
       return Open(src, key, value);
   }

@@ -147,12 +147,109 @@ void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul, const Cros
   for (int d = 0; d < k; ++d) b.Add(d, moved[d]);
 }
 
+namespace {
+// A place's solute row, its pH and its dirty flag (none for a supply or the ground's pH).
+template <class R>
+struct SoluteRow {
+  int64_t volume = 0;
+  int64_t* amounts = nullptr;
+  R* ph = nullptr;
+  uint8_t* dirty = nullptr;
+};
+}  // namespace
+
+template <class R>
+void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
+  SoluteState<R>& s = *w.solutes_;
+  const int k = s.count;
+  auto row = [&](Place p) {
+    SoluteRow<R> r;
+    const size_t first = static_cast<size_t>(p.index) * k;
+    switch (p.kind) {
+      case PlaceKind::kContainer:
+        r.volume = w.containers_[p.index].volume_ul, r.amounts = s.container + first;
+        r.ph = s.container_ph + p.index, r.dirty = s.container_dirty + p.index;
+        break;
+      case PlaceKind::kGround:
+        r.volume = w.ground_ul_, r.amounts = s.ground;
+        break;
+      case PlaceKind::kParticle:
+        r.volume = w.particles_.At(p.index).volume_ul, r.amounts = s.particle + first;
+        r.ph = s.particle_ph + p.index, r.dirty = s.particle_dirty + p.index;
+        break;
+      case PlaceKind::kDroplet:
+        r.volume = w.droplets_.At(p.index).volume_ul, r.amounts = s.droplet + first;
+        r.ph = s.droplet_ph + p.index, r.dirty = s.droplet_dirty + p.index;
+        break;
+      case PlaceKind::kGrain:
+        r.volume = w.grains_.At(p.index).volume_ul, r.amounts = s.grain + first;
+        r.ph = s.grain_ph + p.index, r.dirty = s.grain_dirty + p.index;
+        break;
+      default:
+        break;
+    }
+    return r;
+  };
+  int64_t moved[kMaxSpecies] = {};
+  R from_ph = FromInt<R>(7);
+  bool from_dirty = false;
+  if (from.kind == PlaceKind::kSupply) {
+    // A tap pours its solution: ul µL of it carry pmol/L x ul / 10^6, and what the floor
+    // leaves (in units of 10^-6 pmol) is carried to its next transfer, so the amount it has
+    // emitted is exact at any time.
+    if (from.index < w.source_count_) {
+      const size_t first = static_cast<size_t>(from.index) * k;
+      for (int j = 0; j < k; ++j) {
+        const int64_t c = s.source_pmol_per_l[first + j];
+        int64_t& carry = s.source_carry[first + j];
+        const int64_t part = (c % 1000000) * ul + carry;
+        moved[j] = (c / 1000000) * ul + part / 1000000;
+        carry = part % 1000000;
+        s.emitted[j] += moved[j];
+      }
+      from_ph = s.source_ph[from.index];
+    }
+  } else {
+    SoluteRow<R> a = row(from);
+    if (a.amounts == nullptr) return;
+    for (int j = 0; j < k; ++j) {
+      const int64_t have = a.amounts[j];
+      if (ul >= a.volume) {
+        moved[j] = have;  // all of it with the last µL
+      } else if (have > 0 && a.volume > 0) {
+        // have x ul / volume to nearest, as (q ul) + (r ul) / volume: r < volume <= 2e9 and
+        // ul < volume, so neither product passes 2^63.
+        const int64_t q = have / a.volume, r = have % a.volume;
+        const int64_t m = q * ul + (r * ul + a.volume / 2) / a.volume;
+        moved[j] = m < have ? m : have;
+      }
+      a.amounts[j] -= moved[j];
+    }
+    if (a.ph != nullptr) {
+      from_ph = *a.ph, from_dirty = *a.dirty != 0;
+      if (ul >= a.volume) *a.ph = FromInt<R>(7), *a.dirty = 0;  // empty: nothing in it
+    }
+  }
+  SoluteRow<R> b = row(to);
+  if (b.amounts == nullptr) return;
+  for (int j = 0; j < k; ++j) b.amounts[j] += moved[j];
+  if (b.ph == nullptr) return;
+  if (b.volume == 0 && !from_dirty) {
+    *b.ph = from_ph;  // an empty place takes what it is given: the same mixture, no solve
+  } else {
+    *b.dirty = 1;
+  }
+}
+
 template <class R>
 void WorldPhases<R>::Transfer(W& w, Place from, Place to, int64_t ul, const Crossing<R>* at) {
   if (ul == 0 || from.IsNowhere() || to.IsNowhere()) return;
   if (w.dyes_ != nullptr) {
     // (A negative amount moves the other way, for the dyes as for Credit.)
     ul > 0 ? MoveDyes(w, from, to, ul, at) : MoveDyes(w, to, from, -ul, at);
+  }
+  if (w.solutes_ != nullptr) {
+    ul > 0 ? MoveSolutes(w, from, to, ul) : MoveSolutes(w, to, from, -ul);
   }
   Credit(w, from, -ul);
   Credit(w, to, ul);
@@ -161,6 +258,7 @@ void WorldPhases<R>::Transfer(W& w, Place from, Place to, int64_t ul, const Cros
 #define SHIZUKU_X(R)                                                                            \
   template void WorldPhases<R>::Transfer(World<R>&, Place, Place, int64_t, const Crossing<R>*); \
   template void WorldPhases<R>::MoveDyes(World<R>&, Place, Place, int64_t, const Crossing<R>*); \
+  template void WorldPhases<R>::MoveSolutes(World<R>&, Place, Place, int64_t);                  \
   template void WorldPhases<R>::Credit(World<R>&, Place, int64_t);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

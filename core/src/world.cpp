@@ -145,7 +145,8 @@ size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacit
   n += Pool<Segment<R>>::BytesFor(cap.segments);
   if (cap.droplets > 0) n += Pool<KeyParticle<R>>::BytesFor(cap.droplets);
   if (cap.grains > 0) n += Pool<Grain<R>>::BytesFor(cap.grains);
-  n += WorldPhases<R>::DyeBytes(desc, cap);  // with `color`
+  n += WorldPhases<R>::DyeBytes(desc, cap);     // with `color`
+  n += WorldPhases<R>::SoluteBytes(desc, cap);  // with `chemistry`
   return n;
 }
 
@@ -316,6 +317,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   }
   // The dyes (with `color`): more than kMaxDyes colours is a scene the reader refuses.
   if (!WorldPhases<R>::InitDyes(*this, desc)) return WorldError::kBadScene;
+  if (!WorldPhases<R>::InitSolutes(*this, desc)) return WorldError::kBadScene;
   for (int i = 0; i < container_count_; ++i) {
     ContainerState<R>& c = containers_[i];
     c.level = Container_ToCm(c.geometry,
@@ -326,6 +328,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   // A container over-full at the start (tilted, or upside down) pours its excess now, so
   // that the first report and the first frame already show it settled.
   WorldPhases<R>::EmitOverflow(*this);
+  if (solutes_ != nullptr) WorldPhases<R>::Chemistry(*this);
   return WorldError::kOk;
 }
 
@@ -381,6 +384,9 @@ void World<R>::Step() {
   Phase::EmitOverflow(*this);  // over-full containers pour the excess at F (eq. 2.12-2.14),
                                // and crests their spill, after what landed this step
   Phase::Split(*this);         // stretched segments break up (capillary time, 3.2.3)
+  if (solutes_ != nullptr) {
+    Phase::Chemistry(*this);  // the pH where the composition changed (charge balance)
+  }
 }
 
 template <class R>

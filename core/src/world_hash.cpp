@@ -60,6 +60,23 @@ uint64_t World<R>::StateHash() const {
   }
   for (int i = 0; i < rod_count_; ++i) add_pose(rods_[i].pose);
   // The dyes (with `color`): every place's amounts, live slots only.
+  if (solutes_ != nullptr) {
+    const SoluteState<R>& s = *solutes_;
+    const int k = s.count;
+    for (int i = 0; i < container_count_ * k; ++i) h.AddI64(s.container[i]);
+    for (int i = 0; i < container_count_; ++i) h.Add(s.container_ph[i]);
+    auto add_rows = [&h, k](const int64_t* rows, const auto& pool) {
+      for (uint16_t t = 1; t <= pool.capacity(); ++t) {
+        if (!pool.AliveAt(t)) continue;
+        for (int j = 0; j < k; ++j) h.AddI64(rows[t * k + j]);
+      }
+    };
+    add_rows(s.particle, particles_);
+    add_rows(s.droplet, droplets_);
+    add_rows(s.grain, grains_);
+    for (int j = 0; j < k; ++j) h.AddI64(s.ground[j]), h.AddI64(s.emitted[j]);
+    for (int i = 0; i < source_count_ * k; ++i) h.AddI64(s.source_carry[i]);
+  }
   if (dyes_ != nullptr) {
     const int k = dyes_->count;
     for (int i = 0; i < container_count_ * k; ++i) h.AddI64(dyes_->container[i]);

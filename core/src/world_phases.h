@@ -97,6 +97,8 @@ struct WorldPhases {
   static void Waves(W& w);  // phase_waves.cpp
   /// The dye grids: what arrived spreads, the swirl turns them, they diffuse (with `color`).
   static void Dyes(W& w);  // phase_dyes.cpp
+  /// With `chemistry`: the pH of every place whose composition changed (phase_chemistry.cpp).
+  static void Chemistry(W& w);
   /// The conventional model: its particles fly with a random spread ...
   static void MoveGrains(W& w);  // conventional.cpp
   /// ... and convert whole when they reach a surface.
@@ -113,6 +115,12 @@ struct WorldPhases {
   /// Transfer's dyes (with `color`): the amounts `ul` of the place's volume carries (in
   /// proportion, floor; all of them when it is all the volume) leave it for `to`.
   static void MoveDyes(W& w, Place from, Place to, int64_t ul, const Crossing<R>* at);
+  /// Transfer's solutes (with `chemistry`): in proportion, rounded to nearest (all of them
+  /// with the last µL); a tap's at its solution's concentration, the remainder carried.
+  static void MoveSolutes(W& w, Place from, Place to, int64_t ul);
+  /// The solutes' share of the world buffer, and their set-up (solutes.cpp).
+  static size_t SoluteBytes(const SceneDesc& desc, const WorldCapacity& cap);
+  static bool InitSolutes(W& w, const SceneDesc& desc);
   /// The dyes' share of the world buffer, and their set-up (dyes.cpp).
   static size_t DyeBytes(const SceneDesc& desc, const WorldCapacity& cap);
   static bool InitDyes(W& w, const SceneDesc& desc);

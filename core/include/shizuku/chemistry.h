@@ -1,8 +1,10 @@
-// Acid–base chemistry, its first part (issue 15): the pH of an ideal aqueous mixture at 25 °C
-// by charge balance, for any mix of strong acids and bases, monoprotic weak acids and bases
-// and indicators (weak acids of negligible amount), in every scalar type and deterministic
-// in Q16.16. Not yet: solutes carried by the world, `solution =` in scene files, the report,
-// indicator colours (docs/chemistry.md says what stands).
+// Acid–base chemistry (`features = chemistry`, issue 15): solutes carried as exact integer
+// amounts (pmol) by every place that holds liquid, moved only by the one transfer primitive
+// (core/src/transfer.cpp) in proportion to the volume it moves, and the pH of an ideal
+// aqueous mixture at 25 °C by charge balance, for any mix of strong acids and bases,
+// monoprotic weak acids and bases and indicators (weak acids of negligible amount), in every
+// scalar type and deterministic in Q16.16. Indicator colours follow from the pH in
+// render_gles/render_dyes.h (the core has no libm). docs/chemistry.md is the user's guide.
 //
 // Method. Every charge's concentration spans many decades (1e-14 to 10 M), beyond what
 // Q16.16 holds, so the balance is solved in log10: with
@@ -19,6 +21,7 @@
 #include <cstdint>
 
 #include "shizuku/real.h"
+#include "shizuku/scene.h"
 
 namespace shizuku {
 
@@ -37,7 +40,7 @@ enum class SoluteKind : uint8_t {
 template <class R>
 struct Solute {
   SoluteKind kind;
-  int64_t nmol;  ///< amount, nmol (1e-9 mol): 0.01 M in 25 mL is 250000
+  int64_t pmol;  ///< amount, pmol (1e-12 mol): 0.01 M in 25 mL is 250000000
   R pka;         ///< weak acids, indicators: the acid's pKa; weak bases: BH+'s
 };
 
@@ -57,5 +60,66 @@ R Chem_Softplus10(R x);
 /// below it), each weak base as its total less B where the pH is below BH+'s pKa.
 template <class R>
 R Chem_Ph(const Solute<R>* solutes, int count, int64_t volume_ul);
+
+/// Terms of the charge balance a species gives per mole (a salt gives two), into `out[0..2)`;
+/// returns how many.
+template <class R>
+int Chem_Terms(const SpeciesDesc& species, int64_t pmol, Solute<R>* out);
+
+/// The built-in species (CONTRACT.md): HCl NaOH CH3COOH CH3COONa NH3 NH4Cl HF NaF and the
+/// indicators BTB (pK 7.1, yellow -> blue), phenolphthalein (9.4, colourless -> pink) and
+/// methyl_orange (3.7, red -> yellow).
+int Species_BuiltinCount();
+const SpeciesDesc& Species_Builtin(int index);
+/// The built-in species of that name, or nullptr.
+const SpeciesDesc* Species_FindBuiltin(const char* name);
+
+/// The solutes of a `chemistry` scene (World::solutes; read only outside the core): each
+/// place's amounts, pmol, in the same layout as DyeState's, and each place's pH, solved
+/// again at the end of a step only where the composition changed (`dirty`). Carved from
+/// the world buffer only when the scene lists `chemistry` and names a species.
+template <class R>
+struct SoluteState {
+  int count;                         ///< species, 1..kMaxSpecies
+  SpeciesDesc species[kMaxSpecies];  ///< what each is (SceneDesc::species)
+  int64_t* container;                ///< container i's amounts: [i * count + j], pmol
+  int64_t* particle;                 ///< per key-particle slot s (1..capacity): [s * count + j]
+  int64_t* droplet;                  ///< per droplet slot (with `splash`), the same layout
+  int64_t* grain;                    ///< per conventional particle slot, the same layout
+  int64_t* source_pmol_per_l;        ///< per source: its solution, [s * count + j]
+  int64_t* source_carry;             ///< per source: pmol x 10^-6 not yet emitted (exact)
+  R* container_ph;                   ///< per container: the pH of its mean mixture
+  R* particle_ph;                    ///< per key-particle slot
+  R* droplet_ph;                     ///< per droplet slot
+  R* grain_ph;                       ///< per conventional particle slot
+  R* source_ph;                      ///< per source: the pH of its solution
+  uint8_t* container_dirty;          ///< composition changed since the last solve
+  uint8_t* particle_dirty;
+  uint8_t* droplet_dirty;
+  uint8_t* grain_dirty;
+  int64_t ground[kMaxSpecies];   ///< what was spilled on the ground
+  int64_t emitted[kMaxSpecies];  ///< what the sources emitted so far
+  int64_t initial[kMaxSpecies];  ///< what the containers held at the start
+  int64_t solves;                ///< pH solves so far (the cost: how often it runs)
+};
+
+/// One species' ledger, as DyeLedger: its error must be 0 at every step.
+struct SoluteLedger {
+  int64_t initial;
+  int64_t emitted;
+  int64_t containers;
+  int64_t falling;  ///< key particles and conventional particles
+  int64_t droplets;
+  int64_t ground;
+  int64_t error;
+};
+
+/// The pH of `volume_ul` µL holding `amounts[0..s.count)` pmol of s's species.
+template <class R>
+R Chem_PhOfAmounts(const SoluteState<R>& s, const int64_t* amounts, int64_t volume_ul);
+
+/// pmol of a solution of `pmol_per_l` in `volume_ul` µL, rounded to nearest (exact integer
+/// arithmetic, no overflow for 20 M in 2000 L).
+int64_t Chem_AmountIn(int64_t pmol_per_l, int64_t volume_ul);
 
 }  // namespace shizuku

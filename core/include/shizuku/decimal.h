@@ -21,4 +21,7 @@ enum class DecimalResult : uint8_t {
 /// half away from zero. *e6 is written only on kOk.
 DecimalResult Decimal_Parse(const char* text, size_t n, int64_t* e6);
 
+/// The same, into value x 10^digits10 (0..18): a molarity as pmol/L is digits10 = 12.
+DecimalResult Decimal_ParseScaled(const char* text, size_t n, int digits10, int64_t* out);
+
 }  // namespace shizuku

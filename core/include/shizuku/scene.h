@@ -24,6 +24,12 @@ constexpr int kMaxTrackKeys = 256;     ///< track keys of all tracks together
 constexpr int kMaxOpenIntervals = 16;  ///< open intervals of one source
 constexpr int kNameCapacity = 32;      ///< bytes of a name, including the terminating 0
 constexpr int kMaxRods = 4;            ///< [rod NAME] sections of one scene
+/// With `chemistry`: species one scene may hold (the built-ins its solutions name and its
+/// [species NAME] sections), and species in one `solution =`.
+constexpr int kMaxSpecies = 8;
+constexpr int kMaxSolutionParts = 4;
+/// The most a `solution =` may give of one species, mol/L.
+constexpr int kMaxMolar = 20;
 
 /// The surface-wave grid's cells per side (`[scene] wave_grid`), with `waves` or `vortex`.
 constexpr int kWaveGridMin = 8;
@@ -69,6 +75,43 @@ enum Feature : uint32_t {
   kFeatureColor = 1u << 2,
   kFeatureVortex = 1u << 3,
   kFeatureFlows = 1u << 4,
+  kFeatureChemistry = 1u << 5,  ///< acid-base solutes and pH (chemistry.h); implies color
+};
+
+/// What a species is to the charge balance (chemistry.h). The salts are the built-ins
+/// CH3COONa, NaF (a strong base's cation and a weak acid's anion) and NH4Cl (a strong
+/// acid's anion and a weak base's cation); `[species]` takes the first five.
+enum class SpeciesKind : uint8_t {
+  kStrongAcid,
+  kStrongBase,
+  kWeakAcid,
+  kWeakBase,
+  kIndicator,
+  kSaltOfWeakAcid,
+  kSaltOfWeakBase,
+};
+
+/// A species of a `chemistry` scene: built in (chemistry.h) or from a [species NAME].
+struct SpeciesDesc {
+  char name[kNameCapacity];
+  SpeciesKind kind;
+  Dec pka;          ///< weak acids and indicators: pKa; weak bases: pKa of the acid BH+
+  Rgba color_acid;  ///< indicators: 1-cm transmittance of the acid form at 0.1 mM
+  Rgba color_base;  ///< indicators: of the base (ionised) form at 0.1 mM
+  int line;         ///< line of its [species] header; 0 for a built-in
+};
+
+/// One part of a `solution = SPECIES MOLAR, ...`: which species (index into
+/// SceneDesc::species once the file is read) and how much, pmol/L (mol/L x 10^12, exact).
+struct SolutionPart {
+  int species;
+  int64_t pmol_per_l;
+};
+
+/// A container's or source's `solution =`: up to kMaxSolutionParts species in its water.
+struct SolutionDesc {
+  int count;
+  SolutionPart part[kMaxSolutionParts];
 };
 
 struct ContainerDesc {
@@ -87,6 +130,7 @@ struct ContainerDesc {
   Dec heading;                       ///< degrees, spin psi about the container's own axis
   int64_t volume_ul;                 ///< µL at start
   Rgba color;
+  SolutionDesc solution;  ///< with `chemistry`: what is dissolved in its liquid at the start
   bool movable;
   int track_first;  ///< index of its first key in SceneDesc::track_keys
   int track_count;  ///< 0: no track
@@ -118,7 +162,8 @@ struct SourceDesc {
   Dec rate;       ///< mL/s while open
   Dec3 velocity;  ///< cm/s at the outflow point
   Rgba color;
-  bool has_open;  ///< false: closed until input opens it
+  SolutionDesc solution;  ///< with `chemistry`: what is dissolved in what it pours
+  bool has_open;          ///< false: closed until input opens it
   int open_count;
   OpenInterval open[kMaxOpenIntervals];
   int line;
@@ -155,6 +200,8 @@ struct SceneDesc {
   SourceDesc sources[kMaxSources];
   int rod_count;
   RodDesc rods[kMaxRods];
+  int species_count;  ///< with `chemistry`: the species its solutions name or it defines
+  SpeciesDesc species[kMaxSpecies];
   int track_key_count;
   TrackKey track_keys[kMaxTrackKeys];
 };

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "shizuku/angle.h"
+#include "shizuku/chemistry.h"
 #include "shizuku/container.h"
 #include "shizuku/dye_field.h"
 #include "shizuku/dyes.h"
@@ -284,6 +285,14 @@ class World {
   const DyeField<R>* dye_field(int i) const { return containers_[i].dye_field; }
   /// Dye d's ledger (all zero without `color`); its error must be 0 at every step.
   DyeLedger DyeLedgerOf(int d) const;
+  /// The solutes (chemistry.h) with `chemistry` and a species, else nullptr.
+  const SoluteState<R>* solutes() const { return solutes_; }
+  /// Species j's ledger (all zero without `chemistry`); its error must be 0 at every step.
+  SoluteLedger SoluteLedgerOf(int j) const;
+  /// The pH of container i's mean mixture (7 without `chemistry`).
+  R ContainerPh(int i) const {
+    return solutes_ != nullptr ? solutes_->container_ph[i] : FromInt<R>(7);
+  }
   DegradeCounters degrade() const { return degrade_; }
   WorldCapacity capacity() const { return capacity_; }
 
@@ -320,7 +329,8 @@ class World {
   int64_t falling_ul_ = 0;
 
   Arena arena_;
-  DyeState* dyes_ = nullptr;  ///< with `color` (dyes.h)
+  DyeState* dyes_ = nullptr;           ///< with `color` (dyes.h)
+  SoluteState<R>* solutes_ = nullptr;  ///< with `chemistry` (chemistry.h)
   ContainerState<R>* containers_ = nullptr;
   SourceState<R>* sources_ = nullptr;
   RodState<R>* rods_ = nullptr;
