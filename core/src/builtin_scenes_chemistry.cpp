@@ -31,6 +31,7 @@ wall          = 0.2
 position      = 0 5.2 0
 volume        = 50
 solution      = HCl 0.1, BTB 0.00005
+color         = 1 1 1 0.3     # clear water: the colour is the indicator's
 
 [container base]
 shape         = frustum
@@ -41,6 +42,7 @@ wall          = 0.2
 position      = -14 5.2 0
 volume        = 60
 solution      = NaOH 0.1, BTB 0.00005
+color         = 1 1 1 0.3
 movable       = yes
 
 [container titrand]
@@ -52,11 +54,13 @@ wall          = 0.2
 position      = 16 4.7 0
 volume        = 25
 solution      = CH3COOH 0.1, phenolphthalein 0.00005
+color         = 1 1 1 0.3
 
 [source burette]
 position = 16 20 0
 rate     = 1            # mL/s: 1 mL a second, 30 mL in all
 solution = NaOH 0.1
+color    = 1 1 1 0.3
 open     = 1-31
 
 # The base beaker: t x y z theta phi psi (s, cm, degrees). theta < 0 tips it towards +x.
