@@ -162,11 +162,9 @@ std::string FeaturesText(uint32_t f) {
   const struct {
     uint32_t bit;
     const char* name;
-  } names[] = {{kFeatureSplash, "splash"},
-               {kFeatureWaves, "waves"},
-               {kFeatureColor, "color"},
-               {kFeatureVortex, "vortex"},
-               {kFeatureFlows, "flows"}};
+  } names[] = {{kFeatureSplash, "splash"}, {kFeatureWaves, "waves"},
+               {kFeatureColor, "color"},   {kFeatureVortex, "vortex"},
+               {kFeatureFlows, "flows"},   {kFeatureChemistry, "chemistry"}};
   std::string s;
   for (const auto& n : names) {
     if ((f & n.bit) != 0) s += (s.empty() ? "" : " ") + std::string(n.name);

@@ -43,13 +43,6 @@ namespace shizuku {
 namespace bench {
 namespace {
 
-constexpr Real kReals[] = {Real::kFixed, Real::kFloat, Real::kDouble};
-constexpr int kRealCount = 3;
-
-const char* RealLetter(Real r) {
-  return r == Real::kFixed ? "Q" : r == Real::kFloat ? "f" : "d";
-}
-
 struct DyeKnobs {
   int grid = kDyeGridDefault;
   int layers = kDyeLayersDefault;
@@ -103,42 +96,7 @@ std::unique_ptr<SceneDesc> WithKnobs(const SceneDesc& desc, const DyeKnobs& k, b
   return d;
 }
 
-/// Calls f<R>(args...) for the scalar type `real`.
-#define SHIZUKU_BENCH_AS(real, f, ...)                \
-  ((real) == Real::kFloat    ? f<float>(__VA_ARGS__)  \
-   : (real) == Real::kDouble ? f<double>(__VA_ARGS__) \
-                             : f<Fixed>(__VA_ARGS__))
-
 // ---- cost -----------------------------------------------------------------------------------
-
-/// Every variant's run in interleaved rounds (the order reversed every other round) after one
-/// warm-up run each; each variant's per-step medians over the rounds (StepwiseMedian).
-std::vector<Timing> Interleaved(int variants, int rounds, const std::function<Timing(int)>& time) {
-  std::vector<std::vector<std::vector<double>>> core(static_cast<size_t>(variants));
-  std::vector<std::vector<std::vector<double>>> total(static_cast<size_t>(variants));
-  for (int i = 0; i < variants; ++i) time(i);  // warm-up
-  for (int r = 0; r < rounds; ++r) {
-    for (int k = 0; k < variants; ++k) {
-      const int i = r % 2 == 0 ? k : variants - 1 - k;
-      Timing t = time(i);
-      core[static_cast<size_t>(i)].push_back(std::move(t.core_us));
-      total[static_cast<size_t>(i)].push_back(std::move(t.total_us));
-    }
-  }
-  std::vector<Timing> m(static_cast<size_t>(variants));
-  for (size_t i = 0; i < m.size(); ++i) {
-    m[i].core_us = StepwiseMedian(core[i]);
-    m[i].total_us = StepwiseMedian(total[i]);
-  }
-  return m;
-}
-
-template <class R>
-size_t WorldBytes(const SceneDesc& desc) {
-  static WorldBox<R> box;
-  box.Init(desc);
-  return box.world.memory_bytes();
-}
 
 /// How busy the grids are in a run (untimed): the steps in which at least one grid was awake
 /// after the step, and the grid updates that changed a grid (its version), per simulated s.
@@ -430,7 +388,7 @@ void Lab(const Options& o, const std::vector<Row>& rows, Report* report) {
   }
   std::unique_ptr<SceneDesc> without(new SceneDesc(*lab));
   without->features &= ~static_cast<uint32_t>(kFeatureColor);
-  const std::vector<Timing> t = Interleaved(2 * kRealCount, RoundsOf(o), [&](int i) {
+  const std::vector<Timing> t = InterleavedTimings(2 * kRealCount, RoundsOf(o), [&](int i) {
     const SceneDesc& d = i % 2 == 0 ? *lab : *without;
     return SHIZUKU_BENCH_AS(kReals[i / 2], TimeScene, d, Tweak{});
   });
@@ -512,7 +470,7 @@ void Dyes(const Options& o, Report* report) {
   std::vector<std::unique_ptr<SceneDesc>> descs;
   for (const Setting& s : settings) descs.push_back(WithKnobs(*mix, s.k, true));
   descs.push_back(WithKnobs(*mix, DyeKnobs(), false));
-  const std::vector<Timing> timed = Interleaved(variants, RoundsOf(o), [&](int v) {
+  const std::vector<Timing> timed = InterleavedTimings(variants, RoundsOf(o), [&](int v) {
     return SHIZUKU_BENCH_AS(kReals[v % kRealCount], TimeScene,
                             *descs[static_cast<size_t>(v / kRealCount)], Tweak{});
   });

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,67 @@ Timing TimeScene(const SceneDesc& desc, const Tweak& t) {
     tm.sum_us += static_cast<double>(t2 - t0) / 1000.0;
   }
   return tm;
+}
+
+// ---- Scalar types side by side ---------------------------------------------------------------
+
+constexpr Real kReals[] = {Real::kFixed, Real::kFloat, Real::kDouble};
+constexpr int kRealCount = 3;
+
+/// The scalar type's letter in plots' labels: Q (Q16.16), f, d.
+inline const char* RealLetter(Real r) {
+  return r == Real::kFixed ? "Q" : r == Real::kFloat ? "f" : "d";
+}
+
+/// Calls f<R>(args...) for the scalar type `real`.
+#define SHIZUKU_BENCH_AS(real, f, ...)                \
+  ((real) == Real::kFloat    ? f<float>(__VA_ARGS__)  \
+   : (real) == Real::kDouble ? f<double>(__VA_ARGS__) \
+                             : f<Fixed>(__VA_ARGS__))
+
+/// World::memory_bytes() of the scene's world.
+template <class R>
+size_t WorldBytes(const SceneDesc& desc) {
+  static WorldBox<R> box;
+  box.Init(desc);
+  return box.world.memory_bytes();
+}
+
+// ---- Interleaved rounds -------------------------------------------------------------------
+
+/// Calls `run(variant)` for every variant in interleaved rounds, the order reversed every
+/// other round, after one warm-up call each (what the machine does to one round then lands
+/// on different variants); returns each variant's results, one per round.
+template <class T>
+std::vector<std::vector<T>> InterleavedRounds(int variants, int rounds,
+                                              const std::function<T(int)>& run) {
+  std::vector<std::vector<T>> out(static_cast<size_t>(variants));
+  for (int i = 0; i < variants; ++i) run(i);  // warm-up
+  for (int r = 0; r < rounds; ++r) {
+    for (int k = 0; k < variants; ++k) {
+      const int i = r % 2 == 0 ? k : variants - 1 - k;
+      out[static_cast<size_t>(i)].push_back(run(i));
+    }
+  }
+  return out;
+}
+
+/// Timed scene runs (TimeScene) of every variant in interleaved rounds: each variant's
+/// per-step medians over the rounds (StepwiseMedian), of the step and of step + mesh.
+inline std::vector<Timing> InterleavedTimings(int variants, int rounds,
+                                              const std::function<Timing(int)>& time) {
+  const std::vector<std::vector<Timing>> runs = InterleavedRounds<Timing>(variants, rounds, time);
+  std::vector<Timing> m(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    std::vector<std::vector<double>> core, total;
+    for (const Timing& t : runs[i]) {
+      core.push_back(t.core_us);
+      total.push_back(t.total_us);
+    }
+    m[i].core_us = StepwiseMedian(core);
+    m[i].total_us = StepwiseMedian(total);
+  }
+  return m;
 }
 
 // ---- The ballistic stream -------------------------------------------------------------------

@@ -33,27 +33,11 @@ namespace {
 
 using waves_lab::WaveKnobs;
 
-constexpr Real kReals[] = {Real::kFixed, Real::kFloat, Real::kDouble};
-constexpr int kRealCount = 3;
-
-/// The scalar type's letter in the plot's labels: Q (Q16.16), f, d.
-const char* RealLetter(Real r) {
-  return r == Real::kFixed ? "Q" : r == Real::kFloat ? "f" : "d";
-}
-
-/// Runs `time(variant)` for every variant in interleaved rounds (the order reversed every
-/// other round) after one warm-up run each; returns each variant's per-step medians over the
-/// rounds (StepwiseMedian).
+/// Runs `time(variant)` for every variant in interleaved rounds (InterleavedRounds); returns
+/// each variant's per-step medians over the rounds (StepwiseMedian).
 std::vector<std::vector<double>> Interleaved(int variants, int rounds,
                                              const std::function<std::vector<double>(int)>& time) {
-  std::vector<std::vector<std::vector<double>>> samples(static_cast<size_t>(variants));
-  for (int i = 0; i < variants; ++i) time(i);  // warm-up
-  for (int r = 0; r < rounds; ++r) {
-    for (int k = 0; k < variants; ++k) {
-      const int i = r % 2 == 0 ? k : variants - 1 - k;
-      samples[static_cast<size_t>(i)].push_back(time(i));
-    }
-  }
+  const auto samples = InterleavedRounds<std::vector<double>>(variants, rounds, time);
   std::vector<std::vector<double>> m;
   for (const auto& s : samples) m.push_back(StepwiseMedian(s));
   return m;
