@@ -145,6 +145,16 @@ if(NOT CMAKE_CROSSCOMPILING)
     --svg ${CMAKE_CURRENT_BINARY_DIR}/dyes.svg
     STDOUT "volume and dye ledger errors 0 uL at most; every concentration in \\[0, 1\\] at every sample: yes.*lab world with color \\(fixed\\): [0-9]+ bytes")
 endif()
+# shizuku-bench chemistry --quick: one solve's cost printed in every type (not bounded: a time
+# threshold would flake), every type's pH within 0.001 of double's, ph-lab's ledgers exact,
+# lab without solutes, and ph-lab's two titrations within 0.05 pH of the analytic curve away
+# from the steep part (the bench's own checks line).
+if(NOT CMAKE_CROSSCOMPILING)
+  shizuku_program_test(bench_chemistry_quick PROGRAM shizuku-bench
+    ARGS chemistry --quick --rounds 1 --csv ${CMAKE_CURRENT_BINARY_DIR}/titration.csv
+    --svg ${CMAKE_CURRENT_BINARY_DIR}/titration.svg
+    STDOUT "\\| 4 species: HF, NaF, NH4Cl, BTB +\\| 50.0 +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
+endif()
 
 # ---- Surfaces (waves, vortex) and rods in the report and the trace (CONTRACT.md) ----------------
 # A check script of this file's own, written at configure time: runs a program, then checks

@@ -38,6 +38,10 @@ constexpr Command kCommands[] = {
      "dyes [--csv FILE] [--svg FILE] [--rounds N] [--quick]\n"
      "      dye grids: each knob's cost against the colour and spreading errors on dye-mix,\n"
      "      fixed/float/double; lab with and without color"},
+    {"chemistry", shizuku::bench::RunChemistry,
+     "chemistry [--csv FILE] [--svg FILE] [--rounds N] [--quick]\n"
+     "      the pH: one solve's cost per mixture and type, how often ph-lab solves, lab without\n"
+     "      solutes; ph-lab's titration curves against the analytic charge balance"},
     {"memory", shizuku::bench::RunMemory,
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
     {"all", shizuku::bench::RunAll,

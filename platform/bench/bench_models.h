@@ -17,6 +17,10 @@
 //       the dye grids' knobs (grid, layers, sweeps) on dye-mix: cost against the colour error
 //       and a point release's spreading, Fixed/float/double; color's cost on lab
 //       (bench_dyes.cpp)
+//   shizuku-bench chemistry [--csv FILE] [--svg FILE] [--rounds N] [--quick]
+//       the pH (chemistry.h): one solve's cost per mixture and scalar type, how often ph-lab
+//       solves, lab without solutes, ph-lab's titration curves against the analytic charge
+//       balance (bench_chemistry.cpp)
 //   shizuku-bench memory  [--csv FILE]
 //       bytes of every built-in scene's world per scalar type and capacity profile
 //   shizuku-bench all     [--out DIR] [--quick]
@@ -43,6 +47,7 @@ int RunKnobs(int argc, char** argv);
 int RunMemory(int argc, char** argv);
 int RunWaves(int argc, char** argv);
 int RunDyes(int argc, char** argv);
+int RunChemistry(int argc, char** argv);
 int RunAll(int argc, char** argv);
 
 /// One of the targets with the measured value beside it.
@@ -68,6 +73,7 @@ void Knobs(const Options& o, Report* report);
 void Memory(const Options& o, Report* report);
 void Waves(const Options& o, Report* report);
 void Dyes(const Options& o, Report* report);
+void Chemistry(const Options& o, Report* report);
 
 /// A subcommand's run: parses argv for the flags in `allowed`, checks the output paths
 /// (--csv, --svg, or the defaults given), prints the command line and the machine, runs

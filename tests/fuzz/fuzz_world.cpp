@@ -101,6 +101,16 @@ void CheckWorld(const World<R>& w) {
       }
     }
   }
+  // The solutes (with `chemistry`): every ledger balances, no amount is negative, every
+  // container's pH is a number in the solve's bracket.
+  if (const SoluteState<R>* s = w.solutes()) {
+    for (int j = 0; j < s->count; ++j) FUZZ_CHECK(w.SoluteLedgerOf(j).error == 0);
+    for (int i = 0; i < w.container_count(); ++i) {
+      for (int j = 0; j < s->count; ++j) FUZZ_CHECK(s->container[i * s->count + j] >= 0);
+      const double ph = ToDouble(w.ContainerPh(i));
+      FUZZ_CHECK(Finite(w.ContainerPh(i)) && ph >= -2 && ph <= 16);
+    }
+  }
   for (int i = 0; i < w.container_count(); ++i) {
     const ContainerState<R>& c = w.container(i);
     FUZZ_CHECK(c.volume_ul >= 0);
