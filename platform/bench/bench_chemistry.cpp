@@ -179,7 +179,7 @@ struct LabRun {
   int64_t init_solves = 0;         ///< at World::Init (every source and filled container)
   int64_t ledger_error = 0;        ///< the largest |error| of any species' ledger
   std::vector<Followed> followed;  ///< as the titrations ask
-  std::vector<uint8_t> in_flight;  ///< liquid in the air after the step
+  std::vector<uint8_t> in_flight;  ///< liquid in the air (anywhere) after the step
 };
 
 int ContainerIndex(const SceneDesc& d, const char* name) {
@@ -477,7 +477,7 @@ void Chemistry(const Options& o, Report* report) {
   const SolveRow& titrand_solve = solve_rows[titrand_mix];
   Table often({"real", "solves at Init", "solves in the run", "per step: mean", "max",
                "steps that solved", "ledger error", "step us median (mean)", "without chemistry",
-               "solves x ns / step mean"});
+               "estimate: solves x ns / step mean"});
   for (int k = 0; k < kRealCount; ++k) {
     const LabRun& r = runs[static_cast<size_t>(k)];
     int64_t total = 0, peak = 0, solving = 0;
