@@ -298,6 +298,43 @@ open = 0-1.5
   }
 }
 
+// Other species than the issue's, each alone and mixed, made by `solution =` in a scene:
+// the container's pH at the start against the charge balance worked out independently
+// (Python, libm, bisection to 1e-12; indicators of negligible amount).
+TYPED_TEST(Solutes, EverySpeciesInAContainer) {
+  using R = TypeParam;
+  struct Case {
+    const char* solution;
+    double ph;
+  };
+  const Case cases[] = {
+      {"NH3 0.1", 11.1221},
+      {"NH4Cl 0.1", 5.1250},
+      {"HF 0.1", 2.1028},
+      {"NaF 0.1", 8.0865},
+      {"CH3COONa 0.1", 8.8780},
+      {"CH3COOH 0.1, CH3COONa 0.1", 4.7562},
+      {"NH3 0.05, NH4Cl 0.05", 9.2497},
+      {"HF 0.001, NaOH 0.0005", 3.6218},
+      {"HCl 1e-8", 6.9783},
+      {"NaOH 1e-7, BTB 0.0001", 7.2090},
+      {"HCl 2", -0.3010},
+      {"NaOH 5", 14.6990},
+      {"HCl 0.05, NH3 0.05", 5.2755},
+      {"phenolphthalein 0.001", 7.0},
+  };
+  for (const Case& c : cases) {
+    const SceneDesc d = ParseOk(std::string("[scene]\nfeatures = chemistry\n[container a]\nshape = "
+                                            "cylinder\nradius = 3\nheight = 10\nposition = 0 5 0\n"
+                                            "volume = 200\nsolution = ") +
+                                c.solution + "\n");
+    World<R> w = Build<R>(d);
+    const double ph = ToDouble(w.ContainerPh(0));
+    EXPECT_NEAR(ph, c.ph, 0.01) << c.solution;
+    EXPECT_NEAR(ph, c.ph, 0.002) << c.solution << ": within the solve's own accuracy";
+  }
+}
+
 // Without `chemistry` a scene carries no solutes: no memory, no state, the same hash.
 TEST(SolutesScene, NoChemistryNoCost) {
   SceneDesc d{};

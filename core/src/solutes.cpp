@@ -100,8 +100,12 @@ int Chem_Terms(const SpeciesDesc& sp, int64_t pmol, Solute<R>* out) {
       out[0] = {SoluteKind::kWeakBase, pmol, pka};
       return 1;
     case SpeciesKind::kIndicator:
-      out[0] = {SoluteKind::kIndicator, pmol, pka};
-      return 1;
+      // Of negligible amount (the issue; a drop of it in a titration): its colour follows
+      // the pH, but it does not set it. Counted, 0.1 mM BTB would take pure water to 5.6
+      // and move a strong acid's equivalence point by 1.3 pH. Chem_Ph still takes
+      // kIndicator terms from a caller that wants them counted.
+      (void)pka;
+      return 0;
     case SpeciesKind::kSaltOfWeakAcid:  // Na+ and the acid's total (A- with HA)
       out[0] = {SoluteKind::kStrongBase, pmol, R()};
       out[1] = {SoluteKind::kWeakAcid, pmol, pka};

@@ -61,8 +61,8 @@ R Chem_Softplus10(R x);
 template <class R>
 R Chem_Ph(const Solute<R>* solutes, int count, int64_t volume_ul);
 
-/// Terms of the charge balance a species gives per mole (a salt gives two), into `out[0..2)`;
-/// returns how many.
+/// Terms of the charge balance a species gives per mole (a salt gives two; an indicator,
+/// of negligible amount, none), into `out[0..2)`; returns how many.
 template <class R>
 int Chem_Terms(const SpeciesDesc& species, int64_t pmol, Solute<R>* out);
 
