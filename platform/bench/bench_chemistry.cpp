@@ -117,9 +117,8 @@ struct SolveRow {
   double ph[kRealCount];
 };
 
-/// Timed solves; fills `rows` (one per mixture) and returns whether every figure is sane.
-bool Solves(const Options& o, const std::vector<Mixture>& mixes, std::vector<SolveRow>* rows,
-            Report* report) {
+/// Times the solves and prints them; returns whether every figure is sane.
+bool Solves(const Options& o, const std::vector<Mixture>& mixes, Report* report) {
   const int batch = o.quick ? 50 : 200;
   const int rounds = 10 * RoundsOf(o) + 1;
   const int n = static_cast<int>(mixes.size());
@@ -148,7 +147,6 @@ bool Solves(const Options& o, const std::vector<Mixture>& mixes, std::vector<Sol
     t.Add({m.what, Fmt("%.1f", static_cast<double>(m.volume_ul) / 1000), Fmt("%.4f", r.ph[0]),
            Fmt("%.4f", r.ph[1]), Fmt("%.4f", r.ph[2]), Fmt("%.0f", r.ns[0]), Fmt("%.0f", r.ns[1]),
            Fmt("%.0f", r.ns[2]), Fmt("%.2fx", r.ns[0] / r.ns[1])});
-    rows->push_back(r);
   }
   std::printf(
       "\n### chemistry: one solve (Chem_PhOfAmounts: the species' terms and the bisection), ns "
@@ -445,8 +443,7 @@ void AnalyticLine(const Titration& t, bool indicators, CurveSeries* s) {
 void Chemistry(const Options& o, Report* report) {
   // One solve.
   const std::vector<Mixture> mixes = Mixtures();
-  std::vector<SolveRow> solve_rows;
-  bool sane = Solves(o, mixes, &solve_rows, report);
+  bool sane = Solves(o, mixes, report);
 
   // ph-lab, untimed: how often, and the titrations.
   std::unique_ptr<SceneDesc> phlab = LoadBuiltin("ph-lab");
@@ -471,13 +468,9 @@ void Chemistry(const Options& o, Report* report) {
     return timed[static_cast<size_t>(scene * kRealCount + real)];
   };
 
-  size_t titrand_mix = 0;  // the mixture ph-lab solves most often
-  for (size_t i = 0; i < mixes.size(); ++i)
-    if (std::strncmp(mixes[i].what, "ph-lab", 6) == 0) titrand_mix = i;
-  const SolveRow& titrand_solve = solve_rows[titrand_mix];
   Table often({"real", "solves at Init", "solves in the run", "per step: mean", "max",
                "steps that solved", "ledger error", "step us median (mean)", "without chemistry",
-               "estimate: solves x ns / step mean"});
+               "chemistry's share of the mean step", "world bytes (without)"});
   for (int k = 0; k < kRealCount; ++k) {
     const LabRun& r = runs[static_cast<size_t>(k)];
     int64_t total = 0, peak = 0, solving = 0;
@@ -487,24 +480,27 @@ void Chemistry(const Options& o, Report* report) {
       solving += n > 0 ? 1 : 0;
     }
     const double steps = static_cast<double>(std::max<size_t>(1, r.solves.size()));
-    const double mean = static_cast<double>(total) / steps;
     const Timing& with = timing(0, k);
     const Timing& without = timing(1, k);
+    const double share = (Mean(with.core_us) - Mean(without.core_us)) / Mean(with.core_us);
     often.Add({RealText(kReals[k]), Fmt("%lld", static_cast<long long>(r.init_solves)),
-               Fmt("%lld", static_cast<long long>(total)), Fmt("%.3f", mean),
+               Fmt("%lld", static_cast<long long>(total)),
+               Fmt("%.3f", static_cast<double>(total) / steps),
                Fmt("%lld", static_cast<long long>(peak)),
                Fmt("%lld of %zu", static_cast<long long>(solving), r.solves.size()),
                Fmt("%lld", static_cast<long long>(r.ledger_error)),
                Fmt("%.3g (%.3g)", Median(with.core_us), Mean(with.core_us)),
                Fmt("%.3g (%.3g)", Median(without.core_us), Mean(without.core_us)),
-               Fmt("%.1f %%", 100 * mean * titrand_solve.ns[k] / 1000 / Mean(with.core_us))});
+               Fmt("%.0f %%", 100 * share),
+               Fmt("%zu (%zu)", SHIZUKU_BENCH_AS(kReals[k], WorldBytes, *phlab),
+                   SHIZUKU_BENCH_AS(kReals[k], WorldBytes, *bare))});
     sane = sane && r.ledger_error == 0 && total > 0;
   }
   std::printf(
       "\n### chemistry: how often it runs in ph-lab (%.0f s at %d Hz; features %s): "
       "SoluteState::solves after each step; us of World::Step over each step's median of %d "
-      "interleaved rounds, as it is and with `chemistry` removed; the last column: mean "
-      "solves per step x the titrand's ns per solve, over the step's mean\n\n%s",
+      "interleaved rounds, as it is and with `chemistry` removed (no solutes carried, none "
+      "solved); chemistry's share: (mean with - mean without) / mean with\n\n%s",
       static_cast<double>(phlab->duration.e6) * 1e-6, phlab->step_hz,
       FeaturesText(phlab->features).c_str(), RoundsOf(o), often.Markdown().c_str());
 
@@ -539,7 +535,7 @@ void Chemistry(const Options& o, Report* report) {
       const CurveError e = ErrorOf(t, f);
       tt.Add({t.container, RealText(kReals[k]), Fmt("%d", e.flat_samples), Fmt("%.5f", e.flat),
               Fmt("%.2f", e.flat_at), Fmt("%.5f", e.flat_bare), Fmt("%d", e.steep_samples),
-              Fmt("%.2f", e.steep_ul), Fmt("%.2f", e.steep_at),
+              Fmt("%.3g", e.steep_ul), Fmt("%.2f", e.steep_at),
               Fmt("%.3f, %.4f (%.4f)", e.final_ml, e.final_ph, e.final_analytic)});
       sane = sane && e.flat_samples > 0 && e.flat < kFlatLimit;
     }
