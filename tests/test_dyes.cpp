@@ -188,7 +188,9 @@ TYPED_TEST(Dyes, EveryBuiltinSceneWithColorKeepsEveryDye) {
     static SceneDesc desc;
     SceneStatus status{};
     ASSERT_TRUE(Scene_LoadBuiltin(Scene_BuiltinName(i), &desc, &status));
-    if ((desc.features & kFeatureColor) == 0) continue;
+    // A scene may list `color` (or `chemistry`, which implies it) and have no dye: ph-lab's
+    // water is clear, its colour its indicators'.
+    if ((desc.features & kFeatureColor) == 0 || Dyes_Collect(desc, nullptr) == 0) continue;
     static World<TypeParam> w;
     ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
     RunChecked(w, static_cast<int>(desc.duration.e6 * desc.step_hz / 1000000));
