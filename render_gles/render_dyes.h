@@ -1,25 +1,58 @@
-// The colour of a dye mixture (dyes.h) by Beer–Lambert: absorbances add by concentration, so
-// the 1-cm transmittance is prod over dyes of T_d^(c_d), c_d = amount_d / volume. Blue and
-// yellow make green, not grey. For drawing and reports (shizuku-sim includes it too):
-// header only, no GL, outside the simulation's state.
+// The colour of a place's liquid by Beer–Lambert: absorbances add by concentration, so the
+// 1-cm transmittance of a mixture is the product of each colourant's. Two kinds of colourant:
+//  - dyes (dyes.h, `color`): T = prod over dyes of T_d^(c_d), c_d = amount_d / volume; blue
+//    and yellow make green, not grey;
+//  - indicators (chemistry.h, `chemistry`): each a weak acid whose acid and base forms have
+//    their own colour at 0.1 mM, mixed by the fraction ionised at the place's pH.
+// For drawing and reports (shizuku-sim and shizuku-bench include it too): header only, no GL,
+// outside the simulation's state. One place computes each colour; nothing else may.
+//
+// Absorbances here are natural, A = -ln T per cm (the dye textures' unit); the decadic
+// absorbance -log10 T is A / ln 10, and the two give the same transmittance
+// (10^-(A10 dyes + A10 indicators) = e^-(A dyes + A indicators)).
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 
+#include "shizuku/chemistry.h"
 #include "shizuku/dye_field.h"
 #include "shizuku/dyes.h"
 #include "shizuku/real.h"
+#include "shizuku/world.h"
 
 namespace shizuku {
 
-/// A dye's 1-cm transmittance of one channel (0 r, 1 g, 2 b), kept above 1e-6 (a colour
-/// of 0 would absorb without limit).
-inline double Dye_Channel(const DyeState& dyes, int d, int channel) {
-  const Rgba& c = dyes.color[d];
+/// One channel (0 r, 1 g, 2 b) of a 1-cm transmittance, kept in [1e-6, 1] (a colour of 0
+/// would absorb without limit).
+inline double Tint_Channel(const Rgba& c, int channel) {
   const int64_t e6 = channel == 0 ? c.r.e6 : channel == 1 ? c.g.e6 : c.b.e6;
   const double t = static_cast<double>(e6) * 1e-6;
   return t < 1e-6 ? 1e-6 : t > 1.0 ? 1.0 : t;
+}
+
+/// A dye's 1-cm transmittance of one channel (Tint_Channel of its colour).
+inline double Dye_Channel(const DyeState& dyes, int d, int channel) {
+  return Tint_Channel(dyes.color[d], channel);
+}
+
+/// Adds the dyes' 1-cm absorbance (-ln T per channel, 1/cm) of a place holding `volume_ul`
+/// with these dye amounts (µL of each dye's liquid) to `a`; nothing when it holds nothing.
+template <class Amount>
+void Dyes_AddAbsorbance(const DyeState& dyes, const Amount* amounts, int64_t volume_ul,
+                        double a[3]) {
+  if (volume_ul <= 0) return;
+  for (int ch = 0; ch < 3; ++ch) {
+    for (int d = 0; d < dyes.count; ++d) {
+      const double c = static_cast<double>(amounts[d]) / static_cast<double>(volume_ul);
+      a[ch] -= c * std::log(Dye_Channel(dyes, d, ch));
+    }
+  }
+}
+
+/// The 1-cm transmittance of absorbances `a` (-ln T, 1/cm): e^-a per channel.
+inline void Absorbance_Transmittance(const double a[3], double out_rgb[3]) {
+  for (int ch = 0; ch < 3; ++ch) out_rgb[ch] = std::exp(-a[ch]);
 }
 
 /// The 1-cm transmittance of a place holding `volume_ul` with these dye amounts; clear
@@ -27,21 +60,148 @@ inline double Dye_Channel(const DyeState& dyes, int d, int channel) {
 template <class Amount>
 void Dyes_Transmittance(const DyeState& dyes, const Amount* amounts, int64_t volume_ul,
                         double out_rgb[3]) {
-  for (int ch = 0; ch < 3; ++ch) {
-    double absorbance = 0;  // -ln T through 1 cm
-    if (volume_ul > 0) {
-      for (int d = 0; d < dyes.count; ++d) {
-        const double c = static_cast<double>(amounts[d]) / static_cast<double>(volume_ul);
-        absorbance -= c * std::log(Dye_Channel(dyes, d, ch));
-      }
-    }
-    out_rgb[ch] = std::exp(-absorbance);
-  }
+  double a[3] = {0, 0, 0};
+  Dyes_AddAbsorbance(dyes, amounts, volume_ul, a);
+  Absorbance_Transmittance(a, out_rgb);
 }
 
 /// A dye's 1-cm absorbance of one channel, -ln T (1/cm): at most -ln 1e-6 = 13.8.
 inline double Dye_Absorbance(const DyeState& dyes, int d, int channel) {
   return -std::log(Dye_Channel(dyes, d, channel));
+}
+
+/// The molar concentration an indicator's two colours are given at (chemistry.h: 0.1 mM).
+constexpr double kIndicatorReferenceMolar = 1e-4;
+
+/// The fraction of an indicator in its base (ionised) form In- at this pH:
+/// 1 / (1 + 10^(pKa - pH)); one half at pH = pKa.
+inline double Indicator_BaseFraction(const SpeciesDesc& species, double ph) {
+  const double pka = static_cast<double>(species.pka.e6) * 1e-6;
+  return 1.0 / (1.0 + std::pow(10.0, pka - ph));
+}
+
+/// Adds the indicators' 1-cm absorbance (-ln T per channel, 1/cm) of a place holding
+/// `volume_ul` µL with `pmol[j]` of each of `count` species, at this pH, to `a`. Each
+/// indicator j at c = pmol / (1e6 µL) mol/L absorbs c / 0.1 mM times the mixture of its
+/// forms' absorbances at 0.1 mM by the base fraction alpha:
+///   A_j = (c / 1e-4) (alpha (-ln T_base) + (1 - alpha) (-ln T_acid));
+/// species of other kinds absorb nothing. Nothing when the place holds nothing.
+inline void Indicators_AddAbsorbance(const SpeciesDesc* species, int count, const int64_t* pmol,
+                                     int64_t volume_ul, double ph, double a[3]) {
+  if (volume_ul <= 0 || pmol == nullptr) return;
+  for (int j = 0; j < count; ++j) {
+    const SpeciesDesc& s = species[j];
+    if (s.kind != SpeciesKind::kIndicator || pmol[j] <= 0) continue;
+    const double molar = static_cast<double>(pmol[j]) / (1e6 * static_cast<double>(volume_ul));
+    const double relative = molar / kIndicatorReferenceMolar;
+    const double alpha = Indicator_BaseFraction(s, ph);
+    for (int ch = 0; ch < 3; ++ch) {
+      const double base = -std::log(Tint_Channel(s.color_base, ch));
+      const double acid = -std::log(Tint_Channel(s.color_acid, ch));
+      a[ch] += relative * (alpha * base + (1.0 - alpha) * acid);
+    }
+  }
+}
+
+/// The places of a world whose liquid has a colour of its own.
+enum class WorldPlace : uint8_t { kContainer, kParticle, kDroplet, kGrain };
+
+/// Where a world keeps one place's colourants: its volume, its dye amounts (null without
+/// dyes), its solute amounts (null without solutes) and its pH (7 without).
+struct PlaceColourants {
+  int64_t volume_ul;
+  const int64_t* dyes64;  ///< a container's dye amounts, µL of each dye's liquid
+  const int32_t* dyes32;  ///< a falling particle's, droplet's or grain's
+  const int64_t* pmol;    ///< its solutes, pmol
+  double ph;
+};
+
+/// Row `i` of `count` values a place in `rows`, or null when there are none.
+template <class T>
+const T* Place_Row(const T* rows, size_t i, size_t count) {
+  return rows != nullptr ? rows + i * count : nullptr;
+}
+
+/// Place `index` of `w` (a container's index, or a pool slot).
+template <class R>
+PlaceColourants World_PlaceColourants(const World<R>& w, WorldPlace place, int index) {
+  PlaceColourants p{0, nullptr, nullptr, nullptr, 7.0};
+  const DyeState* y = w.dyes();
+  const SoluteState<R>* s = w.solutes();
+  const size_t dk = y != nullptr ? static_cast<size_t>(y->count) : 0;
+  const size_t sk = s != nullptr ? static_cast<size_t>(s->count) : 0;
+  const size_t i = static_cast<size_t>(index);
+  const uint16_t slot = static_cast<uint16_t>(index);
+  const R* ph = nullptr;
+  switch (place) {
+    case WorldPlace::kContainer:
+      p.volume_ul = w.container(index).volume_ul;
+      if (y != nullptr) p.dyes64 = Place_Row(y->container, i, dk);
+      if (s != nullptr) p.pmol = Place_Row(s->container, i, sk), ph = s->container_ph;
+      break;
+    case WorldPlace::kParticle:
+      p.volume_ul = w.particles().At(slot).volume_ul;
+      if (y != nullptr) p.dyes32 = Place_Row(y->particle, i, dk);
+      if (s != nullptr) p.pmol = Place_Row(s->particle, i, sk), ph = s->particle_ph;
+      break;
+    case WorldPlace::kDroplet:
+      p.volume_ul = w.droplets().At(slot).volume_ul;
+      if (y != nullptr) p.dyes32 = Place_Row(y->droplet, i, dk);
+      if (s != nullptr) p.pmol = Place_Row(s->droplet, i, sk), ph = s->droplet_ph;
+      break;
+    case WorldPlace::kGrain:
+      p.volume_ul = w.grains().At(slot).volume_ul;
+      if (y != nullptr) p.dyes32 = Place_Row(y->grain, i, dk);
+      if (s != nullptr) p.pmol = Place_Row(s->grain, i, sk), ph = s->grain_ph;
+      break;
+  }
+  if (ph != nullptr && p.pmol != nullptr) p.ph = ToDouble(ph[i]);
+  return p;
+}
+
+/// The indicators' 1-cm absorbance (-ln T, 1/cm) of one place of `w` (0 0 0 without
+/// solutes): what a container drawn from its dye grid adds to the grid's, uniformly.
+template <class R>
+void World_IndicatorAbsorbance(const World<R>& w, WorldPlace place, int index, double a[3]) {
+  a[0] = a[1] = a[2] = 0;
+  const SoluteState<R>* s = w.solutes();
+  if (s == nullptr) return;
+  const PlaceColourants p = World_PlaceColourants(w, place, index);
+  Indicators_AddAbsorbance(s->species, s->count, p.pmol, p.volume_ul, p.ph, a);
+}
+
+/// The 1-cm transmittance of one place of `w` (a container, or a falling particle, droplet
+/// or grain by its slot): its dyes' and its indicators' absorbances added; clear when it
+/// holds nothing or the world has neither.
+template <class R>
+void World_PlaceTransmittance(const World<R>& w, WorldPlace place, int index, double out_rgb[3]) {
+  const PlaceColourants p = World_PlaceColourants(w, place, index);
+  double a[3] = {0, 0, 0};
+  if (const DyeState* y = w.dyes()) {
+    if (p.dyes64 != nullptr) Dyes_AddAbsorbance(*y, p.dyes64, p.volume_ul, a);
+    if (p.dyes32 != nullptr) Dyes_AddAbsorbance(*y, p.dyes32, p.volume_ul, a);
+  }
+  if (const SoluteState<R>* s = w.solutes()) {
+    Indicators_AddAbsorbance(s->species, s->count, p.pmol, p.volume_ul, p.ph, a);
+  }
+  Absorbance_Transmittance(a, out_rgb);
+}
+
+/// The 1-cm transmittance of `volume_ul` of liquid mixed from amounts that are no one place's
+/// (what was spilled on the ground, all that is in the air): `dye_amounts` (null: none) and
+/// `pmol` (null: none), whose pH is solved here (Chem_PhOfAmounts).
+template <class R>
+void World_MixtureTransmittance(const World<R>& w, const int64_t* dye_amounts, const int64_t* pmol,
+                                int64_t volume_ul, double out_rgb[3]) {
+  double a[3] = {0, 0, 0};
+  if (const DyeState* y = w.dyes(); y != nullptr && dye_amounts != nullptr) {
+    Dyes_AddAbsorbance(*y, dye_amounts, volume_ul, a);
+  }
+  if (const SoluteState<R>* s = w.solutes(); s != nullptr && pmol != nullptr && volume_ul > 0) {
+    const double ph = ToDouble(Chem_PhOfAmounts(*s, pmol, volume_ul));
+    Indicators_AddAbsorbance(s->species, s->count, pmol, volume_ul, ph, a);
+  }
+  Absorbance_Transmittance(a, out_rgb);
 }
 
 /// A dye grid's 1-cm absorbances for drawing (docs/rendering.md, "Dye textures"): for each
