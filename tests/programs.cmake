@@ -153,7 +153,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   shizuku_program_test(bench_chemistry_quick PROGRAM shizuku-bench
     ARGS chemistry --quick --rounds 1 --csv ${CMAKE_CURRENT_BINARY_DIR}/titration.csv
     --svg ${CMAKE_CURRENT_BINARY_DIR}/titration.svg
-    STDOUT "\\| 4 species: HF, NaF, NH4Cl, BTB +\\| 50.0 +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
+    STDOUT "\\| 4 species \\+ indicator: HF, NaF, NH4Cl, CH3COOH, BTB +\\| 50.0 +\\| 3\\.348[0-9] +\\| 3\\.348[0-9] +\\| 3\\.348[0-9] +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
 endif()
 
 # ---- Surfaces (waves, vortex) and rods in the report and the trace (CONTRACT.md) ----------------
@@ -305,9 +305,81 @@ shizuku_surface_test(sim_dye_mix_spread PROGRAM shizuku-sim ARGS dye-mix --json 
   ABOVE "containers.mix.dye_spread.0.variance_cm2>0.5" "containers.mix.dye_spread.1.variance_cm2>2"
         "dyes.0.error>-1"
   BELOW "containers.mix.dye_spread.0.x_cm<-0.4" "dyes.0.error<1" "dyes.1.error<1")
+# ---- Chemistry in the report and the trace (CONTRACT.md: containers.NAME.ph, solutes) ----------
+# ph-lab's colours are its indicators' alone (clear water, no dyes). Early (1.5 s): the acid
+# beaker yellow (BTB at pH 1), the base beaker blue (pH 13), the titrand colourless
+# (phenolphthalein at pH 3). At the end (32 s): the acid beaker has taken all the base, pH 12,
+# blue (b well above r); the titrand is past its equivalence point (26 s), pH 12, pink (r and b
+# well above g). Every species' ledger is exact; there is no `dyes` array.
+set(_ph_lab_exact "")
+set(_ph_lab_exact_below "")
+foreach(j 0 1 2 3 4)  # HCl BTB NaOH CH3COOH phenolphthalein
+  list(APPEND _ph_lab_exact "solutes.${j}.error>-1")
+  list(APPEND _ph_lab_exact_below "solutes.${j}.error<1")
+endforeach()
+shizuku_surface_test(sim_ph_lab_early PROGRAM shizuku-sim ARGS ph-lab --json --seconds 1.5
+  ABOVE "containers.acid.color.0>0.9" "containers.acid.color.1>0.85" "containers.acid.ph>0.99"
+        "containers.base.color.2>0.9" "containers.base.ph>12.9"
+        "containers.titrand.color.0>0.99" "containers.titrand.color.1>0.99"
+        "containers.titrand.color.2>0.99" ${_ph_lab_exact}
+  BELOW "containers.acid.color.2<0.7" "containers.acid.ph<1.01" "containers.base.color.0<0.7"
+        "containers.titrand.ph<4" ${_ph_lab_exact_below}
+  ABSENT dyes dye_spread)
+foreach(real fixed float double)
+  shizuku_surface_test(sim_ph_lab_end_${real} PROGRAM shizuku-sim ARGS ph-lab --json --real ${real}
+    ABOVE "containers.acid.ph>11" "containers.titrand.ph>11" "containers.acid.color.2>0.9"
+          "containers.titrand.color.0>0.95" "containers.titrand.color.2>0.88"
+          "solutes.0.initial>0" ${_ph_lab_exact}
+    BELOW "containers.acid.color.0<0.7" "containers.titrand.color.1<0.83" "volume_ul.error<1"
+          ${_ph_lab_exact_below}
+    ABSENT dyes)
+endforeach()
+shizuku_program_test(sim_ph_lab_json_keys PROGRAM shizuku-sim ARGS ph-lab --json --seconds 1
+  JSON_KEYS containers.acid.ph containers.acid.color containers.titrand.ph solutes.0.species
+            solutes.0.initial solutes.0.emitted solutes.0.containers solutes.0.falling
+            solutes.0.droplets solutes.0.ground solutes.0.error
+  JSON_EQUALS "solutes.0.species=HCl" "solutes.1.species=BTB" "solutes.2.species=NaOH"
+              "solutes.3.species=CH3COOH" "solutes.4.species=phenolphthalein"
+              "solutes.0.error=0" "solutes.4.error=0" "volume_ul.error=0")
+# The text report: each container's pH and each species' ledger.
+shizuku_program_test(sim_ph_lab_text PROGRAM shizuku-sim ARGS ph-lab --seconds 1.5
+  STDOUT "acid +pH 1\\.000\n +base +pH 13\\.000\n +titrand +pH 3\\.[0-9]+\n.*solute HCl +initial 5000000000, .*error 0 pmol\n.*solute phenolphthalein +initial 1250000, .*error 0 pmol\n")
+# The trace: a NAME.ph column per container after the volumes; the acid beaker goes from pH 1
+# to 12 while the base is poured into it (4.8 to 5.2 s).
+shizuku_surface_test(sim_ph_lab_trace PROGRAM shizuku-sim
+  ARGS ph-lab --seconds 6 --trace ${CMAKE_CURRENT_BINARY_DIR}/ph-lab-trace.csv
+  TRACE ${CMAKE_CURRENT_BINARY_DIR}/ph-lab-trace.csv
+  TRACE_HEADER "step,time_s,acid_ul,base_ul,titrand_ul,${_old_columns},acid.ph,base.ph,titrand.ph"
+  ANY "acid.ph<1.01" "titrand.ph<3"
+  LAST "acid.ph>11" "titrand.ph>4" "titrand.ph<5" "error_ul<1")
+# A custom [species] indicator (red in acid, blue in base) in a yellow dye's water: the
+# colour is both (Beer-Lambert: red times yellow at the start, blue times yellow at the end),
+# with a ledger for the dye and for each species.
+set(_indicator_dye ${_data}/indicator-dye.scene)
+shizuku_surface_test(sim_indicator_with_dye_start PROGRAM shizuku-sim
+  ARGS ${_indicator_dye} --json --seconds 0.2
+  ABOVE "containers.glass.color.0>0.9" "containers.glass.ph>1.99" "dyes.0.initial>0"
+        "solutes.0.error>-1" "solutes.1.error>-1" "solutes.2.error>-1"
+  BELOW "containers.glass.color.1<0.35" "containers.glass.color.2<0.2" "containers.glass.ph<2.01"
+        "dyes.0.error<1" "solutes.0.error<1" "solutes.1.error<1" "solutes.2.error<1")
+shizuku_surface_test(sim_indicator_with_dye_end PROGRAM shizuku-sim ARGS ${_indicator_dye} --json
+  ABOVE "containers.glass.ph>11" "containers.glass.color.2>0.5" "dyes.0.error>-1"
+        "solutes.0.error>-1" "solutes.2.emitted>0"
+  BELOW "containers.glass.color.0<0.4" "containers.glass.color.1<0.4" "dyes.0.error<1"
+        "solutes.0.error<1" "solutes.1.error<1" "solutes.2.error<1")
+shizuku_program_test(sim_indicator_with_dye_keys PROGRAM shizuku-sim ARGS ${_indicator_dye} --json
+  JSON_KEYS containers.glass.color containers.glass.ph containers.glass.dye_spread dyes.0.error
+            solutes.0.error
+  JSON_EQUALS "solutes.0.species=redblue" "solutes.1.species=HCl" "solutes.2.species=NaOH"
+              "volume_ul.error=0")
+# Without chemistry no pH and no solutes: dye-mix's and tap-cup's reports have neither.
+shizuku_surface_test(sim_dye_mix_no_ph PROGRAM shizuku-sim ARGS dye-mix --json --seconds 0.5
+  ABSENT containers.mix.ph solutes)
+
 # tap-cup: no waves, no vortex, no rods: the report and the trace as before.
 shizuku_surface_test(sim_tap_cup_no_surface PROGRAM shizuku-sim ARGS tap-cup --json
-  ABSENT containers.cup.surface rods surface wave_ vortex_ dye_spread dyes)
+  ABSENT containers.cup.surface rods surface wave_ vortex_ dye_spread dyes solutes
+         containers.cup.ph)
 shizuku_surface_test(sim_tap_cup_trace_as_before PROGRAM shizuku-sim
   ARGS tap-cup --seconds 1 --trace ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace-old.csv
   TRACE ${CMAKE_CURRENT_BINARY_DIR}/tap-cup-trace-old.csv

@@ -42,6 +42,16 @@ void WriteTriple(FILE* out, const double* v, int digits) {
   fputc(']', out);
 }
 
+// A ledger's places (DyeLedger and SoluteLedger have the same), after its first field.
+template <class Ledger>
+void WriteLedger(FILE* out, const Ledger& l) {
+  fprintf(out,
+          ", \"initial\": %" PRId64 ", \"emitted\": %" PRId64 ", \"containers\": %" PRId64
+          ", \"falling\": %" PRId64 ", \"droplets\": %" PRId64 ", \"ground\": %" PRId64
+          ", \"error\": %" PRId64 "}",
+          l.initial, l.emitted, l.containers, l.falling, l.droplets, l.ground, l.error);
+}
+
 }  // namespace
 
 void Report_WriteJson(FILE* out, const RunReport& r) {
@@ -93,6 +103,10 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
       fputs(", \"color\": ", out);
       WriteTriple(out, c.color, 5);
     }
+    if (c.has_ph) {
+      fputs(", \"ph\": ", out);
+      WriteNumber(out, c.ph, 4);
+    }
     if (c.dye_count > 0) {
       fputs(",\n      \"dye_spread\": [", out);
       for (int d = 0; d < c.dye_count; ++d) {
@@ -115,12 +129,17 @@ void Report_WriteJson(FILE* out, const RunReport& r) {
       const DyeReport& y = r.dyes[d];
       fputs(d > 0 ? ",\n    {\"color\": " : "\n    {\"color\": ", out);
       WriteTriple(out, y.color, 5);
-      fprintf(out,
-              ", \"initial\": %" PRId64 ", \"emitted\": %" PRId64 ", \"containers\": %" PRId64
-              ", \"falling\": %" PRId64 ", \"droplets\": %" PRId64 ", \"ground\": %" PRId64
-              ", \"error\": %" PRId64 "}",
-              y.ledger.initial, y.ledger.emitted, y.ledger.containers, y.ledger.falling,
-              y.ledger.droplets, y.ledger.ground, y.ledger.error);
+      WriteLedger(out, y.ledger);
+    }
+    fputs("\n  ],\n", out);
+  }
+  if (r.solute_count > 0) {
+    fputs("  \"solutes\": [", out);
+    for (int j = 0; j < r.solute_count; ++j) {
+      const SoluteReport& y = r.solutes[j];
+      fputs(j > 0 ? ",\n    {\"species\": " : "\n    {\"species\": ", out);
+      WriteString(out, y.species);
+      WriteLedger(out, y.ledger);
     }
     fputs("\n  ],\n", out);
   }
@@ -184,6 +203,10 @@ void Report_WriteText(FILE* out, const RunReport& r) {
     fprintf(out, "  %-12s color: %.4f %.4f %.4f (1-cm transmittance)\n", c.name, c.color[0],
             c.color[1], c.color[2]);
   }
+  for (int i = 0; i < r.container_count; ++i) {
+    const ContainerReport& c = r.containers[i];
+    if (c.has_ph) fprintf(out, "  %-12s pH %.3f\n", c.name, c.ph);
+  }
   for (int d = 0; d < r.dye_count; ++d) {
     const DyeLedger& l = r.dyes[d].ledger;
     fprintf(out,
@@ -193,6 +216,15 @@ void Report_WriteText(FILE* out, const RunReport& r) {
             static_cast<double>(l.containers) / 1000.0, static_cast<double>(l.falling) / 1000.0,
             static_cast<double>(l.droplets) / 1000.0, static_cast<double>(l.ground) / 1000.0,
             l.error);
+  }
+  for (int j = 0; j < r.solute_count; ++j) {
+    const SoluteLedger& l = r.solutes[j].ledger;
+    fprintf(out,
+            "  solute %-15s initial %" PRId64 ", emitted %" PRId64 ", containers %" PRId64
+            ", falling %" PRId64 ", droplets %" PRId64 ", ground %" PRId64 ", error %" PRId64
+            " pmol\n",
+            r.solutes[j].species, l.initial, l.emitted, l.containers, l.falling, l.droplets,
+            l.ground, l.error);
   }
   for (int i = 0; i < r.rod_count; ++i) {
     fprintf(out, "  rod %-8s at (%.3f, %.3f, %.3f)\n", r.rods[i].name, r.rods[i].position[0],

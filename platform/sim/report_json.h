@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "shizuku/chemistry.h"
 #include "shizuku/dyes.h"
 #include "shizuku/scene.h"
 
@@ -27,8 +28,10 @@ struct ContainerReport {
   double outflow_point[3];  ///< F, world cm
   bool has_surface;         ///< the scene has `waves` or `vortex`: `surface` is written
   SurfaceReport surface;
-  bool has_color;   ///< the scene has `color`: `color` is written
-  double color[3];  ///< the 1-cm transmittance of its mean mixture (dyes.h)
+  bool has_color;   ///< the scene has `color` (or `chemistry`): `color` is written
+  double color[3];  ///< the 1-cm transmittance of its mean mixture: dyes and indicators
+  bool has_ph;      ///< the scene has `chemistry`: `ph` is written
+  double ph;        ///< the pH of its mean mixture (chemistry.h)
   /// With dyes, where each dye is in its grid (Dyes_GridMoments): centroid x, z (cm from the
   /// axis, container frame) and variance (cm^2).
   int dye_count;
@@ -39,6 +42,12 @@ struct ContainerReport {
 struct DyeReport {
   double color[3];
   DyeLedger ledger;
+};
+
+/// One species (with `chemistry`): its name and its ledger (chemistry.h), pmol.
+struct SoluteReport {
+  char species[kNameCapacity];
+  SoluteLedger ledger;
 };
 
 /// A stirring rod: where it is at the end.
@@ -61,6 +70,8 @@ struct RunReport {
   RodReport rods[kMaxRods];
   int dye_count;  ///< 0: no `dyes` object (a scene without `color`)
   DyeReport dyes[kMaxDyes];
+  int solute_count;  ///< 0: no `solutes` array (a scene without `chemistry` or species)
+  SoluteReport solutes[kMaxSpecies];
   int peak_key_particles, peak_segments, peak_droplets;
   int64_t droplets_created;
   uint32_t particle_pool_full, segment_pool_full, droplet_pool_full;
@@ -73,8 +84,9 @@ struct RunReport {
 };
 
 /// Writes the report as one JSON object followed by a newline. `containers.NAME.surface`
-/// only for a container with has_surface, `rods` only with rod_count > 0: a scene without
-/// waves, vortex or rods gives the report it gave before they existed, byte for byte.
+/// only for a container with has_surface, `ph` only with has_ph, `rods` only with
+/// rod_count > 0, `solutes` only with solute_count > 0: a scene without waves, vortex,
+/// chemistry or rods gives the report it gave before they existed, byte for byte.
 void Report_WriteJson(FILE* out, const RunReport& r);
 /// Writes a short human-readable summary.
 void Report_WriteText(FILE* out, const RunReport& r);

@@ -59,12 +59,11 @@ void Report_FromWorld(const World<R>& w, RunReport* r) {
     cr.outflow_point[2] = ToDouble(c.outflow_world.z);
     cr.surface = SurfaceReport{};
     cr.has_surface = Report_Surface(w, i, &cr.surface);
+    // `chemistry` implies `color`: the colour is the dyes' and the indicators' together.
     cr.has_color = (w.features() & kFeatureColor) != 0;
-    cr.color[0] = cr.color[1] = cr.color[2] = 1.0;
-    if (w.dyes() != nullptr) {
-      const DyeState& y = *w.dyes();
-      Dyes_Transmittance(y, y.container + static_cast<size_t>(i) * y.count, c.volume_ul, cr.color);
-    }
+    World_PlaceTransmittance(w, WorldPlace::kContainer, i, cr.color);
+    cr.has_ph = (w.features() & kFeatureChemistry) != 0;
+    cr.ph = ToDouble(w.ContainerPh(i));
     cr.dye_count = 0;
     if (const DyeField<R>* f = w.dye_field(i)) {
       cr.dye_count = f->count;
@@ -79,6 +78,13 @@ void Report_FromWorld(const World<R>& w, RunReport* r) {
     DyeReport& dr = r->dyes[d];
     for (int k = 0; k < 3; ++k) dr.color[k] = Dye_Channel(*w.dyes(), d, k);
     dr.ledger = w.DyeLedgerOf(d);
+  }
+  const SoluteState<R>* solutes = w.solutes();
+  r->solute_count = solutes != nullptr ? solutes->count : 0;
+  for (int j = 0; j < r->solute_count; ++j) {
+    SoluteReport& sr = r->solutes[j];
+    snprintf(sr.species, sizeof sr.species, "%s", solutes->species[j].name);
+    sr.ledger = w.SoluteLedgerOf(j);
   }
   r->rod_count = w.rod_count();
   for (int k = 0; k < w.rod_count(); ++k) {

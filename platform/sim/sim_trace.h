@@ -3,11 +3,11 @@
 //   step,time_s,NAME_ul per container,falling_ul,droplets_ul,flows_ul,ground_ul,emitted_ul,
 //   error_ul,key_particles,segments
 //
-// then, per container with a surface (CONTRACT.md's dotted names): with `waves`
-// NAME.wave_x_mm (the surface's displacement from its resting level at the inner wall on the
-// world +x side of the axis) and NAME.wave_rms_mm; with `vortex` NAME.vortex_omega_rad_s,
-// NAME.vortex_core_cm and NAME.vortex_dip_mm. A scene with neither has only the first
-// columns, as before they existed.
+// then, per container (CONTRACT.md's dotted names): with `waves` NAME.wave_x_mm (the
+// surface's displacement from its resting level at the inner wall on the world +x side of the
+// axis) and NAME.wave_rms_mm; with `vortex` NAME.vortex_omega_rad_s, NAME.vortex_core_cm and
+// NAME.vortex_dip_mm; with `chemistry` NAME.ph (the pH of the container's mean mixture). A
+// scene with none of them has only the first columns, as before they existed.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +30,11 @@ bool Trace_HasVortex(const World<R>& w, int i) {
 }
 
 template <class R>
+bool Trace_HasPh(const World<R>& w) {
+  return (w.features() & kFeatureChemistry) != 0;
+}
+
+template <class R>
 void Trace_WriteHeader(FILE* f, const World<R>& w) {
   fputs("step,time_s", f);
   for (int i = 0; i < w.container_count(); ++i) fprintf(f, ",%s_ul", w.container(i).name);
@@ -40,6 +45,7 @@ void Trace_WriteHeader(FILE* f, const World<R>& w) {
     if (Trace_HasVortex(w, i)) {
       fprintf(f, ",%s.vortex_omega_rad_s,%s.vortex_core_cm,%s.vortex_dip_mm", name, name, name);
     }
+    if (Trace_HasPh(w)) fprintf(f, ",%s.ph", name);
   }
   fputc('\n', f);
 }
@@ -58,15 +64,17 @@ void Trace_WriteRow(FILE* f, const World<R>& w) {
           static_cast<long long>(l.error_ul), w.particles().count(), w.segments().count());
   for (int i = 0; i < w.container_count(); ++i) {
     const bool waves = Trace_HasWaves(w, i), vortex = Trace_HasVortex(w, i);
-    if (!waves && !vortex) continue;
-    const WaveFigures<R> s = WaveField_Figures(*w.surface(i));
-    if (waves) {
-      fprintf(f, ",%.4f,%.4f", ToDouble(s.at_x_wall) * kMmPerCm, ToDouble(s.rms) * kMmPerCm);
+    if (waves || vortex) {
+      const WaveFigures<R> s = WaveField_Figures(*w.surface(i));
+      if (waves) {
+        fprintf(f, ",%.4f,%.4f", ToDouble(s.at_x_wall) * kMmPerCm, ToDouble(s.rms) * kMmPerCm);
+      }
+      if (vortex) {
+        fprintf(f, ",%.5f,%.5f,%.4f", ToDouble(s.omega), ToDouble(s.core),
+                ToDouble(s.dip) * kMmPerCm);
+      }
     }
-    if (vortex) {
-      fprintf(f, ",%.5f,%.5f,%.4f", ToDouble(s.omega), ToDouble(s.core),
-              ToDouble(s.dip) * kMmPerCm);
-    }
+    if (Trace_HasPh(w)) fprintf(f, ",%.4f", ToDouble(w.ContainerPh(i)));
   }
   fputc('\n', f);
 }
