@@ -19,7 +19,8 @@ include(GoogleTest)
 # Every tests/test_*.cpp goes into one executable.
 file(GLOB SHIZUKU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(shizuku_tests ${SHIZUKU_TEST_SOURCES}
-  ${PROJECT_SOURCE_DIR}/platform/bench/wave_experiments.cpp)
+  ${PROJECT_SOURCE_DIR}/platform/bench/wave_experiments.cpp
+  ${PROJECT_SOURCE_DIR}/platform/demo/demo_hud.cpp)  # the heads-up text (no GL)
 target_include_directories(shizuku_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shizuku_tests PRIVATE shizuku_core gtest_main)
 # The long runs (lab on loop, ledger checked every step): an hour of simulated time natively;

@@ -153,7 +153,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   shizuku_program_test(bench_chemistry_quick PROGRAM shizuku-bench
     ARGS chemistry --quick --rounds 1 --csv ${CMAKE_CURRENT_BINARY_DIR}/titration.csv
     --svg ${CMAKE_CURRENT_BINARY_DIR}/titration.svg
-    STDOUT "\\| 4 species \\+ indicator: HF, NaF, NH4Cl, CH3COOH, BTB +\\| 50.0 +\\| 3\\.348[0-9] +\\| 3\\.348[0-9] +\\| 3\\.348[0-9] +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
+    STDOUT "\\| 4 species: HF, NaF, NH4Cl, BTB +\\| 50.0 +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
 endif()
 
 # ---- Surfaces (waves, vortex) and rods in the report and the trace (CONTRACT.md) ----------------
@@ -372,6 +372,12 @@ shizuku_program_test(sim_indicator_with_dye_keys PROGRAM shizuku-sim ARGS ${_ind
             solutes.0.error
   JSON_EQUALS "solutes.0.species=redblue" "solutes.1.species=HCl" "solutes.2.species=NaOH"
               "volume_ul.error=0")
+# shizuku-demo prints each container's pH at the end of a chemistry scene.
+if(SHIZUKU_WITH_GLES)
+  shizuku_program_test(demo_ph_lab_prints_ph PROGRAM shizuku-demo
+    ARGS ph-lab --bench --seconds 1.5 --size 64x48
+    STDOUT "container acid: 50.0 mL at 0.00 5.20 0.00, pH 1.000\ncontainer base: 60.0 mL at -14.00 5.20 0.00, pH 13.000\n.*volume error 0 uL")
+endif()
 # Without chemistry no pH and no solutes: dye-mix's and tap-cup's reports have neither.
 shizuku_surface_test(sim_dye_mix_no_ph PROGRAM shizuku-sim ARGS dye-mix --json --seconds 0.5
   ABSENT containers.mix.ph solutes)

@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
+#include "platform/demo/demo_hud.h"
 #include "render_gles/render_dyes.h"
 #include "shizuku/chemistry.h"
 #include "shizuku/scene.h"
@@ -201,6 +203,25 @@ TYPED_TEST(IndicatorWorld, FallingDropsTakeTheirOwnPh) {
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(t[ch], 1.0, 1e-12);
   }
   EXPECT_GT(seen, 0) << "the burette drips from 1 s";
+}
+
+// The heads-up text gives each container's pH with `chemistry`, and none without.
+TEST(IndicatorHud, TheHeadsUpTextGivesEachContainersPh) {
+  PhLab<Fixed> lab;
+  for (int s = 0; s < 90; ++s) lab.world.Step();
+  HudText hud;
+  const HudFacts facts{"ph-lab", true, false, 90, 60, 0, 0, 0, -1, 3};
+  const std::string text = Hud_Build(&hud, facts, lab.world);
+  EXPECT_NE(text.find("acid          50.0 mL  pH  1.00\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("base          60.0 mL  pH 13.00\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("titrand       25.3 mL  pH  3.08\n"), std::string::npos) << text;
+  SceneDesc desc;
+  ASSERT_TRUE(Scene_LoadBuiltin("dye-mix", &desc, nullptr));
+  static World<Fixed> w;
+  std::vector<unsigned char> buffer(World<Fixed>::BufferBytes(desc) + 64);
+  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  const std::string plain = Hud_Build(&hud, facts, w);
+  EXPECT_EQ(plain.find("pH"), std::string::npos) << plain;
 }
 
 }  // namespace

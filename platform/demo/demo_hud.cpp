@@ -20,10 +20,14 @@ const char* Hud_Build(HudText* hud, const HudFacts& f, const World<R>& w) {
     n += snprintf(t + n, cap - static_cast<size_t>(n), "fps %.0f  frame %.1f ms  step %.0f us\n",
                   f.fps, f.frame_ms, f.step_us);
   }
+  // With `chemistry` each container's line ends with the pH of its mean mixture.
+  const bool chemistry = (w.features() & kFeatureChemistry) != 0;
   for (int i = 0; i < w.container_count() && n > 0 && static_cast<size_t>(n) < cap; ++i) {
     const ContainerState<R>& c = w.container(i);
-    n += snprintf(t + n, cap - static_cast<size_t>(n), "%-10.10s %7.1f mL%s\n", c.name,
-                  static_cast<double>(c.volume_ul) / 1000.0,
+    char ph[16] = "";
+    if (chemistry) snprintf(ph, sizeof ph, "  pH %5.2f", ToDouble(w.ContainerPh(i)));
+    n += snprintf(t + n, cap - static_cast<size_t>(n), "%-10.10s %7.1f mL%s%s\n", c.name,
+                  static_cast<double>(c.volume_ul) / 1000.0, ph,
                   !f.headless && i == f.selected ? "  <" : "");
   }
   for (int k = 0; k < w.rod_count() && n > 0 && static_cast<size_t>(n) < cap; ++k) {

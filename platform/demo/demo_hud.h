@@ -1,7 +1,8 @@
 // The heads-up text: scene, time, scalar type and model; the frame rate and step time (or,
 // headless, the step number: frames are seconds of simulation apart, and timings would make
-// two runs' PNG files differ); the volume in each container; each stirring rod (a window
-// marks the selected container or rod with "<"); falling and spilled volume.
+// two runs' PNG files differ); the volume in each container (with `chemistry` its pH too);
+// each stirring rod (a window marks the selected container or rod with "<"); falling and
+// spilled volume.
 #pragma once
 
 #include <cstdint>

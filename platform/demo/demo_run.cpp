@@ -155,11 +155,14 @@ void PrintRun(DemoApp* a, const World<R>& w) {
          a->display->width, a->display->height, static_cast<long long>(a->step),
          static_cast<double>(a->step) / a->scene.step_hz, wall);
   DemoStats_Print(a->stats, a->headless);
+  const bool chemistry = (w.features() & kFeatureChemistry) != 0;
   for (int i = 0; i < w.container_count(); ++i) {
     const ContainerState<R>& c = w.container(i);
-    printf("container %s: %.1f mL at %.2f %.2f %.2f\n", c.name,
+    printf("container %s: %.1f mL at %.2f %.2f %.2f", c.name,
            static_cast<double>(c.volume_ul) / 1000.0, ToDouble(c.pose.position.x),
            ToDouble(c.pose.position.y), ToDouble(c.pose.position.z));
+    if (chemistry) printf(", pH %.3f", ToDouble(w.ContainerPh(i)));
+    putchar('\n');
   }
   for (int k = 0; k < w.rod_count(); ++k) {
     const RodState<R>& r = w.rod(k);
