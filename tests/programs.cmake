@@ -153,7 +153,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   shizuku_program_test(bench_chemistry_quick PROGRAM shizuku-bench
     ARGS chemistry --quick --rounds 1 --csv ${CMAKE_CURRENT_BINARY_DIR}/titration.csv
     --svg ${CMAKE_CURRENT_BINARY_DIR}/titration.svg
-    STDOUT "\\| 4 species: HF, NaF, NH4Cl, BTB +\\| 50.0 +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| 3\\.36[0-9]+ +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
+    STDOUT "\\| 4 species \\+ indicator: HF, NaF, NH4Cl, CH3COOH, BTB +\\| 50.0 +\\| 3\\.348[0-9] +\\| 3\\.348[0-9] +\\| 3\\.348[0-9] +\\| [0-9]+ +\\| [0-9]+ +\\| [0-9]+ .*one solve in Fixed, the dearest mixture: [0-9]+ ns.*checks: .*steep part: yes\n")
 endif()
 
 # ---- Surfaces (waves, vortex) and rods in the report and the trace (CONTRACT.md) ----------------

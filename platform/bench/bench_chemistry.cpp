@@ -3,7 +3,8 @@
 //
 //  solve      Chem_PhOfAmounts (what the world calls for one place: the species' terms, then
 //             the bisection of Chem_Ph) on eight mixtures, from one strong acid to four
-//             species with an indicator: ns per solve, each the median over interleaved rounds
+//             species and an indicator (which colours but sets no pH: Chem_Terms gives it no
+//             term of the balance): ns per solve, each the median over interleaved rounds
 //             (the order reversed every other round) of a batch of solves of every (mixture,
 //             scalar type); the fixed/float ratio. Target: <= 5 us in Fixed.
 //  how often  the built-in ph-lab, untimed: SoluteState::solves after each step (the pH is
@@ -18,8 +19,9 @@
 //             (50 mL of 0.1 M HCl with BTB, into which `base` is poured) against the mL of
 //             NaOH each has received (its volume less its start), compared with the analytic
 //             curve: the charge balance of the two solutions mixed, with the dilution, in
-//             double with libm (read from the scene's own solutions; with and without the
-//             indicator). Errors: the largest |pH error| where the analytic curve is flatter
+//             double with libm (read from the scene's own solutions; indicators, of
+//             negligible amount, set no pH). Errors: the largest |pH error| where the analytic
+//             curve is flatter
 //             than 1 pH per mL, and where it is steeper (about the equivalence point) the
 //             largest error in volume (the mL at which the analytic curve has the engine's
 //             pH, less the mL received). CSV (Fixed and double) and an SVG of the curves.
@@ -52,7 +54,7 @@ struct Mixture {
   std::vector<Part> parts;
 };
 
-/// The mixtures timed. The titrand's is what ph-lab solves most often.
+/// The mixtures timed; "ph-lab titrand half way" is one of those ph-lab solves every step.
 std::vector<Mixture> Mixtures() {
   return {
       {"strong acid: 0.01 M HCl", 25000, {{"HCl", 0.01}}},
@@ -64,9 +66,9 @@ std::vector<Mixture> Mixtures() {
       {"ph-lab titrand half way (+ phenolphthalein)",
        37500,
        {{"CH3COOH", 0.0667}, {"NaOH", 0.0333}, {"phenolphthalein", 3.33e-5}}},
-      {"4 species: HF, NaF, NH4Cl, BTB",
+      {"4 species + indicator: HF, NaF, NH4Cl, CH3COOH, BTB",
        50000,
-       {{"HF", 0.02}, {"NaF", 0.03}, {"NH4Cl", 0.01}, {"BTB", 5e-5}}},
+       {{"HF", 0.02}, {"NaF", 0.03}, {"NH4Cl", 0.01}, {"CH3COOH", 0.01}, {"BTB", 5e-5}}},
   };
 }
 
@@ -234,7 +236,6 @@ struct Solution {
   double strong = 0;                             ///< strong cations less strong anions, mol/L
   std::vector<std::pair<double, double>> acids;  ///< weak acids: (mol/L, pKa)
   std::vector<std::pair<double, double>> bases;  ///< weak bases: (mol/L, pKa of BH+)
-  std::vector<std::pair<double, double>> indicators;
   double acid_equivalents = 0;  ///< what a strong base titrates: strong and weak acid, mol/L
   double base_equivalents = 0;
 };
@@ -264,8 +265,7 @@ Solution SolutionOf(const SceneDesc& d, const SolutionDesc& sol) {
       case SpeciesKind::kSaltOfWeakBase:  // Cl- and the base's total
         s.strong -= c, s.bases.push_back({c, pka});
         break;
-      case SpeciesKind::kIndicator:
-        s.indicators.push_back({c, pka});
+      case SpeciesKind::kIndicator:  // of negligible amount: it colours, it sets no pH
         break;
     }
   }
@@ -275,7 +275,7 @@ Solution SolutionOf(const SceneDesc& d, const SolutionDesc& sol) {
 /// The pH of v0 mL of `a` with v mL of `b` (each species diluted into v0 + v): the root of
 /// [H+] + strong + sum BH+ - [OH-] - sum A- = 0, found by halving the pH interval [-2, 16]
 /// to 1e-12 (the left side falls as the pH rises).
-double MixedPh(const Solution& a, double v0, const Solution& b, double v, bool indicators) {
+double MixedPh(const Solution& a, double v0, const Solution& b, double v) {
   const double fa = v0 / (v0 + v), fb = v / (v0 + v);
   auto excess = [&](double ph) {
     const double h = std::pow(10.0, -ph);
@@ -285,8 +285,6 @@ double MixedPh(const Solution& a, double v0, const Solution& b, double v, bool i
       const double f = side == 0 ? fa : fb;
       for (const auto& x : s.acids) q -= f * x.first / (1 + std::pow(10.0, x.second - ph));
       for (const auto& x : s.bases) q += f * x.first / (1 + std::pow(10.0, ph - x.second));
-      if (!indicators) continue;
-      for (const auto& x : s.indicators) q -= f * x.first / (1 + std::pow(10.0, x.second - ph));
     }
     return q;
   };
@@ -312,26 +310,24 @@ struct Titration {
   Solution initial, added;
   double v0 = 0;     ///< mL at the start
   double v_eq = 0;   ///< mL of `added` at the equivalence point
-  double ph_eq = 0;  ///< the analytic pH there (with the indicator)
+  double ph_eq = 0;  ///< the analytic pH there
   const SpeciesDesc* indicator = nullptr;
   int index = -1;
 
-  double Analytic(double v, bool indicators) const {
-    return MixedPh(initial, v0, added, v, indicators);
-  }
+  double Analytic(double v) const { return MixedPh(initial, v0, added, v); }
   /// |dpH/dV| of the analytic curve, pH per mL.
   double Slope(double v) const {
     const double h = 0.02;
-    const double a = Analytic(std::max(0.0, v - h), true), b = Analytic(v + h, true);
+    const double a = Analytic(std::max(0.0, v - h)), b = Analytic(v + h);
     return std::fabs(b - a) / (v + h - std::max(0.0, v - h));
   }
   /// The mL at which the analytic curve has this pH, searched within 2 mL of v.
   double VolumeAt(double ph, double v) const {
     double lo = std::max(0.0, v - 2), hi = v + 2;
-    const bool rising = Analytic(hi, true) > Analytic(lo, true);
+    const bool rising = Analytic(hi) > Analytic(lo);
     for (int i = 0; i < 60; ++i) {
       const double mid = (lo + hi) / 2;
-      if ((Analytic(mid, true) < ph) == rising) {
+      if ((Analytic(mid) < ph) == rising) {
         lo = mid;
       } else {
         hi = mid;
@@ -357,7 +353,7 @@ std::vector<Titration> Titrations(const SceneDesc& d) {
                  ? t.v0 * (t.initial.acid_equivalents - t.initial.base_equivalents) /
                        t.added.base_equivalents
                  : 0;
-    t.ph_eq = t.Analytic(t.v_eq, true);
+    t.ph_eq = t.Analytic(t.v_eq);
     for (int p = 0; p < c.solution.count; ++p) {
       const SpeciesDesc& sp = d.species[c.solution.part[p].species];
       if (sp.kind == SpeciesKind::kIndicator) t.indicator = &sp;
@@ -371,11 +367,10 @@ constexpr double kSteepSlope = 1.0;  ///< pH per mL: steeper than this is "the s
 constexpr double kFlatLimit = 0.05;  ///< pH: the sanity check's bound away from the steep part
 
 struct CurveError {
-  double flat = 0;       ///< the largest |pH error| where the curve is flat (with indicator)
-  double flat_bare = 0;  ///< the same against the curve without the indicator
-  double flat_at = 0;    ///< mL where `flat` is
-  double steep_ul = 0;   ///< the largest |volume error| in the steep part, µL
-  double steep_at = 0;   ///< mL there
+  double flat = 0;      ///< the largest |pH error| where the curve is flat
+  double flat_at = 0;   ///< mL where `flat` is
+  double steep_ul = 0;  ///< the largest |volume error| in the steep part, µL
+  double steep_at = 0;  ///< mL there
   int flat_samples = 0, steep_samples = 0;
   double final_ml = 0, final_ph = 0, final_analytic = 0;
 };
@@ -387,9 +382,8 @@ CurveError ErrorOf(const Titration& t, const Followed& f) {
     if (v < 0) continue;
     if (t.Slope(v) <= kSteepSlope) {
       ++e.flat_samples;
-      const double d = std::fabs(ph - t.Analytic(v, true));
+      const double d = std::fabs(ph - t.Analytic(v));
       if (d > e.flat) e.flat = d, e.flat_at = v;
-      e.flat_bare = std::max(e.flat_bare, std::fabs(ph - t.Analytic(v, false)));
     } else {
       ++e.steep_samples;
       const double d = std::fabs(t.VolumeAt(ph, v) - v) * 1000;
@@ -399,7 +393,7 @@ CurveError ErrorOf(const Titration& t, const Followed& f) {
   if (!f.ml.empty()) {
     e.final_ml = f.ml.back();
     e.final_ph = f.ph.back();
-    e.final_analytic = t.Analytic(e.final_ml, true);
+    e.final_analytic = t.Analytic(e.final_ml);
   }
   return e;
 }
@@ -430,10 +424,10 @@ std::string Hex(const Rgba& c) {
 
 /// The analytic curve's points: every 0.05 mL, every 0.002 mL within 0.5 mL of the
 /// equivalence point.
-void AnalyticLine(const Titration& t, bool indicators, CurveSeries* s) {
+void AnalyticLine(const Titration& t, CurveSeries* s) {
   for (double v = 0; v <= t.x_max + 1e-9;) {
     s->x.push_back(v);
-    s->y.push_back(t.Analytic(v, indicators));
+    s->y.push_back(t.Analytic(v));
     v += std::fabs(v - t.v_eq) < 0.5 ? 0.002 : 0.05;
   }
 }
@@ -521,12 +515,9 @@ void Chemistry(const Options& o, Report* report) {
       FeaturesText(lab->features).c_str(), labt.Markdown().c_str());
 
   // The titrations.
-  Table tt({"container", "real", "flat samples", "max |pH error| flat", "at mL",
-            "against the curve without the indicator", "steep samples",
+  Table tt({"container", "real", "flat samples", "max |pH error| flat", "at mL", "steep samples",
             "max volume error steep, uL", "at mL", "end: mL, pH (analytic)"});
-  report->csv =
-      "container,real,t_s,received_ml,ph,analytic_ph,analytic_ph_without_indicator,error_ph,"
-      "in_flight\n";
+  report->csv = "container,real,t_s,received_ml,ph,analytic_ph,error_ph,in_flight\n";
   std::vector<CurvePanel> panels;
   for (size_t ti = 0; ti < titrations.size(); ++ti) {
     const Titration& t = titrations[ti];
@@ -534,8 +525,8 @@ void Chemistry(const Options& o, Report* report) {
       const Followed& f = runs[static_cast<size_t>(k)].followed[ti];
       const CurveError e = ErrorOf(t, f);
       tt.Add({t.container, RealText(kReals[k]), Fmt("%d", e.flat_samples), Fmt("%.5f", e.flat),
-              Fmt("%.2f", e.flat_at), Fmt("%.5f", e.flat_bare), Fmt("%d", e.steep_samples),
-              Fmt("%.3g", e.steep_ul), Fmt("%.2f", e.steep_at),
+              Fmt("%.2f", e.flat_at), Fmt("%d", e.steep_samples), Fmt("%.3g", e.steep_ul),
+              Fmt("%.2f", e.steep_at),
               Fmt("%.3f, %.4f (%.4f)", e.final_ml, e.final_ph, e.final_analytic)});
       sane = sane && e.flat_samples > 0 && e.flat < kFlatLimit;
     }
@@ -550,16 +541,9 @@ void Chemistry(const Options& o, Report* report) {
       p.bands.push_back({Fmt("%s turns: pK %.1f +- 1", t.indicator->name, pk), pk - 1, pk + 1,
                          Hex(t.indicator->color_acid), Hex(t.indicator->color_base)});
     }
-    p.marks.push_back(
-        {Fmt("equivalence %.2f mL: pH %.2f (%.2f without %s)", t.v_eq, t.ph_eq,
-             t.Analytic(t.v_eq, false), t.indicator != nullptr ? t.indicator->name : "indicator"),
-         t.v_eq});
-    CurveSeries bare_line{"analytic, without the indicator", "#bbbbbb", true, 5, false, {}, {}};
-    CurveSeries line{
-        "analytic (charge balance, libm), as mixed", "#222222", true, 1.2, false, {}, {}};
-    AnalyticLine(t, false, &bare_line);
-    AnalyticLine(t, true, &line);
-    p.series.push_back(bare_line);
+    p.marks.push_back({Fmt("equivalence %.2f mL, pH %.2f", t.v_eq, t.ph_eq), t.v_eq});
+    CurveSeries line{"analytic (charge balance, libm)", "#999999", true, 3, false, {}, {}};
+    AnalyticLine(t, &line);
     p.series.push_back(line);
     for (int k : {0, 2}) {  // Fixed and double
       const LabRun& r = runs[static_cast<size_t>(k)];
@@ -575,10 +559,9 @@ void Chemistry(const Options& o, Report* report) {
       for (size_t s : Thinned(f)) {
         pts.x.push_back(f.ml[s]);
         pts.y.push_back(f.ph[s]);
-        const double a = t.Analytic(f.ml[s], true);
-        report->csv += Fmt("%s,%s,%.4f,%.3f,%.5f,%.5f,%.5f,%.5f,%d\n", t.container,
-                           RealText(kReals[k]), r.t[s], f.ml[s], f.ph[s], a,
-                           t.Analytic(f.ml[s], false), f.ph[s] - a, r.in_flight[s]);
+        const double a = t.Analytic(f.ml[s]);
+        report->csv += Fmt("%s,%s,%.4f,%.3f,%.5f,%.5f,%.5f,%d\n", t.container, RealText(kReals[k]),
+                           r.t[s], f.ml[s], f.ph[s], a, f.ph[s] - a, r.in_flight[s]);
       }
       p.series.push_back(pts);
     }
