@@ -1,5 +1,6 @@
 // From a World<R> to a RenderFrame: reads the core's state after a step (poses, levels,
-// volumes, surfaces, dye grids, rods, the envelope mesh) and converts it to float for drawing.
+// volumes, surfaces, dye grids, solutes and pH, rods, the envelope mesh) and converts it to
+// float for drawing; every colour comes from render_dyes.h.
 // Header-only because the world is a template over its scalar type; computes no physics.
 #pragma once
 
@@ -75,13 +76,12 @@ struct RenderDyeGrids {
 };
 
 /// Each vertex's colour, RGBA8 into `rgba` (4 bytes a vertex, A = 255): its particle's 1-cm
-/// transmittance from its dye amounts and volume (Dyes_Transmittance), mapped as
-/// Render_LiquidColour maps the mean mixture. Vertices [0, droplet_first) of `sources` are
-/// those of `pool` (key particles or grains, amounts `rows`), the rest splash droplets' (amounts
-/// dyes.droplet). A particle's consecutive vertices take the colour computed for its first.
-template <class P, class D>
-void Render_FallingColours(const DyeState& dyes, const int32_t* rows, const Pool<P>& pool,
-                           const Pool<D>& droplets, const MeshBuffer& mesh,
+/// transmittance from its own dye and solute amounts, volume and pH (World_PlaceTransmittance),
+/// mapped as Render_LiquidColour maps the mean mixture. Vertices [0, droplet_first) of
+/// `sources` are those of the pool `body` names (key particles or grains), the rest splash
+/// droplets'. A particle's consecutive vertices take the colour computed for its first.
+template <class R>
+void Render_FallingColours(const World<R>& w, WorldPlace body, const MeshBuffer& mesh,
                            const MeshSources& sources, uint8_t* rgba) {
   uint32_t last_key = 0xffffffffu;  // the particle (pool bit 16, slot) coloured last
   uint8_t colour[4] = {255, 255, 255, 255};
@@ -91,13 +91,8 @@ void Render_FallingColours(const DyeState& dyes, const int32_t* rows, const Pool
     const uint32_t key = (droplet ? 0x10000u : 0u) | slot;
     if (key != last_key) {
       last_key = key;
-      const int32_t* amounts = droplet ? dyes.droplet : rows;
-      const int64_t volume =
-          droplet ? droplets.At(slot).volume_ul : static_cast<int64_t>(pool.At(slot).volume_ul);
-      double t[3] = {1, 1, 1};
-      if (amounts != nullptr) {
-        Dyes_Transmittance(dyes, amounts + static_cast<size_t>(slot) * dyes.count, volume, t);
-      }
+      double t[3];
+      World_PlaceTransmittance(w, droplet ? WorldPlace::kDroplet : body, slot, t);
       const float mix[4] = {static_cast<float>(t[0]), static_cast<float>(t[1]),
                             static_cast<float>(t[2]), 1.0f};
       float out[4];
@@ -142,13 +137,15 @@ void Render_DyeGridOf(const World<R>& w, int i, RenderDyeGrids* grids, RenderCon
 /// none drawn): the envelope tubes of the key-particle model, or, for the conventional
 /// model, a quad per particle facing `camera` (needed then). With `dye_grids` (kept by the
 /// caller from frame to frame) each container's dye grid is passed too, so that its liquid
-/// is drawn from it, and each falling particle's colour, so that every stream and drop is
-/// drawn in its own mixture; without, both in their mean mixtures. `hud` and `selected` are
-/// left as they were.
+/// is drawn from it, and each falling particle's colour (its dyes and, with `chemistry`, its
+/// indicators at its own pH), so that every stream and drop is drawn in its own mixture;
+/// without, both in their mean mixtures. `hud` and `selected` are left as they were.
 template <class R>
 void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState* puddle,
                            RenderFrame* f, const Camera* camera = nullptr,
                            RenderDyeGrids* dye_grids = nullptr) {
+  // With dyes or solutes every liquid is drawn in its own mixture's colour.
+  const bool coloured = w.dyes() != nullptr || w.solutes() != nullptr;
   f->container_count = w.container_count();
   for (int i = 0; i < w.container_count(); ++i) {
     const ContainerState<R>& c = w.container(i);
@@ -161,13 +158,17 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     rc.level = static_cast<float>(ToDouble(c.level));
     rc.volume_ml = static_cast<float>(static_cast<double>(c.volume_ul) / 1000.0);
     rc.surface = Render_SurfaceOf(w, i);
-    rc.dyed = false;
+    rc.dyed = coloured;
     rc.mix[0] = rc.mix[1] = rc.mix[2] = 1.0f;
-    if (const DyeState* y = w.dyes()) {
-      double rgb[3];
-      Dyes_Transmittance(*y, y->container + static_cast<size_t>(i) * y->count, c.volume_ul, rgb);
-      rc.dyed = true;
-      for (int k = 0; k < 3; ++k) rc.mix[k] = static_cast<float>(rgb[k]);
+    rc.indicator_absorbance[0] = rc.indicator_absorbance[1] = rc.indicator_absorbance[2] = 0;
+    if (coloured) {
+      double rgb[3], a[3];
+      World_PlaceTransmittance(w, WorldPlace::kContainer, i, rgb);
+      World_IndicatorAbsorbance(w, WorldPlace::kContainer, i, a);
+      for (int k = 0; k < 3; ++k) {
+        rc.mix[k] = static_cast<float>(rgb[k]);
+        rc.indicator_absorbance[k] = static_cast<float>(a[k]);
+      }
     }
     rc.dye_absorbance = nullptr;
     rc.dye_n = rc.dye_layers = 0;
@@ -179,24 +180,32 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     (void)dye_grids;
 #endif
   }
-  // With dyes, the mean mixture of all that is in the air: the falling liquid's colour when
-  // the frame has no colour per particle (below).
+  // With dyes or solutes, the mean mixture of all that is in the air: the falling liquid's
+  // colour when the frame has no colour per particle (below).
   f->falling_dyed = false;
-  if (const DyeState* y = w.dyes()) {
-    int64_t amounts[kMaxDyes] = {}, volume = 0;
-    auto add = [&](const int32_t* rows, const auto& pool) {
+  if (coloured) {
+    const DyeState* y = w.dyes();
+    const SoluteState<R>* sol = w.solutes();
+    int64_t dyes[kMaxDyes] = {}, pmol[kMaxSpecies] = {}, volume = 0;
+    auto add = [&](WorldPlace place, const auto& pool) {
       for (uint16_t s = 1; s <= pool.capacity(); ++s) {
         if (!pool.AliveAt(s)) continue;
-        volume += pool.At(s).volume_ul;
-        for (int d = 0; d < y->count; ++d) amounts[d] += rows[s * y->count + d];
+        const PlaceColourants p = World_PlaceColourants(w, place, s);
+        volume += p.volume_ul;
+        for (int d = 0; y != nullptr && p.dyes32 != nullptr && d < y->count; ++d) {
+          dyes[d] += p.dyes32[d];
+        }
+        for (int j = 0; sol != nullptr && p.pmol != nullptr && j < sol->count; ++j) {
+          pmol[j] += p.pmol[j];
+        }
       }
     };
-    add(y->particle, w.particles());
-    add(y->droplet, w.droplets());
-    add(y->grain, w.grains());
+    add(WorldPlace::kParticle, w.particles());
+    add(WorldPlace::kDroplet, w.droplets());
+    add(WorldPlace::kGrain, w.grains());
     if (volume > 0) {
       double rgb[3];
-      Dyes_Transmittance(*y, amounts, volume, rgb);
+      World_MixtureTransmittance(w, dyes, pmol, volume, rgb);
       f->falling_dyed = true;
       for (int k = 0; k < 3; ++k) f->falling_mix[k] = static_cast<float>(rgb[k]);
     }
@@ -210,11 +219,13 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
   f->source_count = w.source_count();
   for (int i = 0; i < w.source_count(); ++i) f->source_open[i] = w.source(i).is_open;
   const int64_t ground = w.ground_ul();
-  // With dyes, the spilled liquid's own mixture (the ground holds its dye amounts too).
+  // With dyes or solutes, the spilled liquid's own mixture (the ground holds its dye and
+  // solute amounts too; its pH is solved here, the core keeps none for the ground).
   f->puddle_dyed = false;
-  if (const DyeState* y = w.dyes(); y != nullptr && ground > 0) {
+  if (coloured && ground > 0) {
     double rgb[3];
-    Dyes_Transmittance(*y, y->ground, ground, rgb);
+    World_MixtureTransmittance(w, w.dyes() != nullptr ? w.dyes()->ground : nullptr,
+                               w.solutes() != nullptr ? w.solutes()->ground : nullptr, ground, rgb);
     f->puddle_dyed = true;
     for (int k = 0; k < 3; ++k) f->puddle_mix[k] = static_cast<float>(rgb[k]);
   }
@@ -242,11 +253,10 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
   }
   f->ground_ml = static_cast<float>(static_cast<double>(ground) / 1000.0);
   f->conventional = w.model() == ModelKind::kConventional;
-  // With dyes and a store for them, which particle each vertex is, then its colour.
-  const DyeState* dyes = w.dyes();
+  // With dyes or solutes and a store for them, which particle each vertex is, then its colour.
   f->falling_rgba = nullptr;
   MeshSources sources{dye_grids != nullptr ? dye_grids->falling_slot : nullptr, 0};
-  MeshSources* per_particle = dyes != nullptr && dye_grids != nullptr && envelope != nullptr &&
+  MeshSources* per_particle = coloured && dye_grids != nullptr && envelope != nullptr &&
                                       envelope->vertex_capacity <= kRenderEnvelopeMaxVertices
                                   ? &sources
                                   : nullptr;
@@ -274,13 +284,8 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     }
   }
   if (per_particle != nullptr && envelope->vertex_count > 0) {
-    if (f->conventional) {
-      Render_FallingColours(*dyes, dyes->grain, w.grains(), w.droplets(), *envelope, sources,
-                            dye_grids->falling_rgba);
-    } else {
-      Render_FallingColours(*dyes, dyes->particle, w.particles(), w.droplets(), *envelope, sources,
-                            dye_grids->falling_rgba);
-    }
+    Render_FallingColours(w, f->conventional ? WorldPlace::kGrain : WorldPlace::kParticle,
+                          *envelope, sources, dye_grids->falling_rgba);
     f->falling_rgba = dye_grids->falling_rgba;
   }
   f->envelope = envelope;

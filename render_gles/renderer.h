@@ -59,8 +59,14 @@ struct RenderContainer {
   float level;                ///< cm: the liquid's level above C (world height)
   float volume_ml;            ///< liquid inside; 0 draws no liquid
   SurfaceField surface;       ///< the core's surface waves; field null: a flat top
-  bool dyed;                  ///< with `color`: the liquid is drawn in `mix`, not the palette's
-  float mix[3];               ///< the mean mixture's 1-cm transmittance (render_dyes.h)
+  /// With dyes or solutes (`color`, `chemistry`): the liquid is drawn in `mix`, not the
+  /// palette's colour.
+  bool dyed;
+  float mix[3];  ///< the mean mixture's 1-cm transmittance, dyes and indicators (render_dyes.h)
+  /// With `chemistry`: the indicators' 1-cm absorbance at the mean mixture's pH (-ln T per
+  /// channel, 1/cm). A dye grid holds the dyes alone; this is added to it uniformly, as if
+  /// the indicators were mixed evenly (the solutes have no grid of their own).
+  float indicator_absorbance[3];
   /// With a dye grid (`dyed` too): each column's and layer's 1-cm absorbance, -ln T per
   /// channel, 1/cm: [((layer * n*n) + j * n + i) * 3 + channel], dry columns filled from
   /// the nearest wet one. Null: the liquid is drawn in `mix` alone.

@@ -82,6 +82,8 @@ void SetDyeUniforms(Renderer* r, const RenderContainer& c, int i, V3 eye) {
   const V3 e = eye - c.position;
   glUniform3f(u.eye, V3_Dot(e, c.axis_x), V3_Dot(e, c.axis_y), V3_Dot(e, c.axis_z));
   glUniform4f(u.up, c.up_local.x, c.up_local.y, c.up_local.z, c.level);
+  glUniform3f(u.extra, c.indicator_absorbance[0], c.indicator_absorbance[1],
+              c.indicator_absorbance[2]);
   const float bottom = -g.half_height;
   if (g.shape == Shape::kBox) {
     glUniform4f(u.shape, 1, g.half.x, g.half.z, bottom);

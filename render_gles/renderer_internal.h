@@ -65,7 +65,7 @@ constexpr float kDyePathMax = 2.0f;
 
 // The dye programs' locations (-1 in the programs without DYE).
 struct DyeUniforms {
-  GLint texture, map, clamp, layers, eye, up, shape;
+  GLint texture, map, clamp, layers, eye, up, shape, extra;
 };
 
 // A lit program's locations. Every lit program binds a_position to 0, a_normal to 1 and

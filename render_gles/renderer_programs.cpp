@@ -49,6 +49,8 @@ void main() {
 //    never more than D (a soft clamp: a longer path is still a little darker);
 //  - the layers' 1-cm absorbances at p's column (bilinear within a layer) and depth (lerped
 //    between the two nearest layers by hand: GLES2 has no 3D textures);
+//  - the indicators' absorbance (u_dye_extra, -ln T per cm, with `chemistry`: uniform over
+//    the container, at its mean pH; 0 otherwise) added to the grid's;
 //  - Beer-Lambert over the path, and Render_LiquidColour's mapping of a transmittance to the
 //    colour liquid is drawn in.
 // u_dye_map: texture coordinate per cm and at the axis (s from local x, t from local z);
@@ -68,6 +70,7 @@ uniform vec2 u_dye_layers;
 uniform vec3 u_dye_eye;
 uniform vec4 u_dye_up;
 uniform vec4 u_dye_shape;
+uniform vec3 u_dye_extra;
 varying vec3 v_local;
 float DyePath(vec3 p) {
   vec3 d = normalize(p - u_dye_eye);
@@ -100,7 +103,8 @@ vec3 DyeColour() {
   float l1 = min(l0 + 1.0, top);
   vec3 a0 = texture2D(u_dye, vec2(st.x, st.y + l0 * u_dye_layers.y)).rgb;
   vec3 a1 = texture2D(u_dye, vec2(st.x, st.y + l1 * u_dye_layers.y)).rgb;
-  vec3 t = exp(-mix(a0, a1, layer - l0) * (DYE_ABSORBANCE_MAX * DyePath(p)));
+  float path = DyePath(p);
+  vec3 t = exp(-(mix(a0, a1, layer - l0) * (DYE_ABSORBANCE_MAX * path) + u_dye_extra * path));
   float luma = dot(t, vec3(0.3, 0.59, 0.11));
   return clamp((vec3(luma) + (t - vec3(luma)) * 2.5) * 0.85, 0.0, 1.0);
 }
@@ -317,6 +321,7 @@ bool MakeLit(LitProgram* p, const Source& vs, const Source& fs, char* error, siz
   d.eye = glGetUniformLocation(p->id, "u_dye_eye");
   d.up = glGetUniformLocation(p->id, "u_dye_up");
   d.shape = glGetUniformLocation(p->id, "u_dye_shape");
+  d.extra = glGetUniformLocation(p->id, "u_dye_extra");
   return true;
 }
 

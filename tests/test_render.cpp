@@ -796,6 +796,158 @@ TEST_F(RenderTest, TheCoresDyeGridsAreDrawnFromTheWorld) {
 }
 #endif
 
+// ---- Indicators (`chemistry`): every liquid in its indicators' colour at its own pH ---------
+
+int ContainerIndex(const World<Fixed>& w, const char* name) {
+  for (int i = 0; i < w.container_count(); ++i) {
+    if (strcmp(w.container(i).name, name) == 0) return i;
+  }
+  ADD_FAILURE() << "no container " << name;
+  return 0;
+}
+
+// The mean colour of container `name`'s liquid and how many pixels it covers: the pixels that
+// change when that container's liquid alone is drawn.
+int LiquidMean(Scene<Fixed>* s, const char* name, double rgb[3]) {
+  const int i = ContainerIndex(s->world, name);
+  const Shot a = s->Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, [i](RenderFrame* f) {
+    for (int k = 0; k < f->container_count; ++k) {
+      if (k != i) f->containers[k].volume_ml = 0;
+    }
+  });
+  const Shot b = s->Render(kMaxW, kMaxH, Without(&RenderLayers::liquid));
+  const int n = MeanWhereDifferent(a, b, rgb);
+  std::printf("%s's liquid: %d pixels, mean %.0f %.0f %.0f\n", name, n, rgb[0], rgb[1], rgb[2]);
+  return n;
+}
+
+// ph-lab's water is clear: its colours are the indicators' alone. At 1.5 s the acid beaker is
+// yellow (BTB at pH 1), the base beaker blue (pH 13), the titrand colourless
+// (phenolphthalein at pH 3); at the end the acid beaker has taken the base and is blue, the
+// titrand is past its equivalence point and pink.
+TEST_F(RenderTest, PhLabsLiquidsAreDrawnInTheirIndicatorsColours) {
+  const SceneDesc desc = LoadScene("ph-lab");
+  static RenderDyeGrids grids;
+  double rgb[3];
+  {
+    Scene<Fixed> s(desc, 90);
+    s.dye_grids = &grids;
+    ASSERT_GT(LiquidMean(&s, "acid", rgb), 200);
+    EXPECT_GT(rgb[0], rgb[2] + 40) << "yellow";
+    EXPECT_GT(rgb[1], rgb[2] + 30) << "yellow";
+    ASSERT_GT(LiquidMean(&s, "base", rgb), 200);
+    EXPECT_GT(rgb[2], rgb[0] + 30) << "blue";
+    ASSERT_GT(LiquidMean(&s, "titrand", rgb), 100);
+    const double hi = std::max({rgb[0], rgb[1], rgb[2]}), lo = std::min({rgb[0], rgb[1], rgb[2]});
+    EXPECT_LT(hi - lo, 16) << "colourless";
+  }
+  {
+    Scene<Fixed> s(desc, 32 * 60);
+    s.dye_grids = &grids;
+    ASSERT_GT(LiquidMean(&s, "acid", rgb), 200);
+    EXPECT_GT(rgb[2], rgb[0] + 30) << "blue";
+    ASSERT_GT(LiquidMean(&s, "titrand", rgb), 100);
+    EXPECT_GT(rgb[0], rgb[1] + 30) << "pink";
+    EXPECT_GT(rgb[2], rgb[1] + 20) << "pink";
+  }
+}
+
+// Falling liquid takes its own particles' pH: the base poured into the acid beaker (4.9 s)
+// is drawn blue while the beaker below is still yellow, in the colour of each particle
+// (falling_per_particle) and in the mean of what is in the air.
+TEST_F(RenderTest, PhLabsPouredBaseIsDrawnBlueOverTheYellowAcid) {
+  const SceneDesc desc = LoadScene("ph-lab");
+  static RenderDyeGrids grids;
+  for (bool per_particle : {true, false}) {
+    Scene<Fixed> s(desc, static_cast<int>(4.9 * 60));
+    ASSERT_GT(s.world.Ledger().falling_ul, 10000);
+    s.dye_grids = per_particle ? &grids : nullptr;
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+    EXPECT_EQ(a.stats.falling_per_particle, per_particle);
+    double rgb[3];
+    ASSERT_GT(MeanWhereDifferent(a, b, rgb), 200);
+    std::printf("the pour's pixels (%s): %.0f %.0f %.0f\n", per_particle ? "each particle" : "mean",
+                rgb[0], rgb[1], rgb[2]);
+    EXPECT_GT(rgb[2], rgb[0] + 30) << "blue";
+    if (per_particle) {
+      ASSERT_GT(LiquidMean(&s, "acid", rgb), 200);
+      EXPECT_GT(rgb[0], rgb[2] + 40) << "still yellow";
+    }
+  }
+}
+
+// A tap of 0.1 M NaOH with BTB running onto the table: the stream (both models) and the
+// puddle (its pH solved from what was spilled) are blue, though the palette's colour is
+// clear water.
+TEST_F(RenderTest, ABaseWithBtbSpilledIsDrawnBlue) {
+  const std::string text =
+      "[scene]\nname = spill\nduration = 3\nfeatures = chemistry\n\n"
+      "[source tap]\nposition = 0 12 0\nrate = 60\ncolor = 1 1 1 0.6\nopen = 0-2\n"
+      "solution = NaOH 0.1, BTB 0.0002\n";
+  SceneDesc desc{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "spill.scene", &desc, &status))
+      << status.message;
+  static RenderDyeGrids grids;
+  for (ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
+    desc.model = model;
+    Scene<Fixed> s(desc, 90);
+    ASSERT_GT(s.world.ground_ul(), 20000);
+    s.dye_grids = &grids;
+    double rgb[3];
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{});
+    const Shot b = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+    ASSERT_GT(MeanWhereDifferent(a, b, rgb), 40);
+    std::printf("stream (%s): %.0f %.0f %.0f\n", model == ModelKind::kKey ? "key" : "conventional",
+                rgb[0], rgb[1], rgb[2]);
+    EXPECT_GT(rgb[2], rgb[0] + 30) << "a blue stream";
+    const Shot c = s.Render(kMaxW, kMaxH, Without(&RenderLayers::envelope));
+    RenderLayers none = Without(&RenderLayers::envelope);
+    none.puddle = false;
+    const Shot d = s.Render(kMaxW, kMaxH, none);
+    ASSERT_GT(MeanWhereDifferent(c, d, rgb), 40);
+    std::printf("puddle: %.0f %.0f %.0f\n", rgb[0], rgb[1], rgb[2]);
+    EXPECT_GT(rgb[2], rgb[0] + 20) << "a blue puddle";
+  }
+}
+
+// With dyes and indicators in one glass (tests/data/indicator-dye.scene: a yellow dye and a
+// red/blue indicator), the liquid is drawn from its dye grid with the indicators' absorbance
+// added uniformly: red-orange in acid, then blue-grey once the tap's base has passed the
+// equivalence point; the same hue as the mean mixture drawn without the grid.
+TEST_F(RenderTest, AnIndicatorIsAddedToADyeGrid) {
+  const std::string path = std::string(SHIZUKU_SOURCE_DIR) + "/tests/data/indicator-dye.scene";
+  const std::string text = Test_ReadFile(path);
+  SceneDesc desc{};
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "indicator-dye.scene", &desc, &status))
+      << status.message;
+  static RenderDyeGrids grids;
+  for (int steps : {12, 180}) {
+    double with[3], without[3];
+    Scene<Fixed> s(desc, steps);
+    ASSERT_NE(s.world.dye_field(0), nullptr);
+    s.dye_grids = &grids;
+    memset(static_cast<void*>(&grids), 0, sizeof grids);
+    const Shot a = s.Render(kMaxW, kMaxH, RenderLayers{}, nullptr, false, [&](RenderFrame* f) {
+      EXPECT_GT(f->containers[0].indicator_absorbance[1], 0.5f);  // both forms absorb green
+    });
+    EXPECT_EQ(a.stats.dye_grids_drawn, 1);
+    ASSERT_GT(LiquidMean(&s, "glass", with), 200);
+    s.dye_grids = nullptr;
+    ASSERT_GT(LiquidMean(&s, "glass", without), 200);
+    if (steps == 12) {
+      EXPECT_GT(with[0], with[1] + 40) << "red-orange";
+      EXPECT_GT(with[0], with[2] + 40) << "red-orange";
+      EXPECT_GT(without[0], without[2] + 40);
+    } else {
+      EXPECT_GT(with[2], with[0] + 20) << "blue";
+      EXPECT_GT(without[2], without[0] + 20);
+    }
+  }
+}
+
 TEST_F(RenderTest, BothModelsDrawWithEveryScalarType) {
   for (ModelKind model : {ModelKind::kKey, ModelKind::kConventional}) {
     SceneDesc desc = LoadScene("lab");
@@ -1246,7 +1398,7 @@ TEST_F(RenderTest, RodsAreDrawnAsTheirOwnCylinders) {
 // Scenes whose golden image must exist; other built-in scenes are compared when theirs does.
 bool IsPinned(const char* name) {
   for (const char* p : {"lab", "tap-cup", "spill-tilt", "dunk-scoop", "pause-tap", "trickle",
-                        "slosh", "stir", "dye-mix"}) {
+                        "slosh", "stir", "dye-mix", "ph-lab"}) {
     if (strcmp(p, name) == 0) return true;
   }
   return false;
@@ -1256,7 +1408,8 @@ bool IsPinned(const char* name) {
 // on their way), except where the picture is about the surface: the slosh in mid-swing
 // (1.5 s, just after the shaking stops), the stirred vortex while the rod turns (5 s), and
 // dye-mix's blue plume spreading on the yellow where the stream lands (1.2 s; its pour into
-// the third glass is a second image, dye-mix-pour, at 8.5 s).
+// the third glass is a second image, dye-mix-pour, at 8.5 s). ph-lab's image at 40 % (12.8 s:
+// the acid beaker blue, the titrand still colourless) has three more (kExtraGoldens).
 int GoldenSteps(const SceneDesc& desc) {
   const std::map<std::string, double> moments = {{"slosh", 1.5}, {"stir", 5.0}, {"dye-mix", 1.2}};
   const auto at = moments.find(desc.name);
@@ -1274,19 +1427,45 @@ bool UpdateGolden(const char* name) {
   return list.find(std::string(",") + name + ",") != std::string::npos;
 }
 
+// Images of a scene at other moments than GoldenSteps': each pinned (it must exist).
+struct ExtraGolden {
+  const char* image;
+  const char* scene;
+  double seconds;
+};
+constexpr ExtraGolden kExtraGoldens[] = {
+    {"dye-mix-pour", "dye-mix", 8.5},  // the green poured into the third glass
+    {"ph-lab-early", "ph-lab", 1.5},   // yellow acid, blue base, colourless titrand
+    {"ph-lab-pour", "ph-lab", 4.9},    // the blue base poured into the yellow acid
+    {"ph-lab-end", "ph-lab", 32.0},    // blue acid beaker, pink titrand
+};
+
+const ExtraGolden* FindExtraGolden(const std::string& image) {
+  for (const ExtraGolden& e : kExtraGoldens) {
+    if (image == e.image) return &e;
+  }
+  return nullptr;
+}
+
 TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
   constexpr int w = 160, h = 120;
   static uint8_t golden[w * h * 3];
-  // Every built-in scene at its moment, and dye-mix once more while it pours.
+  // Every built-in scene at its moment, then each extra image after its scene's.
   std::vector<std::pair<std::string, int>> shots;
   for (int k = 0; k < Scene_BuiltinCount(); ++k) {
-    const SceneDesc desc = LoadScene(Scene_BuiltinName(k));
-    shots.emplace_back(Scene_BuiltinName(k), GoldenSteps(desc));
-    if (shots.back().first == "dye-mix") shots.emplace_back("dye-mix-pour", 8.5 * desc.step_hz);
+    const char* scene = Scene_BuiltinName(k);
+    const SceneDesc desc = LoadScene(scene);
+    shots.emplace_back(scene, GoldenSteps(desc));
+    for (const ExtraGolden& e : kExtraGoldens) {
+      if (strcmp(scene, e.scene) == 0) {
+        shots.emplace_back(e.image, static_cast<int>(e.seconds * desc.step_hz + 0.5));
+      }
+    }
   }
   for (const auto& [image, steps] : shots) {
     const char* name = image.c_str();
-    const SceneDesc desc = LoadScene(image == "dye-mix-pour" ? "dye-mix" : name);
+    const ExtraGolden* extra = FindExtraGolden(image);
+    const SceneDesc desc = LoadScene(extra != nullptr ? extra->scene : name);
     Scene<Fixed> s(desc, steps);
     static RenderDyeGrids grids;  // the dye grids are drawn (scenes with `color`)
     s.dye_grids = &grids;
@@ -1299,7 +1478,7 @@ TEST_F(RenderTest, GoldenImagesOfTheBuiltinScenes) {
       continue;
     }
     int gw = 0, gh = 0;
-    const bool pinned = IsPinned(name) || image == "dye-mix-pour";
+    const bool pinned = IsPinned(name) || extra != nullptr;
     if (!pinned && access(path.c_str(), R_OK) != 0) {
       // A built-in scene added after these images were made: reported, not failed.
       printf(
