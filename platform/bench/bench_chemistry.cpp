@@ -174,9 +174,12 @@ struct Followed {
 };
 
 struct LabRun {
-  std::vector<double> t;           ///< s, after each step
-  std::vector<int64_t> solves;     ///< solves in each step
-  int64_t init_solves = 0;         ///< at World::Init (every source and filled container)
+  std::vector<double> t;        ///< s, after each step
+  std::vector<int64_t> solves;  ///< solves in each step
+  int64_t init_solves = 0;      ///< at World::Init (every source and filled container)
+  /// Arrivals into a container that held liquid (each marks it for a solve): the solves of
+  /// containers; the rest are of falling liquid (particles that merged).
+  int64_t container_solves = 0;
   int64_t ledger_error = 0;        ///< the largest |error| of any species' ledger
   std::vector<Followed> followed;  ///< as the titrations ask
   std::vector<uint8_t> in_flight;  ///< liquid in the air (anywhere) after the step
@@ -204,8 +207,10 @@ LabRun RunLab(const SceneDesc& desc, const std::vector<int>& follow) {
   if (s == nullptr) return run;
   run.init_solves = s->solves;
   run.followed.resize(follow.size());
-  std::vector<int64_t> start;
+  std::vector<int64_t> start, held(static_cast<size_t>(w.container_count()));
   for (int i : follow) start.push_back(w.container(i).volume_ul);
+  for (int i = 0; i < w.container_count(); ++i)
+    held[static_cast<size_t>(i)] = w.container(i).volume_ul;
   const int64_t steps = SceneSteps(desc);
   int64_t before = s->solves;
   for (int64_t k = 1; k <= steps; ++k) {
@@ -216,6 +221,11 @@ LabRun RunLab(const SceneDesc& desc, const std::vector<int>& follow) {
     for (int j = 0; j < s->count; ++j) {
       const int64_t e = w.SoluteLedgerOf(j).error;
       run.ledger_error = std::max(run.ledger_error, e < 0 ? -e : e);
+    }
+    for (int i = 0; i < w.container_count(); ++i) {
+      const int64_t v = w.container(i).volume_ul, was = held[static_cast<size_t>(i)];
+      run.container_solves += v > was && was > 0 ? 1 : 0;
+      held[static_cast<size_t>(i)] = v;
     }
     const VolumeLedger l = w.Ledger();
     run.in_flight.push_back(l.falling_ul + l.droplets_ul > 0 ? 1 : 0);
@@ -462,9 +472,9 @@ void Chemistry(const Options& o, Report* report) {
     return timed[static_cast<size_t>(scene * kRealCount + real)];
   };
 
-  Table often({"real", "solves at Init", "solves in the run", "per step: mean", "max",
-               "steps that solved", "ledger error", "step us median (mean)", "without chemistry",
-               "chemistry's share of the mean step", "world bytes (without)"});
+  Table often({"real", "solves at Init", "solves in the run", "of containers", "per step: mean",
+               "max", "steps that solved", "ledger error", "step us median (mean)",
+               "without chemistry", "chemistry's share of the mean step", "world bytes (without)"});
   for (int k = 0; k < kRealCount; ++k) {
     const LabRun& r = runs[static_cast<size_t>(k)];
     int64_t total = 0, peak = 0, solving = 0;
@@ -479,6 +489,7 @@ void Chemistry(const Options& o, Report* report) {
     const double share = (Mean(with.core_us) - Mean(without.core_us)) / Mean(with.core_us);
     often.Add({RealText(kReals[k]), Fmt("%lld", static_cast<long long>(r.init_solves)),
                Fmt("%lld", static_cast<long long>(total)),
+               Fmt("%lld", static_cast<long long>(r.container_solves)),
                Fmt("%.3f", static_cast<double>(total) / steps),
                Fmt("%lld", static_cast<long long>(peak)),
                Fmt("%lld of %zu", static_cast<long long>(solving), r.solves.size()),
@@ -492,7 +503,9 @@ void Chemistry(const Options& o, Report* report) {
   }
   std::printf(
       "\n### chemistry: how often it runs in ph-lab (%.0f s at %d Hz; features %s): "
-      "SoluteState::solves after each step; us of World::Step over each step's median of %d "
+      "SoluteState::solves after each step (of containers: the arrivals into one that held "
+      "liquid; the rest are falling particles that merged); us of World::Step over each step's "
+      "median of %d "
       "interleaved rounds, as it is and with `chemistry` removed (no solutes carried, none "
       "solved); chemistry's share: (mean with - mean without) / mean with\n\n%s",
       static_cast<double>(phlab->duration.e6) * 1e-6, phlab->step_hz,
