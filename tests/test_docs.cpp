@@ -8,6 +8,7 @@
 #include <string>
 
 #include "platform/input/input_tracker.h"
+#include "shizuku/chemistry.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 #include "tests/test_files.h"
@@ -79,6 +80,54 @@ TEST(Docs, ModelMdGivesTheDefaultSplitRatioOnce) {
     }
   }
   EXPECT_GE(mentions, 2);
+}
+
+TEST(Docs, ChemistryMdListsEveryBuiltinSpecies) {
+  // Each built-in species has a row of chemistry.md's table with its kind, its pKa and, for
+  // an indicator, its two forms' colours as solutes.cpp gives them.
+  const std::string doc = ReadDoc("chemistry.md");
+  ASSERT_FALSE(doc.empty());
+  auto kind_text = [](SpeciesKind k) {
+    switch (k) {
+      case SpeciesKind::kStrongAcid:
+        return "strong acid";
+      case SpeciesKind::kStrongBase:
+        return "strong base";
+      case SpeciesKind::kWeakAcid:
+        return "weak acid";
+      case SpeciesKind::kWeakBase:
+        return "weak base";
+      case SpeciesKind::kSaltOfWeakAcid:
+        return "salt of a weak acid";
+      case SpeciesKind::kSaltOfWeakBase:
+        return "salt of a weak base";
+      case SpeciesKind::kIndicator:
+        break;
+    }
+    return "indicator";
+  };
+  auto colour = [](const Rgba& c) {
+    char t[32];
+    snprintf(t, sizeof t, "%.2f %.2f %.2f", static_cast<double>(c.r.e6) * 1e-6,
+             static_cast<double>(c.g.e6) * 1e-6, static_cast<double>(c.b.e6) * 1e-6);
+    return std::string(t);
+  };
+  for (int i = 0; i < Species_BuiltinCount(); ++i) {
+    const SpeciesDesc& sp = Species_Builtin(i);
+    const size_t at = doc.find(std::string("| `") + sp.name + "`");
+    ASSERT_NE(at, std::string::npos) << sp.name << " has no row in chemistry.md";
+    const std::string row = doc.substr(at, doc.find('\n', at) - at);
+    EXPECT_NE(row.find(std::string("| ") + kind_text(sp.kind) + " |"), std::string::npos) << row;
+    if (sp.pka.e6 != 0) {
+      char pka[32];
+      snprintf(pka, sizeof pka, "| %g", static_cast<double>(sp.pka.e6) * 1e-6);
+      EXPECT_NE(row.find(pka), std::string::npos) << row << " (pKa " << pka << ")";
+    }
+    if (sp.kind == SpeciesKind::kIndicator) {
+      EXPECT_NE(row.find(colour(sp.color_acid)), std::string::npos) << row;
+      EXPECT_NE(row.find(colour(sp.color_base)), std::string::npos) << row;
+    }
+  }
 }
 
 #if SHIZUKU_TEST_RENDER
