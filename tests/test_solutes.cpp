@@ -335,6 +335,43 @@ TYPED_TEST(Solutes, EverySpeciesInAContainer) {
   }
 }
 
+// A burette's drops merge on the way down; two parts of one tap's solution merge with no
+// solve, so the only solves are the beaker's, once for each arrival (ph-lab solved three
+// times as often before falling liquid remembered its tap).
+TYPED_TEST(Solutes, DropsOfOneTapMergeWithNoSolve) {
+  using R = TypeParam;
+  const SceneDesc d = ParseOk(R"([scene]
+features = chemistry
+[container beaker]
+shape = cylinder
+radius = 3
+height = 8
+position = 0 4.2 0
+volume = 25
+solution = CH3COOH 0.1, phenolphthalein 5e-5
+[source burette]
+position = 0 30 0
+rate = 1
+solution = NaOH 0.1
+open = 0-4
+)");
+  World<R> w = Build<R>(d);
+  const int64_t at_init = w.solutes()->solves;
+  int arrivals = 0;
+  int64_t last = w.container(0).volume_ul;
+  for (int i = 0; i < 5 * d.step_hz; ++i) {
+    w.Step();
+    if (w.container(0).volume_ul != last) ++arrivals;
+    last = w.container(0).volume_ul;
+  }
+  const int64_t solves = w.solutes()->solves - at_init;
+  std::printf("%s: %d arrivals into the beaker, %lld solves\n", RealName<R>(), arrivals,
+              static_cast<long long>(solves));
+  EXPECT_EQ(w.container(0).volume_ul, 29000);
+  EXPECT_GT(arrivals, 20);
+  EXPECT_EQ(solves, arrivals) << "one solve per arrival, none for the drops merging";
+}
+
 // Without `chemistry` a scene carries no solutes: no memory, no state, the same hash.
 TEST(SolutesScene, NoChemistryNoCost) {
   SceneDesc d{};

@@ -144,6 +144,9 @@ size_t WorldPhases<R>::SoluteBytes(const SceneDesc& desc, const WorldCapacity& c
          Arena::BytesFor<R>(Slots(cap.grains)) + Arena::BytesFor<R>(sources) +
          Arena::BytesFor<uint8_t>(containers) + Arena::BytesFor<uint8_t>(Slots(cap.particles)) +
          Arena::BytesFor<uint8_t>(Slots(cap.droplets)) +
+         Arena::BytesFor<uint8_t>(Slots(cap.grains)) +
+         Arena::BytesFor<uint8_t>(Slots(cap.particles)) +
+         Arena::BytesFor<uint8_t>(Slots(cap.droplets)) +
          Arena::BytesFor<uint8_t>(Slots(cap.grains));
 }
 
@@ -178,6 +181,9 @@ bool WorldPhases<R>::InitSolutes(W& w, const SceneDesc& desc) {
   s->particle_dirty = a.template TakeArray<uint8_t>(particles);
   s->droplet_dirty = a.template TakeArray<uint8_t>(droplets);
   s->grain_dirty = a.template TakeArray<uint8_t>(grains);
+  s->particle_tap = a.template TakeArray<uint8_t>(particles);
+  s->droplet_tap = a.template TakeArray<uint8_t>(droplets);
+  s->grain_tap = a.template TakeArray<uint8_t>(grains);
   if (!a.Ok()) return false;
   const R neutral = FromInt<R>(7);
   auto clear = [neutral](int64_t* amounts, R* ph, uint8_t* dirty, size_t n, size_t kk) {
@@ -188,6 +194,9 @@ bool WorldPhases<R>::InitSolutes(W& w, const SceneDesc& desc) {
   clear(s->particle, s->particle_ph, s->particle_dirty, particles, k);
   clear(s->droplet, s->droplet_ph, s->droplet_dirty, droplets, k);
   clear(s->grain, s->grain_ph, s->grain_dirty, grains, k);
+  for (size_t i = 0; i < particles; ++i) s->particle_tap[i] = kNoTap;
+  for (size_t i = 0; i < droplets; ++i) s->droplet_tap[i] = kNoTap;
+  for (size_t i = 0; i < grains; ++i) s->grain_tap[i] = kNoTap;
   for (size_t i = 0; i < k * sources; ++i) s->source_pmol_per_l[i] = 0, s->source_carry[i] = 0;
   for (int i = 0; i < w.source_count_; ++i) {
     const SolutionDesc& sol = desc.sources[i].solution;

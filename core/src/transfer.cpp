@@ -155,6 +155,7 @@ struct SoluteRow {
   int64_t* amounts = nullptr;
   R* ph = nullptr;
   uint8_t* dirty = nullptr;
+  uint8_t* tap = nullptr;  // falling liquid: the tap whose solution alone it holds
 };
 }  // namespace
 
@@ -176,14 +177,17 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
       case PlaceKind::kParticle:
         r.volume = w.particles_.At(p.index).volume_ul, r.amounts = s.particle + first;
         r.ph = s.particle_ph + p.index, r.dirty = s.particle_dirty + p.index;
+        r.tap = s.particle_tap + p.index;
         break;
       case PlaceKind::kDroplet:
         r.volume = w.droplets_.At(p.index).volume_ul, r.amounts = s.droplet + first;
         r.ph = s.droplet_ph + p.index, r.dirty = s.droplet_dirty + p.index;
+        r.tap = s.droplet_tap + p.index;
         break;
       case PlaceKind::kGrain:
         r.volume = w.grains_.At(p.index).volume_ul, r.amounts = s.grain + first;
         r.ph = s.grain_ph + p.index, r.dirty = s.grain_dirty + p.index;
+        r.tap = s.grain_tap + p.index;
         break;
       default:
         break;
@@ -193,6 +197,7 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
   int64_t moved[kMaxSpecies] = {};
   R from_ph = FromInt<R>(7);
   bool from_dirty = false;
+  uint8_t from_tap = kNoTap;
   if (from.kind == PlaceKind::kSupply) {
     // A tap pours its solution: ul µL of it carry pmol/L x ul / 10^6, and what the floor
     // leaves (in units of 10^-6 pmol) is carried to its next transfer, so the amount it has
@@ -208,6 +213,7 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
         s.emitted[j] += moved[j];
       }
       from_ph = s.source_ph[from.index];
+      from_tap = static_cast<uint8_t>(from.index);
     }
   } else {
     SoluteRow<R> a = row(from);
@@ -227,6 +233,7 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
     }
     if (a.ph != nullptr) {
       from_ph = *a.ph, from_dirty = *a.dirty != 0;
+      if (a.tap != nullptr) from_tap = *a.tap;
       if (ul >= a.volume) *a.ph = FromInt<R>(7), *a.dirty = 0;  // empty: nothing in it
     }
   }
@@ -236,8 +243,14 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
   if (b.ph == nullptr) return;
   if (b.volume == 0 && !from_dirty) {
     *b.ph = from_ph;  // an empty place takes what it is given: the same mixture, no solve
+    if (b.tap != nullptr) *b.tap = from_tap;
+  } else if (b.tap != nullptr && *b.tap != kNoTap && *b.tap == from_tap && !from_dirty &&
+             *b.dirty == 0) {
+    // Two parts of one tap's solution (the burette's drops merging on the way down): the
+    // same mixture, no solve.
   } else {
     *b.dirty = 1;
+    if (b.tap != nullptr) *b.tap = kNoTap;
   }
 }
 

@@ -74,6 +74,9 @@ const SpeciesDesc& Species_Builtin(int index);
 /// The built-in species of that name, or nullptr.
 const SpeciesDesc* Species_FindBuiltin(const char* name);
 
+/// SoluteState::particle_tap of liquid that is not one tap's solution alone.
+constexpr uint8_t kNoTap = 0xFF;
+
 /// The solutes of a `chemistry` scene (World::solutes; read only outside the core): each
 /// place's amounts, pmol, in the same layout as DyeState's, and each place's pH, solved
 /// again at the end of a step only where the composition changed (`dirty`). Carved from
@@ -97,6 +100,12 @@ struct SoluteState {
   uint8_t* particle_dirty;
   uint8_t* droplet_dirty;
   uint8_t* grain_dirty;
+  /// Per falling slot: the tap whose solution alone it holds (its composition is that
+  /// solution's, to rounding), or kNoTap once it has met anything else. Two of the same
+  /// tap merge without a solve.
+  uint8_t* particle_tap;
+  uint8_t* droplet_tap;
+  uint8_t* grain_tap;
   int64_t ground[kMaxSpecies];   ///< what was spilled on the ground
   int64_t emitted[kMaxSpecies];  ///< what the sources emitted so far
   int64_t initial[kMaxSpecies];  ///< what the containers held at the start
