@@ -20,6 +20,7 @@
 
 #include <cstdint>
 
+#include "shizuku/dyes.h"
 #include "shizuku/real.h"
 #include "shizuku/scene.h"
 
@@ -112,16 +113,9 @@ struct SoluteState {
   int64_t solves;                ///< pH solves so far (the cost: how often it runs)
 };
 
-/// One species' ledger, as DyeLedger: its error must be 0 at every step.
-struct SoluteLedger {
-  int64_t initial;
-  int64_t emitted;
-  int64_t containers;
-  int64_t falling;  ///< key particles and conventional particles
-  int64_t droplets;
-  int64_t ground;
-  int64_t error;
-};
+/// One species' ledger (pmol): the same places as a dye's, and its error must be 0 at every
+/// step too.
+using SoluteLedger = DyeLedger;
 
 /// The pH of `volume_ul` µL holding `amounts[0..s.count)` pmol of s's species.
 template <class R>
