@@ -170,13 +170,12 @@ void World_IndicatorAbsorbance(const World<R>& w, WorldPlace place, int index, d
   Indicators_AddAbsorbance(s->species, s->count, p.pmol, p.volume_ul, p.ph, a);
 }
 
-/// The 1-cm transmittance of one place of `w` (a container, or a falling particle, droplet
-/// or grain by its slot): its dyes' and its indicators' absorbances added; clear when it
-/// holds nothing or the world has neither.
+/// The 1-cm absorbance (-ln T, 1/cm) of one place of `w` (a container, or a falling
+/// particle, droplet or grain by its slot): its dyes' and its indicators' (at its own pH)
+/// added to a[3].
 template <class R>
-void World_PlaceTransmittance(const World<R>& w, WorldPlace place, int index, double out_rgb[3]) {
+void World_AddPlaceAbsorbance(const World<R>& w, WorldPlace place, int index, double a[3]) {
   const PlaceColourants p = World_PlaceColourants(w, place, index);
-  double a[3] = {0, 0, 0};
   if (const DyeState* y = w.dyes()) {
     if (p.dyes64 != nullptr) Dyes_AddAbsorbance(*y, p.dyes64, p.volume_ul, a);
     if (p.dyes32 != nullptr) Dyes_AddAbsorbance(*y, p.dyes32, p.volume_ul, a);
@@ -184,22 +183,26 @@ void World_PlaceTransmittance(const World<R>& w, WorldPlace place, int index, do
   if (const SoluteState<R>* s = w.solutes()) {
     Indicators_AddAbsorbance(s->species, s->count, p.pmol, p.volume_ul, p.ph, a);
   }
+}
+
+/// The 1-cm transmittance of one place of `w`: clear when it holds nothing or the world has
+/// neither dyes nor indicators.
+template <class R>
+void World_PlaceTransmittance(const World<R>& w, WorldPlace place, int index, double out_rgb[3]) {
+  double a[3] = {0, 0, 0};
+  World_AddPlaceAbsorbance(w, place, index, a);
   Absorbance_Transmittance(a, out_rgb);
 }
 
-/// The 1-cm transmittance of `volume_ul` of liquid mixed from amounts that are no one place's
-/// (what was spilled on the ground, all that is in the air): `dye_amounts` (null: none) and
-/// `pmol` (null: none), whose pH is solved here (Chem_PhOfAmounts).
+/// The 1-cm transmittance of what was spilled on the ground (the puddle): its dye amounts and
+/// its indicators at the ground's pH, which the core keeps (SoluteState::ground_ph).
 template <class R>
-void World_MixtureTransmittance(const World<R>& w, const int64_t* dye_amounts, const int64_t* pmol,
-                                int64_t volume_ul, double out_rgb[3]) {
+void World_GroundTransmittance(const World<R>& w, double out_rgb[3]) {
   double a[3] = {0, 0, 0};
-  if (const DyeState* y = w.dyes(); y != nullptr && dye_amounts != nullptr) {
-    Dyes_AddAbsorbance(*y, dye_amounts, volume_ul, a);
-  }
-  if (const SoluteState<R>* s = w.solutes(); s != nullptr && pmol != nullptr && volume_ul > 0) {
-    const double ph = ToDouble(Chem_PhOfAmounts(*s, pmol, volume_ul));
-    Indicators_AddAbsorbance(s->species, s->count, pmol, volume_ul, ph, a);
+  const int64_t volume = w.ground_ul();
+  if (const DyeState* y = w.dyes()) Dyes_AddAbsorbance(*y, y->ground, volume, a);
+  if (const SoluteState<R>* s = w.solutes()) {
+    Indicators_AddAbsorbance(s->species, s->count, s->ground, volume, ToDouble(s->ground_ph), a);
   }
   Absorbance_Transmittance(a, out_rgb);
 }

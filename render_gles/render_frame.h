@@ -180,32 +180,31 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
     (void)dye_grids;
 #endif
   }
-  // With dyes or solutes, the mean mixture of all that is in the air: the falling liquid's
-  // colour when the frame has no colour per particle (below).
+  // With dyes or solutes, the colour of all that is in the air: the falling liquid's colour
+  // when the frame has no colour per particle (below). Each place's absorbance (its dyes, its
+  // indicators at its own pH) weighted by its volume: for the dyes that is the mixture's
+  // (absorbance is linear in the amounts), and no pH is solved here.
   f->falling_dyed = false;
   if (coloured) {
-    const DyeState* y = w.dyes();
-    const SoluteState<R>* sol = w.solutes();
-    int64_t dyes[kMaxDyes] = {}, pmol[kMaxSpecies] = {}, volume = 0;
+    double sum[3] = {0, 0, 0};
+    int64_t volume = 0;
     auto add = [&](WorldPlace place, const auto& pool) {
       for (uint16_t s = 1; s <= pool.capacity(); ++s) {
         if (!pool.AliveAt(s)) continue;
-        const PlaceColourants p = World_PlaceColourants(w, place, s);
-        volume += p.volume_ul;
-        for (int d = 0; y != nullptr && p.dyes32 != nullptr && d < y->count; ++d) {
-          dyes[d] += p.dyes32[d];
-        }
-        for (int j = 0; sol != nullptr && p.pmol != nullptr && j < sol->count; ++j) {
-          pmol[j] += p.pmol[j];
-        }
+        const double v = static_cast<double>(pool.At(s).volume_ul);
+        double a[3] = {0, 0, 0};
+        World_AddPlaceAbsorbance(w, place, s, a);
+        for (int k = 0; k < 3; ++k) sum[k] += v * a[k];
+        volume += pool.At(s).volume_ul;
       }
     };
     add(WorldPlace::kParticle, w.particles());
     add(WorldPlace::kDroplet, w.droplets());
     add(WorldPlace::kGrain, w.grains());
     if (volume > 0) {
-      double rgb[3];
-      World_MixtureTransmittance(w, dyes, pmol, volume, rgb);
+      double a[3], rgb[3];
+      for (int k = 0; k < 3; ++k) a[k] = sum[k] / static_cast<double>(volume);
+      Absorbance_Transmittance(a, rgb);
       f->falling_dyed = true;
       for (int k = 0; k < 3; ++k) f->falling_mix[k] = static_cast<float>(rgb[k]);
     }
@@ -220,12 +219,11 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
   for (int i = 0; i < w.source_count(); ++i) f->source_open[i] = w.source(i).is_open;
   const int64_t ground = w.ground_ul();
   // With dyes or solutes, the spilled liquid's own mixture (the ground holds its dye and
-  // solute amounts too; its pH is solved here, the core keeps none for the ground).
+  // solute amounts, and the core its pH).
   f->puddle_dyed = false;
   if (coloured && ground > 0) {
     double rgb[3];
-    World_MixtureTransmittance(w, w.dyes() != nullptr ? w.dyes()->ground : nullptr,
-                               w.solutes() != nullptr ? w.solutes()->ground : nullptr, ground, rgb);
+    World_GroundTransmittance(w, rgb);
     f->puddle_dyed = true;
     for (int k = 0; k < 3; ++k) f->puddle_mix[k] = static_cast<float>(rgb[k]);
   }

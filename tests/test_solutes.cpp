@@ -293,6 +293,9 @@ open = 0-1.5
           ToDouble(Chem_PhOfAmounts(*s, s->container + i * s->count, w.container(i).volume_ul));
       EXPECT_EQ(solved, fresh) << model << ": container " << i << " is up to date";
     }
+    EXPECT_EQ(ToDouble(s->ground_ph),
+              ToDouble(Chem_PhOfAmounts(*s, s->ground, w.Ledger().ground_ul)))
+        << model << ": the ground's pH (the puddle's colour) is up to date";
     std::printf("%s %s: %lld solves in %d steps\n", RealName<R>(), model,
                 static_cast<long long>(s->solves), 4 * d.step_hz);
   }

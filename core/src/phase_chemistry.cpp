@@ -1,7 +1,7 @@
 // Phase: chemistry (`features = chemistry`, chemistry.h). At the end of a step, the pH of
 // every place whose composition changed since its last solve: containers that received
-// liquid, and falling liquid that merged into a place already holding some. A place that is
-// only poured from keeps its pH (its mixture is the same), and an empty place that receives
+// liquid, falling liquid that merged into a place already holding some, and the ground. A place
+// that is only poured from keeps its pH (its mixture is the same), and an empty place that receives
 // liquid takes the pH of what it received (transfer.cpp), so the solve runs only where two
 // mixtures meet.
 #include "world_phases.h"
@@ -17,6 +17,11 @@ void WorldPhases<R>::Chemistry(W& w) {
     s.container_dirty[i] = 0;
     s.container_ph[i] =
         Chem_PhOfAmounts(s, s.container + static_cast<size_t>(i) * k, w.containers_[i].volume_ul);
+    ++s.solves;
+  }
+  if (s.ground_dirty != 0) {  // what was spilled: the puddle's colour
+    s.ground_dirty = 0;
+    s.ground_ph = Chem_PhOfAmounts(s, s.ground, w.ground_ul_);
     ++s.solves;
   }
   auto pool = [&s, k](auto& p, int64_t* amounts, R* ph, uint8_t* dirty) {

@@ -190,6 +190,7 @@ bool WorldPhases<R>::InitSolutes(W& w, const SceneDesc& desc) {
     for (size_t i = 0; i < n * kk; ++i) amounts[i] = 0;
     for (size_t i = 0; i < n; ++i) ph[i] = neutral, dirty[i] = 0;
   };
+  s->ground_ph = neutral;
   clear(s->container, s->container_ph, s->container_dirty, containers, k);
   clear(s->particle, s->particle_ph, s->particle_dirty, particles, k);
   clear(s->droplet, s->droplet_ph, s->droplet_dirty, droplets, k);

@@ -148,7 +148,7 @@ void WorldPhases<R>::MoveDyes(W& w, Place from, Place to, int64_t ul, const Cros
 }
 
 namespace {
-// A place's solute row, its pH and its dirty flag (none for a supply or the ground's pH).
+// A place's solute row, its pH and its dirty flag (none for a supply).
 template <class R>
 struct SoluteRow {
   int64_t volume = 0;
@@ -173,6 +173,7 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
         break;
       case PlaceKind::kGround:
         r.volume = w.ground_ul_, r.amounts = s.ground;
+        r.ph = &s.ground_ph, r.dirty = &s.ground_dirty;
         break;
       case PlaceKind::kParticle:
         r.volume = w.particles_.At(p.index).volume_ul, r.amounts = s.particle + first;

@@ -107,7 +107,9 @@ struct SoluteState {
   uint8_t* particle_tap;
   uint8_t* droplet_tap;
   uint8_t* grain_tap;
-  int64_t ground[kMaxSpecies];   ///< what was spilled on the ground
+  int64_t ground[kMaxSpecies];  ///< what was spilled on the ground
+  R ground_ph;                  ///< the pH of what was spilled (the puddle's colour)
+  uint8_t ground_dirty;
   int64_t emitted[kMaxSpecies];  ///< what the sources emitted so far
   int64_t initial[kMaxSpecies];  ///< what the containers held at the start
   int64_t solves;                ///< pH solves so far (the cost: how often it runs)
