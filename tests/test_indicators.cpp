@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "platform/demo/demo_hud.h"
+#include "real_names.h"
 #include "render_gles/render_dyes.h"
 #include "shizuku/chemistry.h"
 #include "shizuku/scene.h"
@@ -147,7 +148,7 @@ TEST(Indicators, AddToTheDyesAbsorbance) {
 template <class R>
 class IndicatorWorld : public ::testing::Test {};
 using Reals = ::testing::Types<Fixed, float, double>;
-TYPED_TEST_SUITE(IndicatorWorld, Reals);
+TYPED_TEST_SUITE(IndicatorWorld, Reals, RealNames);
 
 template <class R>
 struct PhLab {
