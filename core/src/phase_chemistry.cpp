@@ -33,6 +33,8 @@ void WorldPhases<R>::Chemistry(W& w) {
       ++s.solves;
     }
   };
+  if (s.falling_dirty == 0) return;  // no falling liquid met another mixture this step
+  s.falling_dirty = 0;
   pool(w.particles_, s.particle, s.particle_ph, s.particle_dirty);
   pool(w.droplets_, s.droplet, s.droplet_ph, s.droplet_dirty);
   pool(w.grains_, s.grain, s.grain_ph, s.grain_dirty);

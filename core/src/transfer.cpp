@@ -251,7 +251,7 @@ void WorldPhases<R>::MoveSolutes(W& w, Place from, Place to, int64_t ul) {
     // same mixture, no solve.
   } else {
     *b.dirty = 1;
-    if (b.tap != nullptr) *b.tap = kNoTap;
+    if (b.tap != nullptr) *b.tap = kNoTap, s.falling_dirty = 1;
   }
 }
 

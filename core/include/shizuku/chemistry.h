@@ -101,6 +101,7 @@ struct SoluteState {
   uint8_t* particle_dirty;
   uint8_t* droplet_dirty;
   uint8_t* grain_dirty;
+  uint8_t falling_dirty;  ///< some falling slot is dirty: the phase looks at the pools
   /// Per falling slot: the tap whose solution alone it holds (its composition is that
   /// solution's, to rounding), or kNoTap once it has met anything else. Two of the same
   /// tap merge without a solve.
