@@ -37,8 +37,7 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
   // highest droplets rise about the cylinder's height again: v = offset / sqrt(H / (2 g)).
   const R rate = Max(w.sqrt_2g_, Lit<R>(1.4142135623730951)) / Sqrt(height);  // 1 / tau
   for (int32_t i = 0; i < n; ++i) {
-    const Handle h = w.droplets_.Create();
-    if (h.IsNull()) {
+    if (w.droplets_.Full()) {
       ++w.degrade_.droplet_pool_full;  // the rest stays in the landing particle
       break;
     }
@@ -48,13 +47,7 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
     const R up = height * (Lit<R>(0.1) + Lit<R>(0.9) * RandomUnit(w));
     const Vec3<R> offset = e1 * (long_r * radial * Cos<R>(a)) +
                            e2 * (short_r * radial * Sin<R>(a)) + Vec3<R>{R(), up, R()};
-    KeyParticle<R>& d = *w.droplets_.Get(h);
-    d.position = impact + offset;
-    const Vec3<R> v = offset * rate;
-    d.previous = d.position - v * w.dt_ + w.gdt2_ * Lit<R>(0.5);
-    d.flags = kParticleDroplet;
-    Transfer(w, Place::Particle(slot), Place::Droplet(h.slot()), share);
-    ++w.droplets_created_;
+    MakeDroplet(w, slot, impact + offset, offset * rate, share, kParticleDroplet);
   }
 }
 

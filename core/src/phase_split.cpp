@@ -16,10 +16,8 @@ void WorldPhases<R>::Split(W& w) {
       const KeyParticle<R>& p = w.particles_.At(s);
       const uint16_t next = p.newer;
       if (next == kNoSlot) break;
-      const R radius = (w.TubeRadius(s) + w.TubeRadius(next)) / 2;
-      const R breakup = w.params_.capillary_constant * radius * Sqrt(radius);
       const R age = w.dt_ * FromInt<R>(w.particles_.At(next).age);  // the younger one's
-      if (age > w.params_.split_ratio * breakup) {
+      if (age > BreakupTime(w, s, next)) {
         CutAfter(w, ss, s);
         break;  // the rest is a segment of its own now, visited later or next step
       }

@@ -205,6 +205,7 @@ enum SceneKey {
   kSkDyeSweeps,
   kSkDyeDiffusion,
   kSkDyeHz,
+  kSkStreamShed,
   kSkCount
 };
 inline constexpr KeyInfo kSceneKeys[kSkCount] = {
@@ -223,6 +224,7 @@ inline constexpr KeyInfo kSceneKeys[kSkCount] = {
     {"dye_sweeps", 1, true, int64_t{kDyeSweepsMin} * kE6, int64_t{kDyeSweepsMax} * kE6, nullptr},
     {"dye_diffusion", 1, false, 0, 100 * kE6, nullptr},
     {"dye_hz", 1, true, 1 * kE6, 240 * kE6, nullptr},
+    {"stream_shed", 1, false, 0, kE6 / 2, nullptr},
 };
 
 enum ContainerKey {

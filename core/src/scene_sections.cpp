@@ -76,6 +76,9 @@ bool Reader::SceneValue(int id, Str key, Str value) {
     case kSkDyeHz:
       out_->dye_hz = static_cast<int>(v[0] / kE6);
       return true;
+    case kSkStreamShed:
+      out_->stream_shed.e6 = v[0];
+      return true;
     case kSkModel: {
       int m = 0;
       if (!OneWord(key, value, kModelWords, 2, &m)) return false;

@@ -186,7 +186,9 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   rng_state_ = desc.seed != 0 ? desc.seed : 0x9e3779b9u;
   features_ = desc.features;
   capacity_ = capacity != nullptr ? *capacity : World_DefaultCapacity(desc);
-  SetParams(World_DefaultParams<R>());
+  ModelParams<R> params = World_DefaultParams<R>();
+  params.stream_shed = FromE6<R>(desc.stream_shed.e6);  // the scene's knob (with `splash`)
+  SetParams(params);
 
   container_count_ = desc.container_count;
   containers_ = arena_.TakeArray<ContainerState<R>>(static_cast<size_t>(container_count_));
@@ -388,7 +390,10 @@ void World<R>::Step() {
   }
   Phase::EmitOverflow(*this);  // over-full containers pour the excess at F (eq. 2.12-2.14),
                                // and crests their spill, after what landed this step
-  Phase::Split(*this);         // stretched segments break up (capillary time, 3.2.3)
+  if (params_.stream_shed > R() && droplets_.capacity() > 0) {
+    Phase::Shed(*this);  // where the stream breaks up or thins it throws droplets (§10)
+  }
+  Phase::Split(*this);  // stretched segments break up (capillary time, 3.2.3)
   if (solutes_ != nullptr) {
     Phase::Chemistry(*this);  // the pH where the composition changed (charge balance)
   }

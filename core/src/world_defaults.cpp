@@ -93,6 +93,9 @@ ModelParams<R> World_DefaultParams() {
   p.splash_j = Lit<R>(0.008);
   p.splash_first_factor = Lit<R>(1.5);
   p.splash_liquid_factor = Lit<R>(1.25);
+  p.stream_shed = R();  // off; a scene's stream_shed sets it (World::Init)
+  // A liquid cylinder longer than its circumference is unstable (Plateau-Rayleigh).
+  p.shed_stretch = Lit<R>(6.283185307179586);
   p.spread = Lit<R>(0.01);
   p.container_nodes = kContainerDefaultNodes;
   // Waves: sub-steps within Courant 0.6 (the 2D scheme's bound is 1/sqrt 2); a glass's

@@ -8,6 +8,7 @@
 //   phase_emit.cpp        taps and over-full containers emit key particles
 //   phase_convert.cpp     ring corners that reach a liquid or the ground convert (a/A rule)
 //   phase_splash.cpp      first contacts splash; droplets land
+//   phase_shed.cpp        streams that break up or thin throw droplets (with stream_shed)
 //   phase_split.cpp       stretched segments break up; the segments' topology
 //   phase_vortex.cpp      stirring rods and dipped containers: waves, spin, the vortex
 //   phase_waves.cpp       the surfaces' height fields: excitation, sub-steps, crest spills
@@ -103,6 +104,9 @@ struct WorldPhases {
   static void Convert(W& w);  // phase_convert.cpp
   /// Splash droplets land by the same corner rule, never splashing again.
   static void LandDroplets(W& w);  // phase_splash.cpp
+  /// With stream_shed: particles where a segment is about to break up or has thinned throw
+  /// a share of their volume sideways as droplets (splashes along the stream).
+  static void Shed(W& w);  // phase_shed.cpp
   /// Segments stretched past their capillary breakup time are cut.
   static void Split(W& w);  // phase_split.cpp
   /// Rods and dipped containers crossing a surface make waves and spin the vortex.
@@ -190,6 +194,34 @@ struct WorldPhases {
 
   /// A particle landing with enough volume throws droplets (phase_splash.cpp).
   static void Splash(W& w, uint16_t slot, Place target, bool first_of_segment);
+  /// A droplet of `ul` µL out of key particle `slot`, at `position` with `velocity` (cm/s),
+  /// through Transfer; false (counted: droplet_pool_full) when the pool is full. Splash and
+  /// Shed both make their droplets with it.
+  static bool MakeDroplet(W& w, uint16_t slot, Vec3<R> position, Vec3<R> velocity, int32_t ul,
+                          uint8_t flags) {
+    const Handle h = w.droplets_.Create();
+    if (h.IsNull()) {
+      ++w.degrade_.droplet_pool_full;  // the rest stays in the particle
+      return false;
+    }
+    KeyParticle<R>& d = *w.droplets_.Get(h);
+    d.position = position;
+    d.previous = d.position - velocity * w.dt_ + w.gdt2_ * Lit<R>(0.5);
+    d.flags = static_cast<uint8_t>(flags | kParticleDroplet);
+    Transfer(w, Place::Particle(slot), Place::Droplet(h.slot()), ul);
+    ++w.droplets_created_;
+    return true;
+  }
+  /// Throws the stream_shed share of particle `slot`'s volume off as droplets from `at`
+  /// across the stream, its tube radius there `radius` (phase_shed.cpp).
+  static void ShedParticle(W& w, uint16_t slot, Vec3<R> at, R radius);
+  /// S capillary breakup times of the stream between particle `s` and its newer neighbour
+  /// `next`, s: Split cuts there once the younger one's age exceeds it (Shed sheds there).
+  static R BreakupTime(const W& w, uint16_t s, uint16_t next) {
+    const R radius = (w.TubeRadius(s) + w.TubeRadius(next)) / 2;
+    const R breakup = w.params_.capillary_constant * radius * Sqrt(radius);
+    return w.params_.split_ratio * breakup;
+  }
 
   /// Removes a particle whose volume is all gone (phase_split.cpp).
   static void RemoveParticle(W& w, uint16_t slot);

@@ -1,5 +1,6 @@
 #include "platform/demo/demo_app.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -192,6 +193,14 @@ bool DemoApp_Prepare(DemoApp* a) {
   if (o.model != nullptr) {
     const bool conventional = strcmp(o.model, "conventional") == 0;
     a->scene.model = conventional ? ModelKind::kConventional : ModelKind::kKey;
+  }
+  if (o.stream_shed >= 0) {
+    if ((a->scene.features & kFeatureSplash) == 0) {
+      fprintf(stderr, "shizuku-demo: --stream-shed: scene '%s' has no splash feature\n",
+              a->scene.name);
+      return false;
+    }
+    a->scene.stream_shed.e6 = llround(o.stream_shed * 1e6);
   }
   if (o.compare_per_ml > 0) {
     const int most = CompareModels_LargestPerMl(a->scene, kDemoWorldBytes);

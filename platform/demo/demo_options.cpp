@@ -36,6 +36,9 @@ constexpr const char* kUsage =
     "                        splashes, the conventional model at N particles per mL; full\n"
     "                        frames and the falling liquid's own cost, and their ratios\n"
     "                        (a larger N than the scene takes is refused, naming the largest)\n"
+    "  --stream-shed F       splashes along the stream: F (0..0.5) of the stream's volume\n"
+    "                        thrown off as droplets where it breaks up or thins (needs the\n"
+    "                        scene's splash feature; default: the scene's stream_shed)\n"
     "  --no-hud              no heads-up text\n"
     "  --layers LIST         draw only these (timing a layer's cost): comma-separated from\n"
     "                        table,taps,puddle,falling,glass,liquid,hud, or none (default: all)\n"
@@ -71,6 +74,7 @@ enum Flag : int {
   kLoop,
   kBench,
   kCompareModels,
+  kStreamShed,
   kNoHud,
   kLayers,
   kMsaa,
@@ -101,6 +105,7 @@ constexpr option kOptions[] = {{"help", no_argument, nullptr, kHelp},
                                {"loop", no_argument, nullptr, kLoop},
                                {"bench", no_argument, nullptr, kBench},
                                {"compare-models", required_argument, nullptr, kCompareModels},
+                               {"stream-shed", required_argument, nullptr, kStreamShed},
                                {"no-hud", no_argument, nullptr, kNoHud},
                                {"layers", required_argument, nullptr, kLayers},
                                {"msaa", required_argument, nullptr, kMsaa},
@@ -222,6 +227,9 @@ void Option(DemoOptions* o, const CommandLine& cl, int c) {
     case kCompareModels:
       o->compare_per_ml = static_cast<int>(cl.Long(1, 1000));
       o->bench = true;
+      break;
+    case kStreamShed:
+      o->stream_shed = cl.Double(0, 0.5);
       break;
     case kNoHud:
       o->hud = false;

@@ -21,7 +21,8 @@ struct DemoOptions {
   const char* input = nullptr;
   bool loop = false;
   bool bench = false;
-  int compare_per_ml = 0;  ///< --compare-models N: key-particle vs conventional at N per mL
+  int compare_per_ml = 0;   ///< --compare-models N: key-particle vs conventional at N per mL
+  double stream_shed = -1;  ///< --stream-shed F: splashes along the stream (< 0: the scene's)
   bool hud = true;
   RenderLayers layers;  ///< --layers
   int msaa = 0;

@@ -1,6 +1,7 @@
 // shizuku-sim: runs a scene headless for its duration and prints a report (CONTRACT.md).
 // Links the core only: no GL, no platform backend.
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -116,6 +117,13 @@ int main(int argc, char** argv) {
     desc.model = strcmp(o.model, "conventional") == 0 ? ModelKind::kConventional : ModelKind::kKey;
   }
   if (o.per_ml > 0) desc.particles_per_ml = o.per_ml;
+  if (o.stream_shed >= 0) {
+    if ((desc.features & kFeatureSplash) == 0) {
+      fprintf(stderr, "shizuku-sim: --stream-shed: scene '%s' has no splash feature\n", desc.name);
+      return 2;
+    }
+    desc.stream_shed.e6 = llround(o.stream_shed * 1e6);
+  }
   static RunReport report;
   snprintf(report.scene, sizeof report.scene, "%s", desc.name);
   report.model = desc.model == ModelKind::kConventional ? "conventional" : "key";

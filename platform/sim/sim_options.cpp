@@ -15,13 +15,15 @@ namespace {
 constexpr const char* kUsage =
     "usage: shizuku-sim SCENE [--seconds S] [--model key|conventional] "
     "[--real fixed|float|double] [--json] [--trace CSV] [--loop]\n"
-    "       [--particles-per-ml N]\n"
+    "       [--particles-per-ml N] [--stream-shed F]\n"
     "       shizuku-sim --list\n"
     "       shizuku-sim --print NAME\n"
     "SCENE is a scene file or the name of a built-in scene. --print writes a built-in\n"
     "scene's text (a scene file) to standard output: a start for a scene of your own.\n"
     "--loop replays the scene's script (tracks, tap schedules) every `duration` seconds,\n"
-    "so that --seconds can run it for any length of time.\n";
+    "so that --seconds can run it for any length of time. --stream-shed F (0..0.5, with\n"
+    "features = splash) throws F of the stream's volume off as droplets where it breaks up\n"
+    "or thins (the scene's stream_shed).\n";
 
 enum : int {
   kList = 256,
@@ -34,7 +36,8 @@ enum : int {
   kLoop,
   kTrace,
   kInput,
-  kRecord
+  kRecord,
+  kStreamShed
 };
 const option kOptions[] = {{"list", no_argument, nullptr, kList},
                            {"print", required_argument, nullptr, kPrint},
@@ -48,6 +51,7 @@ const option kOptions[] = {{"list", no_argument, nullptr, kList},
                            {"trace", required_argument, nullptr, kTrace},
                            {"input", required_argument, nullptr, kInput},
                            {"record", required_argument, nullptr, kRecord},
+                           {"stream-shed", required_argument, nullptr, kStreamShed},
                            {nullptr, 0, nullptr, 0}};
 const char* const kModels[] = {"key", "conventional", nullptr};
 const char* const kReals[] = {"fixed", "float", "double", nullptr};
@@ -99,6 +103,9 @@ SimOptions Sim_ParseArgs(int argc, char** argv) {
         break;
       case kTrace:
         o.trace = cl.value();
+        break;
+      case kStreamShed:
+        o.stream_shed = cl.Double(0, 0.5);
         break;
       default:  // kInput, kRecord
         cl.Fail("%s: input logs are not available in this build yet", cl.flag());

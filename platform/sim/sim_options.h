@@ -11,7 +11,8 @@ struct SimOptions {
   bool json = false;
   const char* trace = nullptr;
   bool loop = false;
-  int per_ml = 0;  // 0: the scene's particles_per_ml
+  int per_ml = 0;           // 0: the scene's particles_per_ml
+  double stream_shed = -1;  // < 0: the scene's stream_shed (splashes along the stream)
 };
 
 /// Reads the command line; --list, --print and --help print and exit 0, any mistake is one

@@ -40,6 +40,8 @@ constexpr int Segment_Emitter(uint8_t code) {
 enum KeyParticleFlags : uint8_t {
   kParticleLeftOrigin = 1u << 0,  ///< its whole ring has been outside the container it left
   kParticleDroplet = 1u << 1,     ///< a splash droplet: never splashes again
+  kParticleShed = 1u << 2,        ///< a key particle that has shed droplets (stream_shed)
+  kParticleFromStream = 1u << 3,  ///< a droplet shed from the stream, not from a landing
 };
 
 /// One key particle: a point that moves ballistically and stands for a volume of liquid.

@@ -194,6 +194,9 @@ struct SceneDesc {
   int dye_sweeps;
   Dec dye_diffusion;
   int dye_hz;
+  /// With `splash`: the fraction of a key particle's volume thrown off as droplets where
+  /// the stream breaks up or thins (ModelParams::stream_shed), 0..0.5; 0 (the default) is off.
+  Dec stream_shed;
   int container_count;
   ContainerDesc containers[kMaxContainers];
   int source_count;

@@ -176,8 +176,13 @@ struct ModelParams {
   R splash_j;               ///< s: j per cube root of the particle's mL (cylinder size / speed)
   R splash_first_factor;    ///< j is this much larger for a segment's first impact
   R splash_liquid_factor;   ///< j is this much larger on liquid than on the ground
-  R spread;                 ///< cm: random spread R(t) of conventional particles per step
-  int container_nodes;      ///< Gauss nodes per cut frustum of the container functions, 2..8
+  /// Splashes along the stream (with `splash`; `[scene] stream_shed`): the fraction of a key
+  /// particle's volume thrown off as droplets, once, where its stream breaks up (Split's cut)
+  /// or thins (stretched past shed_stretch). 0 (the default) is off: the phase does not run.
+  R stream_shed;
+  R shed_stretch;       ///< the tube between two neighbours necks once longer than this * radius
+  R spread;             ///< cm: random spread R(t) of conventional particles per step
+  int container_nodes;  ///< Gauss nodes per cut frustum of the container functions, 2..8
   // Surface waves and the vortex (waves.h), with `waves` or `vortex`.
   R wave_courant;   ///< the largest Courant number c dt / cell a sub-step may have (< 0.707)
   R wave_decay;     ///< s: waves' amplitude falls by 1/e in this time (damping)
