@@ -16,8 +16,9 @@ void WorldPhases<R>::Split(W& w) {
       const KeyParticle<R>& p = w.particles_.At(s);
       const uint16_t next = p.newer;
       if (next == kNoSlot) break;
+      const R breakup = BreakupTime(w, s, next);
       const R age = w.dt_ * FromInt<R>(w.particles_.At(next).age);  // the younger one's
-      if (age > BreakupTime(w, s, next)) {
+      if (age > breakup) {
         CutAfter(w, ss, s);
         break;  // the rest is a segment of its own now, visited later or next step
       }

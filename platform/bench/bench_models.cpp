@@ -27,6 +27,7 @@ struct Variant {
   int per_ml;
   bool default_pool;  ///< conventional: keep World_DefaultCapacity's pool (else sized to the run)
   bool empty;         ///< no liquid at all (taps shut, containers empty): the baseline
+  int64_t stream_shed_e6 = 0;  ///< [scene] stream_shed x 10^6: splashes along the stream
 };
 constexpr Variant kVariants[] = {
     {"key", false, ModelKind::kKey, 0, true, false},
@@ -35,10 +36,12 @@ constexpr Variant kVariants[] = {
     {"conv-40", false, ModelKind::kConventional, 40, false, false},
     {"conv-40 default pool", false, ModelKind::kConventional, 40, true, false},
     {"no liquid (baseline)", false, ModelKind::kKey, 0, true, true},
+    {"key+splash+shed 0.05", true, ModelKind::kKey, 0, true, false, 50000},
 };
 constexpr int kBaseline = 5;
 constexpr int kVariantCount = static_cast<int>(sizeof kVariants / sizeof kVariants[0]);
 constexpr int kReference = 1;  // key+splash: the scene as written
+constexpr int kShed = 6;       // key+splash with splashes along the stream
 
 /// One run of a scene: per-step times and what the world did.
 struct Run {
@@ -125,6 +128,7 @@ void ModelsOf(const Options& o, Report* report) {
       SceneDesc& d = *descs[v];
       d.model = kVariants[v].model;
       if (kVariants[v].per_ml > 0) d.particles_per_ml = kVariants[v].per_ml;
+      d.stream_shed.e6 = kVariants[v].stream_shed_e6;
       if (kVariants[v].empty) {
         // The same containers on the same tracks, with nothing to pour: what every model pays.
         for (int i = 0; i < d.source_count; ++i) d.sources[i].rate.e6 = 0;
@@ -264,6 +268,11 @@ void ModelsOf(const Options& o, Report* report) {
         "key %.2f us, key+splash %.2f us, conv-40 %.2f us: conv-40 / key %.1fx, "
         "conv-40 / key+splash %.1fx\n",
         above(0), above(1), above(3), above(3) / above(0), above(3) / above(1));
+    std::printf(
+        "Splashes along the stream (stream_shed 0.05): step %.2f us against key+splash %.2f us "
+        "(%.2fx), above the baseline %.2f us against %.2f us; droplets peak %d against %d\n",
+        res[kShed].median, key_splash, res[kShed].median / key_splash, above(kShed), above(1),
+        res[kShed].outcome.peak_elements, res[1].outcome.peak_elements);
     if (std::strcmp(scene, "lab") == 0) {
       const double m = res[1].median;
       report->targets.push_back(
