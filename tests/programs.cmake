@@ -129,6 +129,18 @@ foreach(scene ${_hostile})
 endforeach()
 shizuku_program_test(sim_ambiguous_option PROGRAM shizuku-sim ARGS --p lab RC 2
   STDERR "ambiguous option '--p' \\(--print, --particles-per-ml\\)" STDERR_LINES 1)
+# Splashes along the stream (--stream-shed): lab and heavy-pour with it keep the ledger and
+# deliver what they did within 0.1 % (test_shed.cpp); a scene without splash refuses it.
+shizuku_program_test(sim_stream_shed_lab PROGRAM shizuku-sim ARGS lab --stream-shed 0.05 --json
+  JSON_EQUALS "volume_ul.error=0" "containers.glass.volume_ul=230191" "volume_ul.ground=799")
+shizuku_program_test(sim_stream_shed_heavy_pour PROGRAM shizuku-sim
+  ARGS heavy-pour --stream-shed 0.05 --json JSON_EQUALS "volume_ul.error=0"
+  "containers.basin.volume_ul=900002")
+shizuku_program_test(sim_stream_shed_needs_splash PROGRAM shizuku-sim
+  ARGS tap-cup --stream-shed 0.05 RC 2 STDERR "--stream-shed: scene 'tap-cup' has no splash"
+  STDERR_LINES 1)
+shizuku_program_test(sim_stream_shed_range PROGRAM shizuku-sim ARGS lab --stream-shed 0.6
+  RC 2 STDERR "--stream-shed: '0.6' is not a number in 0..0.5" STDERR_LINES 1)
 # shizuku-bench waves --quick: every wave knob in every scalar type and lab with and without
 # waves (about 10 s natively; not under an emulator, where it would take minutes).
 if(NOT CMAKE_CROSSCOMPILING)
@@ -404,6 +416,14 @@ if(SHIZUKU_WITH_GLES)
     ARGS stir --input ${_rod_logs}/stir-no-rod.log --bench --size 64x48
     STDOUT "rod stirrer at .*input: 2 pose \\(2 rod\\) and 0 tap commands skipped"
     STDERR "rod 5 cannot be moved by input \\(no such rod" STDERR_LINES 1)
+endif()
+# The demo takes --stream-shed too (splashes along the stream), and refuses it without splash.
+if(SHIZUKU_WITH_GLES)
+  shizuku_program_test(demo_stream_shed PROGRAM shizuku-demo
+    ARGS lab --stream-shed 0.05 --bench --seconds 2 --size 64x48 STDOUT "volume error 0 uL")
+  shizuku_program_test(demo_stream_shed_needs_splash PROGRAM shizuku-demo
+    ARGS tap-cup --stream-shed 0.05 --headless RC 2
+    STDERR "--stream-shed: scene 'tap-cup' has no splash" STDERR_LINES 1)
 endif()
 # ---- Concave containers in the report (CONTRACT.md: containers.NAME.parts, flows) ---------------
 # flask-pour at 3.5 s: the Erlenmeyer tipped over the beaker, its cone holding most of its liquid
