@@ -226,5 +226,29 @@ TEST(ShedScene, TheKeyIsReadWithinItsRange) {
   EXPECT_EQ(status.line, 3);
 }
 
+TYPED_TEST(Shed, SetParamsKeepsTheShareWithinHalfAndTheLedgerExact) {
+  using R = TypeParam;
+  static World<R> w;
+  ASSERT_EQ(w.Init(Builtin("trickle", nullptr), g_buffer, sizeof g_buffer), WorldError::kOk);
+  ModelParams<R> p = w.params();
+  p.stream_shed = Lit<R>(3.0);  // more than a particle holds
+  w.SetParams(p);
+  EXPECT_EQ(w.params().stream_shed, Lit<R>(0.5));
+  int64_t shed = 0;
+  for (int k = 0; k < 600; ++k) {
+    w.Step();
+    ASSERT_EQ(w.Ledger().error_ul, 0) << "step " << k;
+    for (uint16_t s = 1; s <= w.particles().capacity(); ++s) {
+      if (w.particles().AliveAt(s)) {
+        ASSERT_GE(w.particles().At(s).volume_ul, 0);
+      }
+    }
+    for (uint16_t s = 1; s <= w.droplets().capacity(); ++s) {
+      if (w.droplets().AliveAt(s) && (w.droplets().At(s).flags & kParticleFromStream) != 0) ++shed;
+    }
+  }
+  EXPECT_GT(shed, 0);
+}
+
 }  // namespace
 }  // namespace shizuku

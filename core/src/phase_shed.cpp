@@ -10,7 +10,8 @@
 //   tube radii (2 pi by default: a liquid cylinder longer than its circumference is unstable
 //   and necks, Plateau-Rayleigh; MODEL.md §6's measure s = spacing / radius), both shed from
 //   the neck between them. A falling stream stretches as it accelerates (r = sqrt(V / (pi
-//   l))), so this happens along the stream, sooner for a thin one.
+//   l))); with particles made key_distance apart this passes 2 pi a few centimetres below
+//   the spout (docs/model.md), so the droplets come from along the whole stream.
 //
 // Each droplet leaves the tube's surface with the stream's own velocity plus a sideways
 // speed of the order of the capillary speed sqrt(sigma / (rho r)), the speed at which a
@@ -55,8 +56,8 @@ void WorldPhases<R>::ShedParticle(W& w, uint16_t slot, Vec3<R> at, R radius) {
   if (along == Vec3_Zero<R>()) along = Vec3<R>{R(), FromInt<R>(-1), R()};
   const Vec3<R> e1 = Envelope_Perpendicular(along);
   const Vec3<R> e2 = Cross(along, e1);
-  const R r = Max(radius, w.params_.min_radius);
-  const R capillary = Sqrt(FromInt<R>(kSigmaOverRho) / r);  // cm/s
+  const R r = Max(radius, Max(w.params_.min_radius, Lit<R>(0.01)));  // cm: 72 / r stays finite
+  const R capillary = Sqrt(FromInt<R>(kSigmaOverRho) / r);           // cm/s
   for (int64_t i = 0; i < n; ++i) {
     const int32_t share = static_cast<int32_t>(total / n + (i < total % n ? 1 : 0));
     const Angle a{NextRandom(w)};

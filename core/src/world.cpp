@@ -348,6 +348,7 @@ void World<R>::SetParams(const ModelParams<R>& p) {
     ring_cos_[k] = Cos<R>(t);
     ring_sin_[k] = Sin<R>(t);
   }
+  params_.stream_shed = Clamp(params_.stream_shed, R(), Lit<R>(0.5));  // a share, at most half
   if (params_.container_nodes < kContainerMinNodes) params_.container_nodes = kContainerMinNodes;
   if (params_.container_nodes > kContainerMaxNodes) params_.container_nodes = kContainerMaxNodes;
   for (int i = 0; i < container_count_; ++i)
