@@ -24,6 +24,11 @@ void Put(MeshVertex* v, Vec3<R> p, Vec3<R> n) {
   v->normal[2] = ToFloat(n.z);
 }
 
+template <class R>
+Vec3<float> ToFloat3(Vec3<R> p) {
+  return Vec3<float>{ToFloat(p.x), ToFloat(p.y), ToFloat(p.z)};
+}
+
 }  // namespace
 
 template <class R>
@@ -101,6 +106,22 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   // Droplets: one ring each, closed by two cones of height r (a segment of one particle).
   if (sources != nullptr) sources->droplet_first = mesh->vertex_count;
   const Pool<KeyParticle<R>>& droplets = w.droplets();
+  float ring_cos[kMaxRingCorners] = {}, ring_sin[kMaxRingCorners] = {};
+  for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
+    ring_cos[k] = ToFloat(w.ring_cos(static_cast<int>(k)));
+    ring_sin[k] = ToFloat(w.ring_sin(static_cast<int>(k)));
+  }
+  const float ring_scale = ToFloat(w.ring_scale());
+  // A droplet's triangles, its first vertex's index added: the cone to the rear tip (m_f,
+  // b, a), then to the front tip (m_r, a, b), as a segment's caps.
+  uint16_t pattern[Envelope_SegmentIndices(1, kMaxRingCorners)] = {};
+  for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
+    const uint16_t next = static_cast<uint16_t>(k + 1 < a ? k + 1 : 0);
+    uint16_t* t = pattern + 3 * k;
+    t[0] = static_cast<uint16_t>(a), t[1] = next, t[2] = static_cast<uint16_t>(k);
+    t += 3 * a;
+    t[0] = static_cast<uint16_t>(a + 1), t[1] = static_cast<uint16_t>(k), t[2] = next;
+  }
   for (uint16_t ds = 1; ds <= droplets.capacity(); ++ds) {
     if (!droplets.AliveAt(ds)) continue;
     const KeyParticle<R>& p = droplets.At(ds);
@@ -111,33 +132,27 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
       ++mesh->segments_dropped;
       continue;
     }
-    Vec3<R> n = Normalize(p.previous - p.position);  // as a segment's front ring: -u
-    if (n == Vec3_Zero<R>()) n = Vec3<R>{R(), FromInt<R>(1), R()};
-    const Vec3<R> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
-    const R tip = w.DropletRadius(ds);
-    const R r = tip * w.ring_scale();
+    // In float whatever R is: these are the mesh's own floats, and nothing else reads them
+    // (in Q16.16 the two square roots and the ring's products cost as much as the droplet's
+    // whole step).
+    const Vec3<float> at = ToFloat3(p.position);
+    Vec3<float> n = Normalize(ToFloat3(p.previous) - at);  // as a segment's front ring: -u
+    if (n == Vec3_Zero<float>()) n = Vec3<float>{0.0f, 1.0f, 0.0f};
+    const Vec3<float> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
+    const float tip = ToFloat(w.DropletRadius(ds));
+    const float r = tip * ring_scale;
     MeshVertex* v = mesh->vertices + base;
     for (uint32_t k = 0; k < a; ++k) {
-      const Vec3<R> dir =
-          ref * w.ring_cos(static_cast<int>(k)) + side * w.ring_sin(static_cast<int>(k));
-      Put(v + k, p.position + dir * r, dir);
+      const Vec3<float> dir = ref * ring_cos[k] + side * ring_sin[k];
+      Put(v + k, at + dir * r, dir);
     }
-    Put(v + a, p.position - n * tip, -n);
-    Put(v + a + 1, p.position + n * tip, n);
+    Put(v + a, at - n * tip, -n);
+    Put(v + a + 1, at + n * tip, n);
     if (slot_of != nullptr) {
       for (uint32_t k = 0; k < nv; ++k) slot_of[base + k] = ds;
     }
     uint16_t* idx = mesh->indices + mesh->index_count;
-    for (uint32_t k = 0; k < a; ++k) {
-      *idx++ = static_cast<uint16_t>(base + a);
-      *idx++ = static_cast<uint16_t>(base + (k + 1) % a);
-      *idx++ = static_cast<uint16_t>(base + k);
-    }
-    for (uint32_t k = 0; k < a; ++k) {
-      *idx++ = static_cast<uint16_t>(base + a + 1);
-      *idx++ = static_cast<uint16_t>(base + k);
-      *idx++ = static_cast<uint16_t>(base + (k + 1) % a);
-    }
+    for (uint32_t k = 0; k < ni; ++k) idx[k] = static_cast<uint16_t>(base + pattern[k]);
     mesh->vertex_count = base + nv;
     mesh->index_count += ni;
     ++mesh->droplets_drawn;
@@ -281,15 +296,25 @@ R World<R>::TubeRadius(uint16_t slot) const {
 
 template <class R>
 R World<R>::DropletRadius(uint16_t slot) const {
-  // A pure function of the droplet's volume, and a splash's droplets share one (the
-  // droplet volume w): the last answer is kept (not state: it is not hashed).
+  // A pure function of the droplet's volume, and a splash's droplets hold one of two (the
+  // share of its volume, or one µL more): the last two answers are kept (not state: they
+  // are not hashed).
   const int32_t ul = droplets_.At(slot).volume_ul;
-  if (ul != droplet_radius_ul_ || !(droplet_radius_min_ == params_.min_radius)) {
-    droplet_radius_ = Envelope_TubeRadius(ul, R(), 2, R(), params_.min_radius);
-    droplet_radius_ul_ = ul;
+  if (!(droplet_radius_min_ == params_.min_radius)) {
+    droplet_radius_ul_[0] = droplet_radius_ul_[1] = -1;
     droplet_radius_min_ = params_.min_radius;
   }
-  return droplet_radius_;
+  if (ul == droplet_radius_ul_[0]) return droplet_radius_[0];
+  if (ul != droplet_radius_ul_[1]) {
+    droplet_radius_ul_[1] = ul;
+    droplet_radius_[1] = Envelope_TubeRadius(ul, R(), 2, R(), params_.min_radius);
+  }
+  // The newest answer first.
+  const int32_t u = droplet_radius_ul_[0];
+  const R r = droplet_radius_[0];
+  droplet_radius_ul_[0] = droplet_radius_ul_[1], droplet_radius_[0] = droplet_radius_[1];
+  droplet_radius_ul_[1] = u, droplet_radius_[1] = r;
+  return droplet_radius_[0];
 }
 
 template <class R>

@@ -70,7 +70,7 @@ R WorldPhases<R>::SurfaceHeight(const W& w, Place target) {
 // `self` is the particle's place (a key particle or a droplet).
 template <class R>
 Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring,
-                                    bool first_of_segment) {
+                                    bool first_of_segment, int decide) {
   KeyParticle<R>& p =
       self.kind == PlaceKind::kDroplet ? w.droplets_.At(self.index) : w.particles_.At(self.index);
   const int corners = w.params_.corners;
@@ -105,11 +105,20 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   }
   if (!near) return Place::Nowhere();
   Place first_contact = Place::Nowhere();
+  const R liquid_top = decide >= 0 ? SurfaceHeight(w, Place::Container(decide)) : R();
   for (int k = 0; k < corners; ++k) {
     if ((p.absorbed >> k) & 1u) continue;
     const Vec3<R> corner =
         ring.center + (ring.ref * w.ring_cos_[k] + ring.side * w.ring_sin_[k]) * ring.radius;
-    const Place target = TargetAt(w, corner, corner - motion, p.origin, p.flags);
+    Place target;
+    if (decide == kTestCorners) {
+      target = TargetAt(w, corner, corner - motion, p.origin, p.flags);
+    } else if (decide >= 0 && !(corner.y > liquid_top)) {
+      target = Place::Container(decide);
+    } else {  // as TargetAt ends when no container takes the corner
+      target =
+          !(corner.y > w.ground_y_) || !InBounds(w, corner) ? Place::Ground() : Place::Nowhere();
+    }
     if (target.IsNowhere()) continue;
     if (p.absorbed == 0) {
       first_contact = target;
@@ -168,7 +177,8 @@ void WorldPhases<R>::Convert(W& w) {
   template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \
   template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                             \
   template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                             \
-  template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool); \
+  template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool,  \
+                                               int);                                            \
   template void WorldPhases<R>::Convert(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

@@ -60,30 +60,41 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
 
 namespace {
 
-// True when no corner of a droplet's ring (every corner within `reach` of p, this step and
-// the last) can be taken by container c under the corner rule (phase_convert.cpp's
-// TargetAt): the droplet is above the plane of c's rim, or beside c altogether, or inside
-// c's inner space clear of its walls and bottom and above its liquid. Conservative: where
-// it cannot tell, the corners are tested, so the results are the corner rule's exactly.
+// What container c can do to a droplet under the corner rule (phase_convert.cpp's TargetAt).
+// Its ring's corners lie within `ring_reach` of p, and within `reach` of p the step before
+// (the ring's reach and this step's motion):
+//  * kClear: take none of them: the droplet is above the plane of c's rim, or beside c
+//    altogether, or inside c's inner space clear of its walls and bottom and above its liquid;
+//  * kLiquidOnly: take exactly the corners at or below its liquid's surface: every corner is
+//    inside c's inner shape, where the rule looks at the level alone (and not at where the
+//    corner was the step before);
+//  * kTest: it cannot tell; the corners are tested. Conservative: the results are the
+//    corner rule's exactly.
+enum class Near : uint8_t { kClear, kLiquidOnly, kTest };
+
 template <class R>
-bool ClearOf(const ContainerState<R>& c, Vec3<R> p, R reach) {
+Near NearOf(const ContainerState<R>& c, Vec3<R> p, R reach, R ring_reach) {
   const Vec3<R> d = p - c.pose.position;
   const R sr = c.sphere_radius + reach;
-  if (Abs(d.x) > sr || Abs(d.y) > sr || Abs(d.z) > sr) return true;
+  if (Abs(d.x) > sr || Abs(d.y) > sr || Abs(d.z) > sr) return Near::kClear;
   const Vec3<R> q = c.rotation.TransposeMul(d);  // cm, the container's frame
-  if (q.y - reach > c.half_height) return true;  // above the rim's plane: not in it, not through
+  // Above the rim's plane: not in it, not through it.
+  if (q.y - ring_reach > c.half_height) return Near::kClear;
   const ContainerShape<R>& g = c.geometry;
-  const bool above_liquid = p.y - reach > c.pose.position.y + c.level;
+  const Near inside =
+      p.y - ring_reach > c.pose.position.y + c.level ? Near::kClear : Near::kLiquidOnly;
+  const R lo_y = q.y - ring_reach, hi_y = q.y + ring_reach;
   if (g.shape == Shape::kBox) {
     const R hx = Container_ToCm(g, g.half.x), hy = Container_ToCm(g, g.half.y),
             hz = Container_ToCm(g, g.half.z);
-    if (Abs(q.x) - reach > hx || Abs(q.z) - reach > hz || q.y + reach < -hy) return true;
-    return above_liquid && Abs(q.x) + reach < hx && Abs(q.z) + reach < hz && q.y - reach > -hy &&
-           q.y + reach < hy;
+    if (Abs(q.x) - reach > hx || Abs(q.z) - reach > hz || q.y + reach < -hy) return Near::kClear;
+    return Abs(q.x) + ring_reach < hx && Abs(q.z) + ring_reach < hz && lo_y > -hy && hi_y < hy
+               ? inside
+               : Near::kTest;
   }
   const ContainerProfile<R>& pr = g.inner;
-  const R lo_y = q.y - reach, hi_y = q.y + reach;
-  if (hi_y < Container_ToCm(g, pr.y[0])) return true;  // below the bottom, beside nothing
+  const R bottom = Container_ToCm(g, pr.y[0]);
+  if (q.y + reach < bottom) return Near::kClear;  // below the bottom, beside nothing
   const R rho = Length(Vec3<R>{q.x, R(), q.z});
   R r_max = R(), r_min = Huge<R>();
   for (int i = 0; i < pr.count; ++i) {
@@ -91,10 +102,9 @@ bool ClearOf(const ContainerState<R>& c, Vec3<R> p, R reach) {
     r_max = Max(r_max, r);
     if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, r);
   }
-  if (rho - reach > r_max) return true;  // beside it
-  if (!above_liquid || !(lo_y > Container_ToCm(g, pr.y[0])) || !(hi_y < c.half_height))
-    return false;
-  // The radius at both ends of the droplet's height range (the profile is linear between
+  if (rho - reach > r_max) return Near::kClear;  // beside it
+  if (!(lo_y > bottom) || !(hi_y < c.half_height)) return Near::kTest;
+  // The radius at both ends of the ring's height range (the profile is linear between
   // points, so its least over the range is at an end or at a point inside it).
   for (int i = 0; i + 1 < pr.count; ++i) {
     const R y0 = Container_ToCm(g, pr.y[i]), y1 = Container_ToCm(g, pr.y[i + 1]);
@@ -105,7 +115,7 @@ bool ClearOf(const ContainerState<R>& c, Vec3<R> p, R reach) {
       r_min = Min(r_min, r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
     }
   }
-  return rho + reach < r_min;
+  return rho + ring_reach < r_min ? inside : Near::kTest;
 }
 
 }  // namespace
@@ -119,11 +129,14 @@ void WorldPhases<R>::LandDroplets(W& w) {
     KeyParticle<R>& p = w.droplets_.At(s);
     // A droplet far from every surface has no corner to test: tell it from its centre and
     // its ring's reach first (the ring's radius, a margin for rounding, and this step's
-    // motion), and build its ring only where it might land.
+    // motion), and build its ring only where it might land; inside a container clear of its
+    // walls, only the liquid's level decides.
+    int decide = kNoContainer;
+    const R radius = w.DropletRadius(s) * w.ring_scale_;
     {
-      const R radius = w.DropletRadius(s) * w.ring_scale_;
       const Vec3<R> m = p.position - p.previous;
-      const R reach = radius + radius / 64 + margin + Abs(m.x) + Abs(m.y) + Abs(m.z);
+      const R ring_reach = radius + radius / 64 + margin;
+      const R reach = ring_reach + Abs(m.x) + Abs(m.y) + Abs(m.z);
       if (p.origin != kOriginTap && (p.flags & kParticleLeftOrigin) == 0) {
         // As AbsorbCorners does: it has left its container's sphere once its ring has.
         const ContainerState<R>& o = w.containers_[Origin_Container(p.origin)];
@@ -131,15 +144,23 @@ void WorldPhases<R>::LandDroplets(W& w) {
           p.flags |= kParticleLeftOrigin;
         }
       }
-      const Vec3<R> lo = w.bounds_min_, hi = w.bounds_max_;
-      bool clear = p.position.y - reach > w.ground_y_ && p.position.x - reach > lo.x &&
-                   p.position.y - reach > lo.y && p.position.z - reach > lo.z &&
-                   p.position.x + reach < hi.x && p.position.y + reach < hi.y &&
-                   p.position.z + reach < hi.z;
-      for (int k = 0; k < w.container_count_ && clear; ++k) {
-        clear = ClearOf(w.containers_[k], p.position, reach);
+      for (int k = 0; k < w.container_count_ && decide != kTestCorners; ++k) {
+        // TargetAt passes over the container it came from until it has left it.
+        if (p.origin == Origin_OfContainer(k) && (p.flags & kParticleLeftOrigin) == 0) continue;
+        const Near n = NearOf(w.containers_[k], p.position, reach, ring_reach);
+        if (n == Near::kTest || (n == Near::kLiquidOnly && decide >= 0)) {
+          decide = kTestCorners;
+        } else if (n == Near::kLiquidOnly) {
+          decide = k;
+        }
       }
-      if (clear) continue;
+      const Vec3<R> lo = w.bounds_min_, hi = w.bounds_max_;
+      if (decide == kNoContainer && p.position.y - reach > w.ground_y_ &&
+          p.position.x - reach > lo.x && p.position.y - reach > lo.y &&
+          p.position.z - reach > lo.z && p.position.x + reach < hi.x &&
+          p.position.y + reach < hi.y && p.position.z + reach < hi.z) {
+        continue;  // no corner can land
+      }
     }
     EnvelopeRing<R> ring{};
     ring.center = p.position;
@@ -147,9 +168,9 @@ void WorldPhases<R>::LandDroplets(W& w) {
     if (ring.normal == Vec3_Zero<R>()) ring.normal = Vec3<R>{R(), FromInt<R>(-1), R()};
     ring.ref = Envelope_Perpendicular(ring.normal);
     ring.side = Cross(ring.normal, ring.ref);
-    ring.radius = w.DropletRadius(s) * w.ring_scale_;
+    ring.radius = radius;
     ring.slot = s;
-    AbsorbCorners(w, Place::Droplet(s), ring, false);
+    AbsorbCorners(w, Place::Droplet(s), ring, false, decide);
     if (__builtin_popcount(p.absorbed) >= corners) {
       // The exact rule leaves nothing; should anything be left, it is spilled, not lost.
       Transfer(w, Place::Droplet(s), Place::Ground(), p.volume_ul);

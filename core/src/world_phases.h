@@ -173,7 +173,12 @@ struct WorldPhases {
                         uint8_t flags);
   /// Converts the corners of one ring; returns the place of its first contact if that
   /// happened now, else nowhere (phase_convert.cpp).
-  static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment);
+  // `decide`: kTestCorners, or what the caller knows of every corner (phase_splash.cpp's
+  // NearOf): kNoContainer can take one, or (a container's index) each lies inside that
+  // container's inner shape and no other container can take it, so its level decides.
+  static constexpr int kTestCorners = -1, kNoContainer = -2;
+  static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment,
+                             int decide = kTestCorners);
   /// Whether a point lies inside the world's bounds (liquid outside them is spilled).
   static bool InBounds(const W& w, Vec3<R> p);
   /// The height of the surface of a place a particle landed in, cm.

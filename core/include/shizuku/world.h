@@ -328,9 +328,10 @@ class World {
   int32_t grain_ul_ = 100;  ///< µL of one conventional particle (1000 / N)
   int64_t droplets_ul_ = 0;
   int64_t droplets_created_ = 0;
-  // DropletRadius's last answer (a cache of a pure function, not state).
-  mutable int32_t droplet_radius_ul_ = -1;
-  mutable R droplet_radius_{};
+  // DropletRadius's last two answers (a cache of a pure function, not state): a splash's
+  // droplets hold one of two volumes.
+  mutable int32_t droplet_radius_ul_[2] = {-1, -1};
+  mutable R droplet_radius_[2] = {};
   mutable R droplet_radius_min_{};
   Emitter* emitters_ = nullptr;  // source_count_ taps, then container_count_ containers
   R ring_cos_[kMaxRingCorners] = {};
