@@ -165,11 +165,11 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
     uint64_t hash;
   };
   static constexpr Pin kPins[] = {
-      {"lab", UINT64_C(0xc21b7d528f90ea86)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
+      {"lab", UINT64_C(0xa3d3f80fd835acf9)},        {"tap-cup", UINT64_C(0xc3601e7ddef6d38e)},
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
-      {"slosh", UINT64_C(0x41d1500438bdd357)},      {"ripple", UINT64_C(0x3fa3bb8812c32de5)},
-      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0xec90a301c9d0927e)},
+      {"slosh", UINT64_C(0x41d1500438bdd357)},      {"ripple", UINT64_C(0xc705776e6833ad73)},
+      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0xe6aad71422b32761)},
       {"ph-lab", UINT64_C(0x417821545b7af162)},     {"flask-pour", UINT64_C(0x6491d432f8d7299f)},
   };
   static SceneDesc desc;

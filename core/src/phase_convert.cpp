@@ -105,16 +105,33 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   }
   if (!near) return Place::Nowhere();
   Place first_contact = Place::Nowhere();
-  const R liquid_top = decide >= 0 ? SurfaceHeight(w, Place::Container(decide)) : R();
+  int impact_at = -1;  // the container this step's impact is into, and its µL so far
+  int64_t impact_ul = 0;
+  // With a container to decide by: its index, and whether a corner may lie above its rim's
+  // plane (then that corner's height in the container's frame is looked at first).
+  const bool by_rim = decide >= kRimCheck;
+  const int by = by_rim ? decide - kRimCheck : decide;
+  const R liquid_top = by >= 0 ? SurfaceHeight(w, Place::Container(by)) : R();
   for (int k = 0; k < corners; ++k) {
     if ((p.absorbed >> k) & 1u) continue;
     const Vec3<R> corner =
         ring.center + (ring.ref * w.ring_cos_[k] + ring.side * w.ring_sin_[k]) * ring.radius;
+    int mode = by_rim ? by : decide;
+    if (by_rim) {
+      // Well below the plane it is inside; well above, outside and not through it (the rule
+      // looks no further); within the margin of rounding, the whole rule decides.
+      const ContainerState<R>& c = w.containers_[by];
+      const R qy = c.rotation.TransposeMul(corner - c.pose.position).y;
+      const R margin = Lit<R>(0.01);
+      if (!(qy < c.half_height - margin)) {
+        mode = qy > c.half_height + margin ? kNoContainer : kTestCorners;
+      }
+    }
     Place target;
-    if (decide == kTestCorners) {
+    if (mode == kTestCorners) {
       target = TargetAt(w, corner, corner - motion, p.origin, p.flags);
-    } else if (decide >= 0 && !(corner.y > liquid_top)) {
-      target = Place::Container(decide);
+    } else if (mode >= 0 && !(corner.y > liquid_top)) {
+      target = Place::Container(mode);
     } else {  // as TargetAt ends when no container takes the corner
       target =
           !(corner.y > w.ground_y_) || !InBounds(w, corner) ? Place::Ground() : Place::Nowhere();
@@ -136,11 +153,18 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
     const Crossing<R> at{p.position, motion * FromInt<R>(w.step_hz_)};
     Transfer(w, self, target, moved, &at);
     // The landing excites the surface at the particle's centre (its landing point), the
-    // ring's corners only share its volume out.
+    // ring's corners only share its volume out: one impact a step of all it moved into that
+    // container this step.
     if (target.IsContainer()) {
-      Impact(w, target.index, p.position, motion * FromInt<R>(w.step_hz_), moved);
+      if (target.index != impact_at && impact_ul > 0) {
+        Impact(w, impact_at, p.position, motion * FromInt<R>(w.step_hz_), impact_ul);
+        impact_ul = 0;
+      }
+      impact_at = target.index;
+      impact_ul += moved;
     }
   }
+  if (impact_ul > 0) Impact(w, impact_at, p.position, motion * FromInt<R>(w.step_hz_), impact_ul);
   return first_contact;
 }
 

@@ -68,9 +68,11 @@ namespace {
 //  * kLiquidOnly: take exactly the corners at or below its liquid's surface: every corner is
 //    inside c's inner shape, where the rule looks at the level alone (and not at where the
 //    corner was the step before);
+//  * kBelowRim: so for the corners below the plane of its rim, the ring straddling that
+//    plane inside the opening: a corner above it is not inside nor through it;
 //  * kTest: it cannot tell; the corners are tested. Conservative: the results are the
 //    corner rule's exactly.
-enum class Near : uint8_t { kClear, kLiquidOnly, kTest };
+enum class Near : uint8_t { kClear, kLiquidOnly, kBelowRim, kTest };
 
 template <class R>
 Near NearOf(const ContainerState<R>& c, Vec3<R> p, R reach, R ring_reach) {
@@ -88,9 +90,10 @@ Near NearOf(const ContainerState<R>& c, Vec3<R> p, R reach, R ring_reach) {
     const R hx = Container_ToCm(g, g.half.x), hy = Container_ToCm(g, g.half.y),
             hz = Container_ToCm(g, g.half.z);
     if (Abs(q.x) - reach > hx || Abs(q.z) - reach > hz || q.y + reach < -hy) return Near::kClear;
-    return Abs(q.x) + ring_reach < hx && Abs(q.z) + ring_reach < hz && lo_y > -hy && hi_y < hy
-               ? inside
-               : Near::kTest;
+    if (!(Abs(q.x) + ring_reach < hx && Abs(q.z) + ring_reach < hz && lo_y > -hy)) {
+      return Near::kTest;
+    }
+    return hi_y < hy ? inside : Near::kBelowRim;
   }
   const ContainerProfile<R>& pr = g.inner;
   const R bottom = Container_ToCm(g, pr.y[0]);
@@ -103,7 +106,7 @@ Near NearOf(const ContainerState<R>& c, Vec3<R> p, R reach, R ring_reach) {
     if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, r);
   }
   if (rho - reach > r_max) return Near::kClear;  // beside it
-  if (!(lo_y > bottom) || !(hi_y < c.half_height)) return Near::kTest;
+  if (!(lo_y > bottom)) return Near::kTest;
   // The radius at both ends of the ring's height range (the profile is linear between
   // points, so its least over the range is at an end or at a point inside it).
   for (int i = 0; i + 1 < pr.count; ++i) {
@@ -115,7 +118,8 @@ Near NearOf(const ContainerState<R>& c, Vec3<R> p, R reach, R ring_reach) {
       r_min = Min(r_min, r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
     }
   }
-  return rho + ring_reach < r_min ? inside : Near::kTest;
+  if (!(rho + ring_reach < r_min)) return Near::kTest;
+  return hi_y < c.half_height ? inside : Near::kBelowRim;
 }
 
 }  // namespace
@@ -148,10 +152,10 @@ void WorldPhases<R>::LandDroplets(W& w) {
         // TargetAt passes over the container it came from until it has left it.
         if (p.origin == Origin_OfContainer(k) && (p.flags & kParticleLeftOrigin) == 0) continue;
         const Near n = NearOf(w.containers_[k], p.position, reach, ring_reach);
-        if (n == Near::kTest || (n == Near::kLiquidOnly && decide >= 0)) {
+        if (n == Near::kTest || (n != Near::kClear && decide >= 0)) {
           decide = kTestCorners;
-        } else if (n == Near::kLiquidOnly) {
-          decide = k;
+        } else if (n != Near::kClear) {
+          decide = n == Near::kBelowRim ? k + kRimCheck : k;
         }
       }
       const Vec3<R> lo = w.bounds_min_, hi = w.bounds_max_;

@@ -174,9 +174,10 @@ struct WorldPhases {
   /// Converts the corners of one ring; returns the place of its first contact if that
   /// happened now, else nowhere (phase_convert.cpp).
   // `decide`: kTestCorners, or what the caller knows of every corner (phase_splash.cpp's
-  // NearOf): kNoContainer can take one, or (a container's index) each lies inside that
-  // container's inner shape and no other container can take it, so its level decides.
-  static constexpr int kTestCorners = -1, kNoContainer = -2;
+  // NearOf): kNoContainer can take one; or (a container's index) each lies inside that
+  // container's inner shape and no other container can take it, so its level decides; or
+  // (the index + kRimCheck) so, where it lies below the rim's plane.
+  static constexpr int kTestCorners = -1, kNoContainer = -2, kRimCheck = 64;
   static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment,
                              int decide = kTestCorners);
   /// Whether a point lies inside the world's bounds (liquid outside them is spilled).
