@@ -115,5 +115,36 @@ TEST(Pool, SlotIterationVisitsLiveItemsOnly) {
   EXPECT_EQ(live, 3);
 }
 
+TEST(Pool, LastIsAlwaysTheHighestLiveSlot) {
+  // Random creations and destructions (and a Clear): last() is the highest live slot, or 0,
+  // after every one, so loops ending there visit every live item.
+  InlinePool<Item, 64> pool;
+  Handle live[64];
+  int n = 0;
+  uint32_t rng = 12345;
+  for (int i = 0; i < 20000; ++i) {
+    rng = rng * 1664525u + 1013904223u;
+    const bool create = n == 0 || (n < 64 && (rng >> 28) < (i % 3000 < 1500 ? 10u : 6u));
+    if (create) {
+      const Handle h = pool.Create();
+      ASSERT_FALSE(h.IsNull());
+      live[n++] = h;
+    } else {
+      const int k = static_cast<int>((rng >> 8) % static_cast<uint32_t>(n));
+      ASSERT_TRUE(pool.Destroy(live[k]));
+      live[k] = live[--n];
+    }
+    if (i == 10000) {
+      pool.Clear();
+      n = 0;
+    }
+    uint16_t highest = 0;
+    for (uint16_t s = 1; s <= pool.capacity(); ++s) {
+      if (pool.AliveAt(s)) highest = s;
+    }
+    ASSERT_EQ(pool.last(), highest) << "after operation " << i;
+  }
+}
+
 }  // namespace
 }  // namespace shizuku

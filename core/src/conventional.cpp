@@ -38,7 +38,7 @@ void WorldPhases<R>::EmitGrains(W& w, int e, int64_t volume_ul, Vec3<R> point, V
 
 template <class R>
 void WorldPhases<R>::MoveGrains(W& w) {
-  for (uint16_t s = 1; s <= w.grains_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= w.grains_.last(); ++s) {
     if (!w.grains_.AliveAt(s)) continue;
     Grain<R>& g = w.grains_.At(s);
     // eq. 2.1 with the random spread R(t).
@@ -53,7 +53,7 @@ void WorldPhases<R>::MoveGrains(W& w) {
 
 template <class R>
 void WorldPhases<R>::ConvertGrains(W& w) {
-  for (uint16_t s = 1; s <= w.grains_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= w.grains_.last(); ++s) {
     if (!w.grains_.AliveAt(s)) continue;
     Grain<R>& g = w.grains_.At(s);
     if (g.origin != kOriginTap && (g.flags & kParticleLeftOrigin) == 0) {

@@ -110,13 +110,13 @@ DyeLedger World<R>::DyeLedgerOf(int d) const {
   l.initial = dyes_->initial[d];
   l.emitted = dyes_->emitted[d];
   for (int i = 0; i < container_count_; ++i) l.containers += dyes_->container[i * k + d];
-  for (uint16_t s = 1; s <= particles_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= particles_.last(); ++s) {
     if (particles_.AliveAt(s)) l.falling += dyes_->particle[s * k + d];
   }
-  for (uint16_t s = 1; s <= grains_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= grains_.last(); ++s) {
     if (grains_.AliveAt(s)) l.falling += dyes_->grain[s * k + d];
   }
-  for (uint16_t s = 1; s <= droplets_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= droplets_.last(); ++s) {
     if (droplets_.AliveAt(s)) l.droplets += dyes_->droplet[s * k + d];
   }
   l.ground = dyes_->ground[d];

@@ -42,7 +42,7 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   uint16_t* const slot_of = sources != nullptr ? sources->slot : nullptr;
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
   const Pool<Segment<R>>& segments = w.segments();
-  for (uint16_t ss = 1; ss <= segments.capacity(); ++ss) {
+  for (uint16_t ss = 1; ss <= segments.last(); ++ss) {
     if (!segments.AliveAt(ss)) continue;
     const Segment<R>& s = segments.At(ss);
     const uint32_t nv = Envelope_SegmentVertices(s.count, a);
@@ -122,7 +122,7 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
     t += 3 * a;
     t[0] = static_cast<uint16_t>(a + 1), t[1] = static_cast<uint16_t>(k), t[2] = next;
   }
-  for (uint16_t ds = 1; ds <= droplets.capacity(); ++ds) {
+  for (uint16_t ds = 1; ds <= droplets.last(); ++ds) {
     if (!droplets.AliveAt(ds)) continue;
     const KeyParticle<R>& p = droplets.At(ds);
     const uint32_t nv = Envelope_SegmentVertices(1, a), ni = Envelope_SegmentIndices(1, a);
@@ -194,7 +194,7 @@ void Conventional_BuildQuads(const World<R>& w, const float right[3], const floa
   const float n[3] = {right[1] * up[2] - right[2] * up[1], right[2] * up[0] - right[0] * up[2],
                       right[0] * up[1] - right[1] * up[0]};
   const Pool<Grain<R>>& grains = w.grains();
-  for (uint16_t s = 1; s <= grains.capacity(); ++s) {
+  for (uint16_t s = 1; s <= grains.last(); ++s) {
     if (!grains.AliveAt(s)) continue;
     const uint32_t base = mesh->vertex_count;
     if (base + 4 > mesh->vertex_capacity || base + 4 > 65536 ||

@@ -25,7 +25,7 @@ void WorldPhases<R>::Chemistry(W& w) {
     ++s.solves;
   }
   auto pool = [&s, k](auto& p, int64_t* amounts, R* ph, uint8_t* dirty) {
-    for (uint16_t t = 1; t <= p.capacity(); ++t) {
+    for (uint16_t t = 1; t <= p.last(); ++t) {
       if (dirty[t] == 0) continue;
       dirty[t] = 0;
       if (!p.AliveAt(t)) continue;

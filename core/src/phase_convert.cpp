@@ -171,7 +171,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
 template <class R>
 void WorldPhases<R>::Convert(W& w) {
   const int corners = w.params_.corners;
-  for (uint16_t ss = 1; ss <= w.segments_.capacity(); ++ss) {
+  for (uint16_t ss = 1; ss <= w.segments_.last(); ++ss) {
     if (!w.segments_.AliveAt(ss)) continue;
     Segment<R>* seg = &w.segments_.At(ss);
     // Collect this step's absorptions first, then apply them: removing particles while

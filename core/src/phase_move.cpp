@@ -7,7 +7,7 @@ namespace {
 
 template <class R>
 void MovePool(Pool<KeyParticle<R>>* pool, Vec3<R> gdt2, R max_step) {
-  for (uint16_t s = 1; s <= pool->capacity(); ++s) {
+  for (uint16_t s = 1; s <= pool->last(); ++s) {
     if (!pool->AliveAt(s)) continue;
     KeyParticle<R>& p = pool->At(s);
     // Verlet (eq. 2.1): P(t) = 2 P(t - dt) - P(t - 2 dt) + g dt^2.

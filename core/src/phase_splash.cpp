@@ -128,7 +128,7 @@ template <class R>
 void WorldPhases<R>::LandDroplets(W& w) {
   const int corners = w.params_.corners;
   const R margin = Lit<R>(0.01);
-  for (uint16_t s = 1; s <= w.droplets_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= w.droplets_.last(); ++s) {
     if (!w.droplets_.AliveAt(s)) continue;
     KeyParticle<R>& p = w.droplets_.At(s);
     // A droplet far from every surface has no corner to test: tell it from its centre and

@@ -10,7 +10,7 @@ namespace shizuku {
 // Where s > S the segment is cut, so a thin trickle breaks up sooner than a thick stream.
 template <class R>
 void WorldPhases<R>::Split(W& w) {
-  for (uint16_t ss = 1; ss <= w.segments_.capacity(); ++ss) {
+  for (uint16_t ss = 1; ss <= w.segments_.last(); ++ss) {
     if (!w.segments_.AliveAt(ss)) continue;
     for (uint16_t s = w.segments_.At(ss).front; s != kNoSlot;) {
       const KeyParticle<R>& p = w.particles_.At(s);

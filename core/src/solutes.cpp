@@ -232,13 +232,13 @@ SoluteLedger World<R>::SoluteLedgerOf(int j) const {
   l.initial = s.initial[j];
   l.emitted = s.emitted[j];
   for (int i = 0; i < container_count_; ++i) l.containers += s.container[i * k + j];
-  for (uint16_t t = 1; t <= particles_.capacity(); ++t) {
+  for (uint16_t t = 1; t <= particles_.last(); ++t) {
     if (particles_.AliveAt(t)) l.falling += s.particle[t * k + j];
   }
-  for (uint16_t t = 1; t <= grains_.capacity(); ++t) {
+  for (uint16_t t = 1; t <= grains_.last(); ++t) {
     if (grains_.AliveAt(t)) l.falling += s.grain[t * k + j];
   }
-  for (uint16_t t = 1; t <= droplets_.capacity(); ++t) {
+  for (uint16_t t = 1; t <= droplets_.last(); ++t) {
     if (droplets_.AliveAt(t)) l.droplets += s.droplet[t * k + j];
   }
   l.ground = s.ground[j];

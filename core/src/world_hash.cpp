@@ -89,7 +89,7 @@ uint64_t World<R>::StateHash() const {
     for (int i = 0; i < container_count_ * k; ++i) h.AddI64(s.container[i]);
     for (int i = 0; i < container_count_; ++i) h.Add(s.container_ph[i]);
     auto add_rows = [&h, k](const int64_t* rows, const auto& pool) {
-      for (uint16_t t = 1; t <= pool.capacity(); ++t) {
+      for (uint16_t t = 1; t <= pool.last(); ++t) {
         if (!pool.AliveAt(t)) continue;
         for (int j = 0; j < k; ++j) h.AddI64(rows[t * k + j]);
       }
@@ -104,7 +104,7 @@ uint64_t World<R>::StateHash() const {
     const int k = dyes_->count;
     for (int i = 0; i < container_count_ * k; ++i) h.AddI64(dyes_->container[i]);
     auto add_rows = [&](const int32_t* a, auto& pool) {
-      for (uint16_t s = 1; s <= pool.capacity(); ++s) {
+      for (uint16_t s = 1; s <= pool.last(); ++s) {
         if (!pool.AliveAt(s)) continue;
         for (int d = 0; d < k; ++d) h.AddU32(static_cast<uint32_t>(a[s * k + d]));
       }
@@ -145,17 +145,17 @@ uint64_t World<R>::StateHash() const {
     h.AddU32(static_cast<uint32_t>(p.volume_ul));
     h.AddU32(p.absorbed);
   };
-  for (uint16_t s = 1; s <= particles_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= particles_.last(); ++s) {
     if (!particles_.AliveAt(s)) continue;
     const KeyParticle<R>& p = particles_.At(s);
     add_particle(s, p);
     h.AddU32(p.age);
     h.AddU32(static_cast<uint32_t>(p.older) << 16 | p.newer);
   }
-  for (uint16_t s = 1; s <= droplets_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= droplets_.last(); ++s) {
     if (droplets_.AliveAt(s)) add_particle(s, droplets_.At(s));
   }
-  for (uint16_t s = 1; s <= grains_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= grains_.last(); ++s) {
     if (!grains_.AliveAt(s)) continue;
     const Grain<R>& g = grains_.At(s);
     h.AddU32(s);
@@ -164,7 +164,7 @@ uint64_t World<R>::StateHash() const {
     h.Add(g.position.z);
     h.AddU32(static_cast<uint32_t>(g.volume_ul));
   }
-  for (uint16_t s = 1; s <= segments_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= segments_.last(); ++s) {
     if (!segments_.AliveAt(s)) continue;
     const Segment<R>& g = segments_.At(s);
     h.AddU32(s);

@@ -112,6 +112,7 @@ class Pool {
     next_[slot] = kAlive;
     items_[slot] = T{};
     ++count_;
+    if (slot > last_) last_ = slot;
     if (count_ > peak_) peak_ = count_;
     return Handle{static_cast<uint32_t>(gen_[slot]) << 16 | slot};
   }
@@ -130,10 +131,11 @@ class Pool {
     next_[s] = free_head_;
     free_head_ = s;
     --count_;
+    while (last_ > 0 && next_[last_] != kAlive) --last_;
     return true;
   }
 
-  /// Slot-order iteration: for (uint16_t s = 1; s <= capacity(); ++s) if (AliveAt(s)) ...
+  /// Slot-order iteration: for (uint16_t s = 1; s <= last(); ++s) if (AliveAt(s)) ...
   bool AliveAt(uint16_t slot) const {
     return slot != 0 && slot <= capacity_ && next_[slot] == kAlive;
   }
@@ -144,6 +146,9 @@ class Pool {
   }
 
   uint16_t capacity() const { return capacity_; }
+  /// The highest live slot, 0 when none is: slot-order loops end there, not at capacity()
+  /// (a pool sized for the worst splash is mostly empty).
+  uint16_t last() const { return last_; }
   uint16_t count() const { return count_; }
   uint16_t peak() const { return peak_; }
   bool Full() const { return free_head_ == 0; }
@@ -160,6 +165,7 @@ class Pool {
   // Empties the pool: free list 1 -> 2 -> ... -> capacity, so creation order is slot order.
   void Rebuild() {
     count_ = 0;
+    last_ = 0;
     peak_ = 0;
     free_head_ = capacity_ > 0 ? 1 : 0;
     for (uint32_t i = 0; i <= capacity_; ++i) {
@@ -173,6 +179,7 @@ class Pool {
   uint16_t capacity_ = 0;
   uint16_t count_ = 0;
   uint16_t peak_ = 0;
+  uint16_t last_ = 0;
   uint16_t free_head_ = 0;
 };
 
