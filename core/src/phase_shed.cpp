@@ -72,7 +72,7 @@ template <class R>
 void WorldPhases<R>::Shed(W& w) {
   // Landings' splashes keep a quarter of the droplet pool: the stream sheds into the rest.
   const int reserve = w.droplets_.capacity() / 4;
-  for (uint16_t ss = 1; ss <= w.segments_.capacity(); ++ss) {
+  for (uint16_t ss = 1; ss <= w.segments_.last(); ++ss) {
     if (!w.segments_.AliveAt(ss)) continue;
     for (uint16_t s = w.segments_.At(ss).front; s != kNoSlot;) {
       if (w.droplets_.capacity() - w.droplets_.count() <= reserve) return;
