@@ -264,4 +264,39 @@ TEST(RootsExhaustive, DISABLED_EverySqrtAndRsqrt) {
   EXPECT_EQ(bad, 0u);
 }
 
+// CbrtFloor (real.h) stands in for Cbrt in a monotone test (Envelope_TubeRadius): it must
+// never be above Cbrt's own result, and it is useful only if close (above 0.43 of it).
+TEST(CbrtFloor, IsBelowCbrtAndWithinAFactorOfItInEveryType) {
+  int below = 0, far = 0;
+  auto check = [&](double floor_v, double cbrt_v) {
+    if (!(floor_v <= cbrt_v)) ++below;
+    if (!(floor_v > 0.43 * cbrt_v)) ++far;
+  };
+  for (int32_t raw = 1; raw < 65536; ++raw) {  // every Fixed below 1, then a spread above
+    const Fixed x = Fixed::FromRaw(raw);
+    check(shizuku::CbrtFloor(x).ToDouble(), shizuku::Cbrt(x).ToDouble());
+  }
+  uint64_t rng = 99;
+  for (int i = 0; i < 100000; ++i) {
+    rng = rng * 6364136223846793005u + 1442695040888963407u;
+    const Fixed x = Fixed::FromRaw(static_cast<int32_t>((rng >> 33) | 1u));
+    check(shizuku::CbrtFloor(x).ToDouble(), shizuku::Cbrt(x).ToDouble());
+    const double e = static_cast<double>(static_cast<int>((rng >> 20) % 120u)) - 60.0;
+    const double m = 1.0 + static_cast<double>((rng >> 40) & 0xffffu) / 65536.0;
+    const float xf = static_cast<float>(std::ldexp(m, static_cast<int>(e)));
+    check(shizuku::CbrtFloor(xf), shizuku::Cbrt(xf));
+    const double xd = std::ldexp(m, static_cast<int>(e) / 2);  // Cbrt's own range
+    check(shizuku::CbrtFloor(xd), shizuku::Cbrt(xd));
+  }
+  for (double p : {1e-9, 0.125, 1.0, 8.0, 64.0, 1e9}) {  // exact cubes of powers of two and others
+    check(shizuku::CbrtFloor(p), shizuku::Cbrt(p));
+    check(shizuku::CbrtFloor(static_cast<float>(p)), shizuku::Cbrt(static_cast<float>(p)));
+  }
+  EXPECT_EQ(below, 0);
+  EXPECT_EQ(far, 0);
+  EXPECT_EQ(shizuku::CbrtFloor(Fixed()).raw(), 0);
+  EXPECT_EQ(shizuku::CbrtFloor(-1.0f), 0.0f);
+  EXPECT_EQ(shizuku::CbrtFloor(0.0), 0.0);
+}
+
 }  // namespace

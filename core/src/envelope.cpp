@@ -253,15 +253,21 @@ R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length
   // Without any length the piece is one or two cones of height r: r^3 = 3 V / (caps pi).
   // The one-cone radius bounds r for very short pieces (and keeps r^2 = V / (pi l) from
   // overflowing).
-  const R bound = Cbrt(v * FromInt<R>(3) / pi);
+  const R x = v * FromInt<R>(3) / pi;
   const R base = length + cone_length / FromInt<R>(3);
+  // The bound's tests below are monotone in it, and the lengths only grow (l >= base): when
+  // the first passes with a lower bound of the cube root, every one passes with the root
+  // itself, which is then not needed (the same bits, without the cube root's divisions).
+  const R low = CbrtFloor(x);
+  const bool long_piece = SatMul(SatMul(pi, base), low * low) > v;
+  const R bound = long_piece ? R() : Cbrt(x);
   R r = bound;
-  if (SatMul(SatMul(pi, base), bound * bound) > v) r = Sqrt(v / SatMul(pi, base));
+  if (long_piece || SatMul(SatMul(pi, base), bound * bound) > v) r = Sqrt(v / SatMul(pi, base));
   if (round_caps > 0) {
     // Two fixed-point steps of r = sqrt(V / (pi (base + caps r / 3))) from the bound.
     for (int i = 0; i < 2; ++i) {
       const R l = base + r * FromInt<R>(round_caps) / FromInt<R>(3);
-      if (SatMul(SatMul(pi, l), bound * bound) > v) r = Sqrt(v / SatMul(pi, l));
+      if (long_piece || SatMul(SatMul(pi, l), bound * bound) > v) r = Sqrt(v / SatMul(pi, l));
     }
   }
   r = r * unit;

@@ -144,4 +144,37 @@ constexpr int ToIndex<Fixed>(Fixed v) {
 template <class R>
 R Cbrt(R x);
 
+/// A cheap lower bound of Cbrt(x) for x > 0, above 0.43 of it: 7/8 of the power of two at or
+/// below the true cube root (the 7/8 covers Cbrt's own rounding); 0 for x <= 0 or a float
+/// too small to be normal. For a test that passes with it in place of Cbrt(x) and is
+/// monotone in it, Cbrt need not be taken (Envelope_TubeRadius).
+inline int CbrtFloorExponent(int k) {  // floor(k / 3) for any sign
+  return k >= 0 ? k / 3 : -((2 - k) / 3);
+}
+inline Fixed CbrtFloor(Fixed x) {
+  if (x.raw() <= 0) return Fixed();
+  const int e = CbrtFloorExponent(31 - __builtin_clz(static_cast<uint32_t>(x.raw())) - 16);
+  return Fixed::FromRaw((INT32_C(1) << (e + 16)) / 8 * 7);  // e in -6..4
+}
+inline float CbrtFloor(float x) {
+  uint32_t b = 0;
+  __builtin_memcpy(&b, &x, sizeof b);
+  const int biased = static_cast<int>((b >> 23) & 0xffu);
+  if (!(x > 0.0f) || biased == 0 || biased == 0xff) return 0.0f;
+  const uint32_t p = static_cast<uint32_t>(CbrtFloorExponent(biased - 127) + 127) << 23;
+  float r = 0.0f;
+  __builtin_memcpy(&r, &p, sizeof r);
+  return r * 0.875f;
+}
+inline double CbrtFloor(double x) {
+  uint64_t b = 0;
+  __builtin_memcpy(&b, &x, sizeof b);
+  const int biased = static_cast<int>((b >> 52) & 0x7ffu);
+  if (!(x > 0.0) || biased == 0 || biased == 0x7ff) return 0.0;
+  const uint64_t p = static_cast<uint64_t>(CbrtFloorExponent(biased - 1023) + 1023) << 52;
+  double r = 0.0;
+  __builtin_memcpy(&r, &p, sizeof r);
+  return r * 0.875;
+}
+
 }  // namespace shizuku
