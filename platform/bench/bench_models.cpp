@@ -45,7 +45,8 @@ struct Run {
   std::vector<double> total_us, core_us, mesh_us;
   int peak_elements = 0;
   double mean_elements = 0;
-  std::vector<int64_t> place_ul;  ///< each container, then the ground (+ anything in the air)
+  std::vector<int> elements, droplets;  ///< per step (the outcome run's), after the step
+  std::vector<int64_t> place_ul;        ///< each container, then the ground (+ anything in the air)
   int64_t max_ledger_error = 0;
   DegradeCounters degrade{};
   uint64_t hash = 0;
@@ -84,6 +85,10 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
         Elements(w.model(), w.particles().count(), w.droplets().count(), w.grains().count());
     r.peak_elements = std::max(r.peak_elements, e);
     elements_sum += e;
+    if (!timed) {
+      r.elements.push_back(e);
+      r.droplets.push_back(w.droplets().count());
+    }
     const int64_t err = w.Ledger().error_ul;
     r.max_ledger_error = std::max(r.max_ledger_error, err < 0 ? -err : err);
   }
@@ -264,6 +269,41 @@ void ModelsOf(const Options& o, Report* report) {
         "key %.2f us, key+splash %.2f us, conv-40 %.2f us: conv-40 / key %.1fx, "
         "conv-40 / key+splash %.1fx\n",
         above(0), above(1), above(3), above(3) / above(0), above(3) / above(1));
+    // The steps while liquid falls (either model has some in the air after the step): a lab
+    // step's median has none, and then both models cost the same fixed part.
+    std::vector<double> falling[kVariantCount];
+    for (size_t k = 0; k < res[1].profile.size(); ++k) {
+      if (res[1].outcome.elements[k] == 0 && res[3].outcome.elements[k] == 0) continue;
+      for (int v = 0; v < kVariantCount; ++v) falling[v].push_back(res[v].profile[k]);
+    }
+    if (!falling[1].empty()) {
+      std::printf(
+          "While liquid falls (%zu of %zu steps; median): key %.2f us, key+splash %.2f us, "
+          "conv-40 %.2f us: conv-40 / key %.1fx, conv-40 / key+splash %.1fx\n",
+          falling[1].size(), res[1].profile.size(), Median(falling[0]), Median(falling[1]),
+          Median(falling[3]), Median(falling[3]) / Median(falling[0]),
+          Median(falling[3]) / Median(falling[1]));
+    }
+    // What a droplet costs: the key+splash step minus the key step, over the droplet-steps.
+    double extra_us = 0, droplet_steps = 0;
+    for (size_t k = 0; k < res[1].profile.size() && k < res[0].profile.size(); ++k) {
+      extra_us += res[1].profile[k] - res[0].profile[k];
+      droplet_steps += res[1].outcome.droplets[k];
+    }
+    if (droplet_steps > 0) {
+      std::printf(
+          "Splashes: %.0f ns per droplet per step (key+splash minus key, summed over the run, "
+          "over %.0f droplet-steps: the step, its corner tests and its mesh); a conventional "
+          "particle %.0f ns (conv-40's step minus the baseline's, over its particle-steps)\n",
+          extra_us * 1000.0 / droplet_steps, droplet_steps, [&] {
+            double us = 0, n = 0;
+            for (size_t k = 0; k < res[3].profile.size(); ++k) {
+              us += res[3].profile[k] - res[kBaseline].profile[k];
+              n += res[3].outcome.elements[k];
+            }
+            return n > 0 ? us * 1000.0 / n : 0.0;
+          }());
+    }
     if (std::strcmp(scene, "lab") == 0) {
       const double m = res[1].median;
       report->targets.push_back(
