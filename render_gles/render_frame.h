@@ -10,6 +10,7 @@
 #include "render_gles/render_dyes.h"
 #include "render_gles/renderer.h"
 #include "shizuku/envelope.h"
+#include "shizuku/metaballs.h"
 #include "shizuku/world.h"
 
 namespace shizuku {
@@ -159,17 +160,30 @@ void Render_DyeGridOf(const World<R>& w, int i, RenderDyeGrids* grids, RenderCon
 }
 #endif
 
+/// The third way to draw falling liquid (docs/rendering.md "Marching cubes"): its knobs and
+/// the scratch memory Metaballs_BuildMesh takes (Metaballs_ScratchBytes), kept by the caller;
+/// the last mesh's figures are written back.
+struct RenderMetaballs {
+  MetaballDesc desc;
+  void* scratch;
+  size_t scratch_bytes;
+  MetaballStats stats;  ///< filled by RenderFrame_FromWorld
+};
+
 /// Fills `f` from the world; builds the falling liquid's mesh into `envelope` (may be null:
 /// none drawn): the envelope tubes of the key-particle model, or, for the conventional
 /// model, a quad per particle facing `camera` (needed then). With `dye_grids` (kept by the
 /// caller from frame to frame) each container's dye grid is passed too, so that its liquid
 /// is drawn from it, and each falling particle's colour (its dyes and, with `chemistry`, its
 /// indicators at its own pH), so that every stream and drop is drawn in its own mixture;
-/// without, both in their mean mixtures. `hud` and `selected` are left as they were.
+/// without, both in their mean mixtures. With `metaballs`, the falling liquid is instead the
+/// metaballs' surface (of the balls metaballs->desc.sources names), in the mean mixture.
+/// `hud` and `selected` are left as they were.
 template <class R>
 void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState* puddle,
                            RenderFrame* f, const Camera* camera = nullptr,
-                           RenderDyeGrids* dye_grids = nullptr) {
+                           RenderDyeGrids* dye_grids = nullptr,
+                           RenderMetaballs* metaballs = nullptr) {
   // With dyes or solutes every liquid is drawn in its own mixture's colour.
   const bool coloured = w.dyes() != nullptr || w.solutes() != nullptr;
   f->container_count = w.container_count();
@@ -285,8 +299,14 @@ void RenderFrame_FromWorld(const World<R>& w, MeshBuffer* envelope, PuddleState*
                                       envelope->vertex_capacity <= kRenderEnvelopeMaxVertices
                                   ? &sources
                                   : nullptr;
-  if (envelope != nullptr && !f->conventional) Envelope_BuildMesh(w, envelope, true, per_particle);
-  if (envelope != nullptr && f->conventional) {
+  if (envelope != nullptr && metaballs != nullptr) {
+    metaballs->stats = Metaballs_BuildMesh(w, metaballs->desc, metaballs->scratch,
+                                           metaballs->scratch_bytes, envelope);
+    f->conventional = false;  // a closed, lit surface like the envelope's
+    per_particle = nullptr;   // drawn in the mean mixture
+  } else if (envelope != nullptr && !f->conventional) {
+    Envelope_BuildMesh(w, envelope, true, per_particle);
+  } else if (envelope != nullptr && f->conventional) {
     envelope->vertex_count = envelope->index_count = 0;
     if (camera != nullptr) {
       // Each particle as a quad of its own sphere's size (volume 1000 / N µL), a little larger

@@ -9,8 +9,9 @@
 namespace shizuku {
 namespace {
 
-constexpr const char* kNames[kCompareVariants] = {"key, no splashes", "key, splashes",
-                                                  "conventional"};
+constexpr const char* kNames[kCompareVariants] = {
+    "key, no splashes", "key, splashes", "conventional", "marching cubes", "key, marching cubes"};
+constexpr int kMarchingCubes = 3, kKeyMarchingCubes = 4;
 // Per round: every variant untimed (full frames), then every variant with the pass timed.
 constexpr int kRunsPerRound = 2 * kCompareVariants;
 
@@ -61,6 +62,7 @@ void CompareModels_Begin(CompareModels* c, int per_ml, const SceneDesc& scene) {
 bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) {
   if (c->next == kCompareRounds * kRunsPerRound) {
     Renderer_TimeFallingPass(renderer, false);
+    c->metaballs = false;
     scene->features = c->features;
     scene->model = c->model;
     scene->particles_per_ml = c->scene_per_ml;
@@ -73,7 +75,9 @@ bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) 
   Renderer_TimeFallingPass(renderer, c->timed);
   const uint32_t no_splash = c->features & ~static_cast<uint32_t>(kFeatureSplash);
   scene->features = c->variant == 1 ? c->features | kFeatureSplash : no_splash;
-  scene->model = c->variant == 2 ? ModelKind::kConventional : ModelKind::kKey;
+  const bool conventional = c->variant == 2 || c->variant == kMarchingCubes;
+  scene->model = conventional ? ModelKind::kConventional : ModelKind::kKey;
+  c->metaballs = c->variant == kMarchingCubes || c->variant == kKeyMarchingCubes;
   scene->particles_per_ml = c->per_ml;
   return true;
 }
@@ -113,10 +117,10 @@ void CompareModels_Print(CompareModels* c, const SceneDesc& scene, const Platfor
   }
   printf("compare-models %s %dx%d (%s), conventional at N = %d/mL: %d rounds, in turn\n",
          scene.name, display.width, display.height, display.name, c->per_ml, kCompareRounds);
-  printf("  %-17s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
+  printf("  %-19s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
          "falling liquid, us per frame = steps + geometry + pass");
   for (int v = 0; v < kCompareVariants; ++v) {
-    printf("  %-17s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
+    printf("  %-19s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
            mean[v], mean[v] > 0 ? 1000.0 / mean[v] : 0.0, fall[v][0], fall[v][1], fall[v][2],
            fall[v][3]);
   }
@@ -125,6 +129,9 @@ void CompareModels_Print(CompareModels* c, const SceneDesc& scene, const Platfor
            kNames[v], med[v] > 0 ? med[2] / med[v] : 0.0, mean[v] > 0 ? mean[2] / mean[v] : 0.0,
            fall[v][0] > 0 ? fall[2][0] / fall[v][0] : 0.0);
   }
+  printf("  marching cubes / key, no splashes: full frame %.2fx (median); falling liquid %.2fx\n",
+         med[0] > 0 ? med[kMarchingCubes] / med[0] : 0.0,
+         fall[0][0] > 0 ? fall[kMarchingCubes][0] / fall[0][0] : 0.0);
 }
 
 }  // namespace shizuku

@@ -1,6 +1,8 @@
 // --compare-models N (shizuku-demo): the thesis's comparison (its table 4.1: the
-// conventional model, key particles without splashes, key particles with splashes) in one
-// process, in turn, the order rotating by round. Two figures per run:
+// conventional model, key particles without splashes, key particles with splashes; and its
+// reference [20], the conventional particles drawn as metaballs by marching cubes, with key
+// particles so drawn beside it) in one process, in turn, the order rotating by round. Two figures
+// per run:
 //  * the full frame (steps + mesh + draw + glFinish, one frame per step), median and mean;
 //  * the falling liquid's own cost per frame: the steps, building its geometry (envelope
 //    meshes and droplets, or the particle quads) and its pass on the GPU (upload + draw,
@@ -22,7 +24,8 @@
 namespace shizuku {
 
 constexpr int kCompareRounds = 5;
-constexpr int kCompareVariants = 3;  ///< key without splashes, key with, conventional
+/// key without splashes, key with, conventional, conventional and key by marching cubes
+constexpr int kCompareVariants = 5;
 
 /// One run's figures, as the demo measured them.
 struct CompareRun {
@@ -38,7 +41,8 @@ struct CompareModels {
   int next;     ///< runs started so far
   int variant;  ///< the run in progress
   int round;
-  bool timed;  ///< this run times the falling pass
+  bool timed;      ///< this run times the falling pass
+  bool metaballs;  ///< this run draws its falling liquid by marching cubes
   uint32_t features;
   ModelKind model;
   int scene_per_ml;  ///< the scene's own, restored at the end

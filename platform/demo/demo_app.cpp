@@ -30,6 +30,7 @@ bool NextComparison(DemoApp* a) {
     CompareModels_Print(&a->compare, a->scene, *a->display);
     return false;
   }
+  a->draw_metaballs = a->compare.metaballs;
   DemoStats_Clear(&a->stats);
   return DemoRun_Begin<R>(a);
 }
@@ -41,7 +42,18 @@ bool OpenRenderer(DemoApp* a) {
   // Sized for the conventional model (m switches to it) at the N the run will use.
   RenderRun run{};
   run.particles_per_ml = a->options.compare_per_ml;
-  a->renderer = Renderer_Create(a->scene, RenderConfig_ForRun(a->scene, run), error, sizeof error);
+  RenderConfig config = RenderConfig_ForRun(a->scene, run);
+  if (a->options.metaballs || a->options.compare_per_ml > 0) {
+    // Marching cubes share vertices among about six triangles: the largest buffer, and six
+    // indices a vertex.
+    config.falling_vertices = kRenderEnvelopeMaxVertices;
+    config.falling_indices = 6 * kRenderEnvelopeMaxVertices;
+  }
+  a->metaballs = RenderMetaballs{Metaballs_DefaultDesc(), a->metaball_scratch,
+                                 sizeof a->metaball_scratch, MetaballStats{}};
+  a->metaballs.desc.cell_um = a->options.mc_cell_um;
+  a->draw_metaballs = a->options.metaballs;
+  a->renderer = Renderer_Create(a->scene, config, error, sizeof error);
   if (a->renderer == nullptr) {
     fprintf(stderr, "shizuku-demo: %s\n", error);
     return false;
@@ -119,6 +131,7 @@ bool Init(void* user, Platform* display) {
   if (a->comparing) {
     CompareModels_Begin(&a->compare, o.compare_per_ml, a->scene);
     CompareModels_Next(&a->compare, &a->scene, a->renderer);
+    a->draw_metaballs = a->compare.metaballs;
   }
   return DemoRun_Begin<R>(a);
 }

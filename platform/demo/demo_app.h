@@ -28,6 +28,13 @@ namespace shizuku {
 constexpr int kMaxStepsPerFrame = 8;
 /// The world's memory: the conventional model at N = 40 is the biggest.
 constexpr size_t kDemoWorldBytes = 8 << 20;
+/// --falling metaballs: the marching cubes' scratch at their default knobs (but the cell), for
+/// every scalar type the demo runs (7 MiB; the browser's Fixed-only build 4.4 MiB).
+#if defined(SHIZUKU_DEMO_FIXED_ONLY)
+constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<Fixed>(Metaballs_DefaultDesc());
+#else
+constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<double>(Metaballs_DefaultDesc());
+#endif
 
 struct DemoApp {
   DemoOptions options;
@@ -55,11 +62,16 @@ struct DemoApp {
   MeshBuffer mesh;  ///< over the renderer's buffer for the falling liquid
   RenderFrame frame;
   RenderDyeGrids dye_grids;  ///< with `color`: the dye grids as drawn, kept between frames
-  bool running;              ///< a run has begun and not yet been reported
-  int64_t step;              ///< steps since the run began (input logs count them)
-  int64_t total_steps;       ///< -1: until quit
-  int planned_frames;        ///< headless: frames spread over the run
-  int frame_index;           ///< frames made in this run
+  /// The falling liquid by marching cubes: --falling metaballs, or a comparison's run of it
+  /// (compare.metaballs); its knobs and scratch.
+  bool draw_metaballs;
+  RenderMetaballs metaballs;
+  alignas(16) unsigned char metaball_scratch[kDemoMetaballBytes];
+  bool running;         ///< a run has begun and not yet been reported
+  int64_t step;         ///< steps since the run began (input logs count them)
+  int64_t total_steps;  ///< -1: until quit
+  int planned_frames;   ///< headless: frames spread over the run
+  int frame_index;      ///< frames made in this run
   StepClock clock{60, kMaxStepsPerFrame};
   int64_t start_ns, frame_start_ns;
   /// Pose, rod and tap commands the world refused (no such container, rod or tap, not

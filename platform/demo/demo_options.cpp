@@ -27,13 +27,18 @@ constexpr const char* kUsage =
     "  --steps N             exactly N steps, as fast as they go (a window or the browser:\n"
     "                        all in the first frame), then stop\n"
     "  --model key|conventional   the falling-liquid model (default: the scene's)\n"
+    "  --falling envelope|quads|metaballs   how falling liquid is drawn: the model's own (the\n"
+    "                        envelope for key particles, quads for the conventional model;\n"
+    "                        default) or metaballs by marching cubes\n"
+    "  --mc-cell UM          the marching-cubes cell, micrometres (100..100000, default 1000)\n"
     "  --real fixed|float|double  scalar type of the simulation (default fixed)\n"
     "  --record LOG          write every input command with its step number\n"
     "  --input LOG           replay an input log (live input is then ignored)\n"
     "  --loop                replay the scene's script every `duration` seconds\n"
     "  --bench               headless timing run: one frame per step, no PNG files\n"
     "  --compare-models N    timing runs, in turn (5 rounds): key particles without and with\n"
-    "                        splashes, the conventional model at N particles per mL; full\n"
+    "                        splashes, the conventional model at N particles per mL, and both\n"
+    "                        drawn by marching cubes (--mc-cell); full\n"
     "                        frames and the falling liquid's own cost, and their ratios\n"
     "                        (a larger N than the scene takes is refused, naming the largest)\n"
     "  --no-hud              no heads-up text\n"
@@ -65,6 +70,8 @@ enum Flag : int {
   kSeconds,
   kSteps,
   kModel,
+  kFalling,
+  kMcCell,
   kReal,
   kRecord,
   kInput,
@@ -95,6 +102,8 @@ constexpr option kOptions[] = {{"help", no_argument, nullptr, kHelp},
                                {"seconds", required_argument, nullptr, kSeconds},
                                {"steps", required_argument, nullptr, kSteps},
                                {"model", required_argument, nullptr, kModel},
+                               {"falling", required_argument, nullptr, kFalling},
+                               {"mc-cell", required_argument, nullptr, kMcCell},
                                {"real", required_argument, nullptr, kReal},
                                {"record", required_argument, nullptr, kRecord},
                                {"input", required_argument, nullptr, kInput},
@@ -118,6 +127,7 @@ constexpr option kOptions[] = {{"help", no_argument, nullptr, kHelp},
 
 constexpr const char* kPlatforms[] = {"auto", "x11", "drm", "headless", nullptr};
 constexpr const char* kModels[] = {"key", "conventional", nullptr};
+constexpr const char* kFallings[] = {"envelope", "quads", "metaballs", nullptr};
 constexpr const char* kReals[] = {"fixed", "float", "double", nullptr};
 constexpr const char* kUnits[] = {"in", "cm", nullptr};
 
@@ -203,6 +213,12 @@ void Option(DemoOptions* o, const CommandLine& cl, int c) {
       break;
     case kModel:
       o->model = kModels[cl.Word(kModels)];
+      break;
+    case kFalling:
+      o->metaballs = cl.Word(kFallings) == 2;
+      break;
+    case kMcCell:
+      o->mc_cell_um = static_cast<int>(cl.Long(100, 100000));
       break;
     case kReal:
       o->real = kReals[cl.Word(kReals)];

@@ -21,6 +21,10 @@ struct DemoOptions {
   const char* input = nullptr;
   bool loop = false;
   bool bench = false;
+  /// --falling metaballs: falling liquid drawn by marching cubes (metaballs.h), not the
+  /// model's own envelope or quads.
+  bool metaballs = false;
+  int mc_cell_um = 1000;   ///< --mc-cell: the marching-cubes cell, µm
   int compare_per_ml = 0;  ///< --compare-models N: key-particle vs conventional at N per mL
   bool hud = true;
   RenderLayers layers;  ///< --layers

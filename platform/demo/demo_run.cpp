@@ -113,7 +113,7 @@ void Draw(DemoApp* a, World<R>* w) {
   Control_Sync(&a->input.control, *w);
   const int64_t t0 = MonotonicNs();
   RenderFrame_FromWorld(*w, &a->mesh, &a->puddle, &a->frame, Renderer_Camera(a->renderer),
-                        &a->dye_grids);
+                        &a->dye_grids, a->draw_metaballs ? &a->metaballs : nullptr);
   a->stats.falling_ns[1] += MonotonicNs() - t0;
   // The renderer highlights a container's rim; a selected rod is named by the heads-up text.
   const Control& control = a->input.control;
