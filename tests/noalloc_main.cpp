@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "shizuku/metaballs.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
 
@@ -148,6 +149,43 @@ TEST(NoAllocation, EveryBuiltinSceneFloat) {
 }
 TEST(NoAllocation, EveryBuiltinSceneDouble) {
   EXPECT_EQ(AllocationsWhileRunningEveryBuiltinScene<double>(1000), 0);
+}
+
+// The marching-cubes mesh (metaballs.h) of lab's falling liquid, conventional and key: its
+// scratch and mesh are the caller's, nothing else is taken.
+alignas(16) unsigned char g_scratch[26 << 20];  // the default desc in double: 24.1 MiB
+MeshVertex g_vertices[65536];
+uint16_t g_indices[6 * 65536];
+
+template <class R>
+long AllocationsWhileBuildingMetaballs() {
+  static World<R> world;
+  const long before = g_allocations;
+  uint32_t triangles = 0;
+  for (ModelKind model : {ModelKind::kConventional, ModelKind::kKey}) {
+    if (!Scene_LoadBuiltin("lab", &g_desc, nullptr)) return -1;
+    g_desc.model = model;
+    if (world.Init(g_desc, g_buffer, sizeof g_buffer) != WorldError::kOk) return -1;
+    MeshBuffer mesh{g_vertices, g_indices, 65536, 6 * 65536, 0, 0, 0, 0, 0};
+    const MetaballDesc d = Metaballs_DefaultDesc();
+    if (Metaballs_ScratchBytes<R>(d) > sizeof g_scratch) return -1;
+    for (int s = 0; s < 300; ++s) {
+      world.Step();
+      if (s % 30 == 0)
+        triangles += Metaballs_BuildMesh(world, d, g_scratch, sizeof g_scratch, &mesh).triangles;
+    }
+  }
+  return triangles > 0 ? g_allocations - before : -1;
+}
+
+TEST(NoAllocation, MetaballsFixed) {
+  EXPECT_EQ(AllocationsWhileBuildingMetaballs<Fixed>(), 0);
+}
+TEST(NoAllocation, MetaballsFloat) {
+  EXPECT_EQ(AllocationsWhileBuildingMetaballs<float>(), 0);
+}
+TEST(NoAllocation, MetaballsDouble) {
+  EXPECT_EQ(AllocationsWhileBuildingMetaballs<double>(), 0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "platform/bench/bench_math.h"
+#include "platform/bench/bench_metaballs.h"
 #include "platform/bench/bench_models.h"
 
 namespace {
@@ -46,6 +47,10 @@ constexpr Command kCommands[] = {
      "parts [--csv FILE] [--rounds N] [--quick]\n"
      "      concave vessels: the volume each glassware profile keeps at tilts 0..180 against\n"
      "      the profile's volume below its sill or rim; what flask-pour's flows cost"},
+    {"metaballs", shizuku::bench::RunMetaballs,
+     "metaballs [--csv FILE] [--real fixed|float|double] [--quick]\n"
+     "      marching cubes at 0.5/1/2 mm cells beside the envelope and the quads on lab,\n"
+     "      heavy-pour: geometry us, triangles, enclosed volume over the liquid"},
     {"memory", shizuku::bench::RunMemory,
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
     {"all", shizuku::bench::RunAll,

@@ -133,6 +133,8 @@ bool Init(void* user, Platform* display) {
     CompareModels_Next(&a->compare, &a->scene, a->renderer);
     a->draw_metaballs = a->compare.metaballs;
   }
+  a->metaballs.desc.max_bricks =
+      Metaballs_BricksThatFit<R>(a->metaballs.desc, sizeof a->metaball_scratch);
   return DemoRun_Begin<R>(a);
 }
 

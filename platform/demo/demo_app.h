@@ -28,13 +28,9 @@ namespace shizuku {
 constexpr int kMaxStepsPerFrame = 8;
 /// The world's memory: the conventional model at N = 40 is the biggest.
 constexpr size_t kDemoWorldBytes = 8 << 20;
-/// --falling metaballs: the marching cubes' scratch at their default knobs (but the cell), for
-/// every scalar type the demo runs (7 MiB; the browser's Fixed-only build 4.4 MiB).
-#if defined(SHIZUKU_DEMO_FIXED_ONLY)
-constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<Fixed>(Metaballs_DefaultDesc());
-#else
-constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<double>(Metaballs_DefaultDesc());
-#endif
+/// --falling metaballs: the marching cubes' scratch at their default knobs (but the cell) in
+/// Fixed and float (12.7 MiB); a double run takes the bricks that fit (Metaballs_BricksThatFit).
+constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<float>(Metaballs_DefaultDesc());
 
 struct DemoApp {
   DemoOptions options;

@@ -47,10 +47,11 @@ struct MetaballDesc {
   uint8_t sources;        ///< MetaballSource bits
 };
 
-/// 1 mm cells, a grid of up to 512 cells per axis (51 cm at 1 mm), 1024 bricks, 32768
-/// vertices, every kind of falling element.
+/// 1 mm cells, a grid of up to 512 cells per axis (51 cm at 1 mm), 4096 bricks (2 L of
+/// samples at 1 mm: heavy-pour's key particles as balls take up to 2000), 65536 vertices,
+/// every kind of falling element.
 constexpr MetaballDesc Metaballs_DefaultDesc() {
-  return MetaballDesc{1000, 512, 1024, 32768, kMetaballAll};
+  return MetaballDesc{1000, 512, 4096, 65536, kMetaballAll};
 }
 
 /// True when every knob is in its range.
@@ -83,6 +84,15 @@ constexpr size_t Metaballs_ScratchBytes(const MetaballDesc& d) {
   return b * b * b * sizeof(uint16_t) + 16 +
          static_cast<size_t>(d.max_bricks) * (kMetaballBrickSamples * sizeof(R) + 8) + 16 +
          slots * (sizeof(uint32_t) + sizeof(uint16_t)) + 16;
+}
+
+/// The most bricks (at most 65535, at least 1) whose scratch for `d` fits `bytes`.
+template <class R>
+constexpr uint16_t Metaballs_BricksThatFit(MetaballDesc d, size_t bytes) {
+  d.max_bricks = 1;
+  const size_t one = Metaballs_ScratchBytes<R>(d), per = kMetaballBrickSamples * sizeof(R) + 8;
+  const size_t more = bytes > one ? (bytes - one) / per : 0;
+  return static_cast<uint16_t>(more + 1 < 65535 ? more + 1 : 65535);
 }
 
 /// What one mesh took and where it degraded.
