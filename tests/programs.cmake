@@ -145,6 +145,12 @@ if(NOT CMAKE_CROSSCOMPILING)
     --svg ${CMAKE_CURRENT_BINARY_DIR}/dyes.svg
     STDOUT "volume and dye ledger errors 0 uL at most; every concentration in \\[0, 1\\] at every sample: yes.*lab world with color \\(fixed\\): [0-9]+ bytes")
 endif()
+# shizuku-bench metaballs --quick: marching cubes at every cell size beside the envelope and the
+# quads, both scenes and models (cost printed, not bounded).
+if(NOT CMAKE_CROSSCOMPILING)
+  shizuku_program_test(bench_metaballs_quick PROGRAM shizuku-bench ARGS metaballs --quick
+    STDOUT "metaballs \\(fixed\\).*\\| lab +\\| conventional N=40 \\| mc 1 mm .*\\| heavy-pour +\\| key +\\| mc 2 mm ")
+endif()
 # shizuku-bench chemistry --quick: one solve's cost printed in every type (not bounded: a time
 # threshold would flake), every type's pH within 0.001 of double's, ph-lab's ledgers exact,
 # lab without solutes, and ph-lab's two titrations within 0.05 pH of the analytic curve away

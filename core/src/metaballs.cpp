@@ -246,14 +246,18 @@ bool EdgeVertex(const Grid<R>& g, uint32_t b, uint32_t x, uint32_t y, uint32_t z
 template <class R>
 void MarchBrick(const Grid<R>& g, uint32_t b, MeshBuffer* mesh, MetaballStats* st) {
   const R* f = g.samples + static_cast<size_t>(b) * kMetaballBrickSamples;
-  uint32_t corner[8];
-  for (uint32_t c = 0; c < 8; ++c) corner[c] = (c & 1u) + ((c >> 1) & 1u) * kS + (c >> 2) * kS * kS;
+  constexpr uint32_t kZ = kS * kS;
   for (uint32_t z = 0; z < kB; ++z) {
     for (uint32_t y = 0; y < kB; ++y) {
       for (uint32_t x = 0; x < kB; ++x) {
         const uint32_t base = (z * kS + y) * kS + x;
-        uint32_t cfg = 0;
-        for (uint32_t c = 0; c < 8; ++c) cfg |= (g.iso < f[base + corner[c]] ? 1u : 0u) << c;
+        // Bit c: corner c = x + 2y + 4z of the cell is inside.
+        const R* p = f + base;
+        const R iso = g.iso;
+        const uint32_t cfg = (iso < p[0] ? 1u : 0u) | (iso < p[1] ? 2u : 0u) |
+                             (iso < p[kS] ? 4u : 0u) | (iso < p[kS + 1] ? 8u : 0u) |
+                             (iso < p[kZ] ? 16u : 0u) | (iso < p[kZ + 1] ? 32u : 0u) |
+                             (iso < p[kZ + kS] ? 64u : 0u) | (iso < p[kZ + kS + 1] ? 128u : 0u);
         if (cfg == 0 || cfg == 255) continue;
         const int8_t* row = kTable.row[cfg];
         for (int k = 0; row[k] >= 0; k += 3) {

@@ -49,7 +49,7 @@ constexpr Command kCommands[] = {
      "      the profile's volume below its sill or rim; what flask-pour's flows cost"},
     {"metaballs", shizuku::bench::RunMetaballs,
      "metaballs [--csv FILE] [--real fixed|float|double] [--quick]\n"
-     "      marching cubes at 0.5/1/2 mm cells beside the envelope and the quads on lab,\n"
+     "      marching cubes at 0.75/1/2 mm cells beside the envelope and the quads on lab,\n"
      "      heavy-pour: geometry us, triangles, enclosed volume over the liquid"},
     {"memory", shizuku::bench::RunMemory,
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},

@@ -8,6 +8,8 @@
 // (µs per mesh, median and p90 over the samples), triangles and vertices (mean), the bricks
 // sampled (mean), and the error: the mesh's enclosed volume over the liquid it stands for
 // (the balls' volumes; the envelope's: key particles and droplets), median over the samples.
+// The grid may span 1000 cells per axis (the default 512), so that every cell size is the one
+// asked for; the bricks scale with the cell's volume from the default's 4096 at 1 mm.
 #include "platform/bench/bench_metaballs.h"
 
 #include <algorithm>
@@ -23,7 +25,7 @@ namespace shizuku {
 namespace bench {
 namespace {
 
-constexpr int32_t kCellsUm[] = {500, 1000, 2000};
+constexpr int32_t kCellsUm[] = {750, 1000, 2000};
 constexpr int kVariants = 1 + static_cast<int>(sizeof kCellsUm / sizeof kCellsUm[0]);
 
 struct Figures {
@@ -84,6 +86,7 @@ void RunScene(const char* scene, bool conventional, const Options& o, Table* tab
   for (int32_t cell : kCellsUm) {
     MetaballDesc d = Metaballs_DefaultDesc();
     d.cell_um = cell;
+    d.max_cells = kMetaballMaxCells;  // 75 cm at 0.75 mm: no run here coarsens its cell
     // Bricks for the same volume as the default's at 1 mm (8x as many at 0.5 mm).
     const int64_t bricks = static_cast<int64_t>(d.max_bricks) * 1000 * 1000 * 1000 /
                            (static_cast<int64_t>(cell) * cell * cell);
@@ -106,11 +109,11 @@ void RunScene(const char* scene, bool conventional, const Options& o, Table* tab
     Figures& x = f[v];
     const double n = x.samples > 0 ? x.samples : 1;
     const std::string variant =
-        v == 0 ? (conventional ? "quads" : "envelope") : Fmt("mc %.1f mm", kCellsUm[v - 1] / 1e3);
+        v == 0 ? (conventional ? "quads" : "envelope") : Fmt("mc %g mm", kCellsUm[v - 1] / 1e3);
     const std::string ratio = x.volume_ratio.empty() ? "-" : Fmt("%.3f", Median(x.volume_ratio));
     const std::string kib =
         v == 0 ? "-" : Fmt("%.0f", static_cast<double>(scratch[v - 1].size()) / 1024.0);
-    const std::string used = v == 0 ? "-" : Fmt("%.1f", x.widest_cell_um / 1e3);
+    const std::string used = v == 0 ? "-" : Fmt("%g", x.widest_cell_um / 1e3);
     table->Add({scene, model, variant, used, Fmt("%d", x.samples), Fmt("%.1f", Median(x.us)),
                 Fmt("%.1f", Quantile(x.us, 0.9)), Fmt("%.0f", x.triangles / n),
                 Fmt("%.0f", x.vertices / n), v == 0 ? "-" : Fmt("%.1f", x.bricks / n), ratio,
