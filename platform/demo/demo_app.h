@@ -29,8 +29,13 @@ constexpr int kMaxStepsPerFrame = 8;
 /// The world's memory: the conventional model at N = 40 is the biggest.
 constexpr size_t kDemoWorldBytes = 8 << 20;
 /// --falling metaballs: the marching cubes' scratch at their default knobs (but the cell) in
-/// Fixed and float (12.7 MiB); a double run takes the bricks that fit (Metaballs_BricksThatFit).
-constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<float>(Metaballs_DefaultDesc());
+/// every scalar type the demo runs: 24.1 MiB (double's), 12.7 MiB in the browser's Fixed-only
+/// build. Metaballs_BricksThatFit sizes the bricks to it.
+#if defined(SHIZUKU_DEMO_FIXED_ONLY)
+constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<Fixed>(Metaballs_DefaultDesc());
+#else
+constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<double>(Metaballs_DefaultDesc());
+#endif
 
 struct DemoApp {
   DemoOptions options;
