@@ -49,8 +49,16 @@ bool OpenRenderer(DemoApp* a) {
     config.falling_vertices = kRenderEnvelopeMaxVertices;
     config.falling_indices = 6 * kRenderEnvelopeMaxVertices;
   }
-  a->metaballs = RenderMetaballs{Metaballs_DefaultDesc(), a->metaball_scratch,
-                                 sizeof a->metaball_scratch, MetaballStats{}};
+  if (a->options.metaballs || a->options.compare_per_ml > 0) {
+    const size_t n = (kDemoMetaballBytes + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
+    a->metaball_scratch.reset(new std::max_align_t[n]);
+    a->metaball_bytes = n * sizeof(std::max_align_t);
+  } else {
+    a->metaball_scratch.reset();
+    a->metaball_bytes = 0;
+  }
+  a->metaballs = RenderMetaballs{Metaballs_DefaultDesc(), a->metaball_scratch.get(),
+                                 a->metaball_bytes, MetaballStats{}};
   a->metaballs.desc.cell_um = a->options.mc_cell_um;
   a->draw_metaballs = a->options.metaballs;
   a->renderer = Renderer_Create(a->scene, config, error, sizeof error);
@@ -133,8 +141,7 @@ bool Init(void* user, Platform* display) {
     CompareModels_Next(&a->compare, &a->scene, a->renderer);
     a->draw_metaballs = a->compare.metaballs;
   }
-  a->metaballs.desc.max_bricks =
-      Metaballs_BricksThatFit<R>(a->metaballs.desc, sizeof a->metaball_scratch);
+  a->metaballs.desc.max_bricks = Metaballs_BricksThatFit<R>(a->metaballs.desc, a->metaball_bytes);
   return DemoRun_Begin<R>(a);
 }
 

@@ -6,7 +6,9 @@
 // after another, frame by frame.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include "platform/app/app.h"
 #include "platform/bench/compare_models.h"
@@ -30,7 +32,8 @@ constexpr int kMaxStepsPerFrame = 8;
 constexpr size_t kDemoWorldBytes = 8 << 20;
 /// --falling metaballs: the marching cubes' scratch at their default knobs (but the cell) in
 /// every scalar type the demo runs: 24.1 MiB (double's), 12.7 MiB in the browser's Fixed-only
-/// build. Metaballs_BricksThatFit sizes the bricks to it.
+/// build, taken from the heap only by a run that draws them (--falling metaballs or
+/// --compare-models). Metaballs_BricksThatFit sizes the bricks to it.
 #if defined(SHIZUKU_DEMO_FIXED_ONLY)
 constexpr size_t kDemoMetaballBytes = Metaballs_ScratchBytes<Fixed>(Metaballs_DefaultDesc());
 #else
@@ -67,7 +70,8 @@ struct DemoApp {
   /// (compare.metaballs); its knobs and scratch.
   bool draw_metaballs;
   RenderMetaballs metaballs;
-  alignas(16) unsigned char metaball_scratch[kDemoMetaballBytes];
+  std::unique_ptr<std::max_align_t[]> metaball_scratch;  ///< kDemoMetaballBytes, or none
+  size_t metaball_bytes;
   bool running;         ///< a run has begun and not yet been reported
   int64_t step;         ///< steps since the run began (input logs count them)
   int64_t total_steps;  ///< -1: until quit
