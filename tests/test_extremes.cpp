@@ -180,7 +180,7 @@ TYPED_TEST(Extremes, EveryPoolFullAtOnceDegradesWithoutLoss) {
     text += s;
   }
   static World<R> w;
-  const WorldCapacity small{40, 4, 64, 0};  // a tight capacity profile
+  const WorldCapacity small{40, 4, 64, 0, 0};  // a tight capacity profile
   ASSERT_EQ(w.Init(Parse(text.c_str()), g_buffer, sizeof g_buffer, &small), WorldError::kOk);
   ModelParams<R> p = w.params();
   p.key_distance = Lit<R>(0.01);  // a new particle every step: the pools fill

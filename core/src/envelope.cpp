@@ -104,6 +104,7 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   for (uint16_t ds = 1; ds <= droplets.capacity(); ++ds) {
     if (!droplets.AliveAt(ds)) continue;
     const KeyParticle<R>& p = droplets.At(ds);
+    if ((p.flags & kParticleGroup) != 0 && Envelope_AddSplashGroup(w, ds, mesh, sources)) continue;
     const uint32_t nv = Envelope_SegmentVertices(1, a), ni = Envelope_SegmentIndices(1, a);
     const uint32_t base = mesh->vertex_count;
     if (base + nv > mesh->vertex_capacity || base + nv > 65536 ||

@@ -12,6 +12,7 @@ namespace shizuku {
 // Called by the corner rule at a particle's first contact, before its volume is shared out.
 template <class R>
 void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_segment) {
+  if (w.params_.splash_groups != 0) return SplashAsGroup(w, slot, target, first_of_segment);
   KeyParticle<R>& p = w.particles_.At(slot);
   const ModelParams<R>& m = w.params_;
   const int32_t threshold = first_of_segment ? m.splash_small_ul : m.splash_big_ul;
@@ -112,6 +113,7 @@ bool ClearOf(const ContainerState<R>& c, Vec3<R> p, R reach) {
 
 template <class R>
 void WorldPhases<R>::LandDroplets(W& w) {
+  if (w.params_.splash_groups != 0) return LandGroups(w);
   const int corners = w.params_.corners;
   const R margin = Lit<R>(0.01);
   for (uint16_t s = 1; s <= w.droplets_.capacity(); ++s) {

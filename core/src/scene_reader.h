@@ -334,16 +334,17 @@ inline constexpr KeyInfo kTrackColumn[kTrackColumns] = {
 };
 
 inline constexpr const char* kModelWords[] = {"key", "conventional"};
-inline constexpr int kFeatureWordCount = 7;
+inline constexpr int kFeatureWordCount = 8;
 inline constexpr const char* kFeatureWords[kFeatureWordCount] = {
-    "splash", "waves", "color", "vortex", "flows", "chemistry", "none"};
+    "splash", "waves", "color", "vortex", "flows", "chemistry", "none", "groups"};
 inline constexpr uint32_t kFeatureBits[kFeatureWordCount] = {kFeatureSplash,
                                                              kFeatureWaves,
                                                              kFeatureColor,
                                                              kFeatureVortex,
                                                              kFeatureFlows,
                                                              kFeatureChemistry | kFeatureColor,
-                                                             0u};
+                                                             0u,
+                                                             kFeatureSplashGroups | kFeatureSplash};
 inline constexpr const char* kBoolWords[] = {"yes", "no", "true", "false", "1", "0"};
 inline constexpr int kSectionWordCount = 6;
 inline constexpr const char* kSectionWords[kSectionWordCount] = {"scene", "container", "source",

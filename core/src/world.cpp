@@ -148,6 +148,7 @@ size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacit
   n += WorldPhases<R>::DyeBytes(desc, cap);     // with `color`
   n += WorldPhases<R>::SoluteBytes(desc, cap);  // with `chemistry`
   n += WorldPhases<R>::PartsBytes(desc);        // concave profiles
+  n += WorldPhases<R>::GroupBytes(cap);         // with `groups`
   return n;
 }
 
@@ -316,6 +317,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
       (capacity_.grains > 0 && !grains_.Init(&arena_, capacity_.grains)) || !arena_.Ok()) {
     return WorldError::kBufferTooSmall;
   }
+  if (!WorldPhases<R>::InitGroups(*this)) return WorldError::kBufferTooSmall;  // `groups`
   // The dyes (with `color`): more than kMaxDyes colours is a scene the reader refuses.
   if (!WorldPhases<R>::InitDyes(*this, desc)) return WorldError::kBadScene;
   if (!WorldPhases<R>::InitSolutes(*this, desc)) return WorldError::kBadScene;
@@ -337,6 +339,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
 template <class R>
 void World<R>::SetParams(const ModelParams<R>& p) {
   params_ = p;
+  if (groups_ == nullptr) params_.splash_groups = 0;  // no group records: per droplet
   if (params_.corners < 3) params_.corners = 3;
   if (params_.corners > kMaxRingCorners) params_.corners = kMaxRingCorners;
   const int a = params_.corners;

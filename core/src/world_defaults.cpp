@@ -51,6 +51,11 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
   c.particles = static_cast<uint16_t>(particles > 4096 ? 4096 : particles);
   c.segments = static_cast<uint16_t>(c.particles * 2 / 3 + 2);
   c.droplets = static_cast<uint16_t>((desc.features & kFeatureSplash) != 0 ? 256 : 0);
+  // Splash groups: a splash takes one slot, not n; 64 are a second of one splash a step.
+  if ((desc.features & kFeatureSplashGroups) != 0 && c.droplets > 0) {
+    c.droplets = 64;
+    c.groups = 1;
+  }
   if (desc.model == ModelKind::kConventional) {
     // The conventional model: N particles per mL of what is in the air at once: a tap's
     // rate times 1.5 its fall time, and for a container that may pour, 300 mL/s (a brisk
@@ -70,6 +75,7 @@ WorldCapacity World_DefaultCapacity(const SceneDesc& desc) {
     c.particles = 0;
     c.segments = 0;
     c.droplets = 0;
+    c.groups = 0;
   }
   return c;
 }
@@ -104,6 +110,7 @@ ModelParams<R> World_DefaultParams() {
   p.rod_drag = Lit<R>(1.2);
   p.viscosity = Lit<R>(0.01);
   p.core_time = Lit<R>(0.5);
+  p.splash_groups = 0;  // per droplet (the thesis's choice); `groups` in a scene sets 1
   return p;
 }
 template ModelParams<Fixed> World_DefaultParams<Fixed>();

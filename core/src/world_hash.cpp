@@ -2,6 +2,7 @@
 // determinism is tested (tests/test_world.cpp pins it on every architecture), not claimed.
 #include "shizuku/hash.h"
 #include "shizuku/world.h"
+#include "world_phases.h"
 
 namespace shizuku {
 
@@ -155,6 +156,7 @@ uint64_t World<R>::StateHash() const {
   for (uint16_t s = 1; s <= droplets_.capacity(); ++s) {
     if (droplets_.AliveAt(s)) add_particle(s, droplets_.At(s));
   }
+  if (groups_ != nullptr) WorldPhases<R>::HashGroups(*this, &h);  // with `groups`
   for (uint16_t s = 1; s <= grains_.capacity(); ++s) {
     if (!grains_.AliveAt(s)) continue;
     const Grain<R>& g = grains_.At(s);

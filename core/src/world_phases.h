@@ -8,6 +8,7 @@
 //   phase_emit.cpp        taps and over-full containers emit key particles
 //   phase_convert.cpp     ring corners that reach a liquid or the ground convert (a/A rule)
 //   phase_splash.cpp      first contacts splash; droplets land
+//   phase_splash_groups.cpp  the same with `groups`: a splash as one group (splash_groups.h)
 //   phase_split.cpp       stretched segments break up; the segments' topology
 //   phase_vortex.cpp      stirring rods and dipped containers: waves, spin, the vortex
 //   phase_waves.cpp       the surfaces' height fields: excitation, sub-steps, crest spills
@@ -21,6 +22,7 @@
 #include <cstdint>
 
 #include "shizuku/envelope.h"
+#include "shizuku/hash.h"
 #include "shizuku/world.h"
 
 namespace shizuku {
@@ -190,6 +192,17 @@ struct WorldPhases {
 
   /// A particle landing with enough volume throws droplets (phase_splash.cpp).
   static void Splash(W& w, uint16_t slot, Place target, bool first_of_segment);
+
+  // ---- Splash groups (phase_splash_groups.cpp, splash_groups.h; with `groups`) -----------
+  /// The group records' share of the world buffer, and their set-up.
+  static size_t GroupBytes(const WorldCapacity& cap);
+  static bool InitGroups(W& w);
+  /// Splash's way with ModelParams::splash_groups: one group holding the splash's volume.
+  static void SplashAsGroup(W& w, uint16_t slot, Place target, bool first_of_segment);
+  /// LandDroplets' way with it: each group lands by the corners of its spread's ring.
+  static void LandGroups(W& w);
+  /// The group records of the live groups, into the state hash.
+  static void HashGroups(const W& w, Hasher* h);
 
   /// Removes a particle whose volume is all gone (phase_split.cpp).
   static void RemoveParticle(W& w, uint16_t slot);

@@ -2,13 +2,14 @@
 //
 // models: each scene runs as four variants: key particles without splashes (the scene's
 // `splash` feature removed), key particles with splashes, and the conventional model at
-// N = 10 and N = 40 particles per mL. A step's cost is the core step plus building what a
-// frame draws from it (Envelope_BuildMesh with held fronts, or Conventional_BuildQuads) into
-// static buffers. The conventional model's particle pool is sized to what the run needs
-// (its peak in an untimed run with a large pool, plus an eighth): it never degrades (which
-// would hold liquid back in a container) and does not pay for walking a larger pool than it
-// uses (every pass over the particles walks the pool's slots; the default pool, 40 mL in the
-// air per emitter, is two to three times what these scenes need).
+// N = 10 and N = 40 particles per mL; then (after the no-liquid baseline) key particles with
+// group splashes (`groups`, thesis 3.5.1), with each way's cost per droplet. A step's cost is the
+// core step plus building what a frame draws from it (Envelope_BuildMesh with held fronts, or
+// Conventional_BuildQuads) into static buffers. The conventional model's particle pool is sized to
+// what the run needs (its peak in an untimed run with a large pool, plus an eighth): it never
+// degrades (which would hold liquid back in a container) and does not pay for walking a larger pool
+// than it uses (every pass over the particles walks the pool's slots; the default pool, 40 mL in
+// the air per emitter, is two to three times what these scenes need).
 #include "platform/bench/bench_models.h"
 
 #include <algorithm>
@@ -16,13 +17,15 @@
 #include <cmath>
 #include <cstring>
 
+#include "shizuku/splash_groups.h"
+
 namespace shizuku {
 namespace bench {
 namespace {
 
 struct Variant {
   const char* name;
-  bool splash;
+  int splash;  ///< 0: none; 1: per droplet; 2: as groups (the scene's `groups`)
   ModelKind model;
   int per_ml;
   bool default_pool;  ///< conventional: keep World_DefaultCapacity's pool (else sized to the run)
@@ -35,16 +38,20 @@ constexpr Variant kVariants[] = {
     {"conv-40", false, ModelKind::kConventional, 40, false, false},
     {"conv-40 default pool", false, ModelKind::kConventional, 40, true, false},
     {"no liquid (baseline)", false, ModelKind::kKey, 0, true, true},
+    {"key+groups", 2, ModelKind::kKey, 0, true, false},
 };
 constexpr int kBaseline = 5;
 constexpr int kVariantCount = static_cast<int>(sizeof kVariants / sizeof kVariants[0]);
 constexpr int kReference = 1;  // key+splash: the scene as written
+constexpr int kGroups = 6;     // key+groups
 
 /// One run of a scene: per-step times and what the world did.
 struct Run {
   std::vector<double> total_us, core_us, mesh_us;
   int peak_elements = 0;
   double mean_elements = 0;
+  double mean_droplets = 0;  ///< splash droplets in the air (a group's each), mean per step
+  double mean_slots = 0;     ///< droplet-pool slots in use (droplets, or groups), mean per step
   std::vector<int64_t> place_ul;  ///< each container, then the ground (+ anything in the air)
   int64_t max_ledger_error = 0;
   DegradeCounters degrade{};
@@ -68,7 +75,7 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
     r.core_us.reserve(static_cast<size_t>(steps));
     r.mesh_us.reserve(static_cast<size_t>(steps));
   }
-  double elements_sum = 0;
+  double elements_sum = 0, droplets_sum = 0, slots_sum = 0;
   for (int64_t s = 0; s < steps; ++s) {
     const int64_t t0 = MonotonicNs();
     w.Step();
@@ -84,10 +91,14 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
         Elements(w.model(), w.particles().count(), w.droplets().count(), w.grains().count());
     r.peak_elements = std::max(r.peak_elements, e);
     elements_sum += e;
+    droplets_sum += SplashGroups_DropletsInFlight(w);
+    slots_sum += w.droplets().count();
     const int64_t err = w.Ledger().error_ul;
     r.max_ledger_error = std::max(r.max_ledger_error, err < 0 ? -err : err);
   }
   r.mean_elements = steps > 0 ? elements_sum / static_cast<double>(steps) : 0.0;
+  r.mean_droplets = steps > 0 ? droplets_sum / static_cast<double>(steps) : 0.0;
+  r.mean_slots = steps > 0 ? slots_sum / static_cast<double>(steps) : 0.0;
   const VolumeLedger l = w.Ledger();
   for (int i = 0; i < w.container_count(); ++i) r.place_ul.push_back(w.container(i).volume_ul);
   r.place_ul.push_back(l.ground_ul + l.falling_ul + l.droplets_ul + l.flows_ul);
@@ -130,11 +141,9 @@ void ModelsOf(const Options& o, Report* report) {
         for (int i = 0; i < d.source_count; ++i) d.sources[i].rate.e6 = 0;
         for (int i = 0; i < d.container_count; ++i) d.containers[i].volume_ul = 0;
       }
-      if (kVariants[v].splash) {
-        d.features |= kFeatureSplash;
-      } else {
-        d.features &= ~static_cast<uint32_t>(kFeatureSplash);
-      }
+      d.features &= ~static_cast<uint32_t>(kFeatureSplash | kFeatureSplashGroups);
+      if (kVariants[v].splash > 0) d.features |= kFeatureSplash;
+      if (kVariants[v].splash == 2) d.features |= kFeatureSplashGroups;
       res[v].capacity = World_DefaultCapacity(d);
       res[v].default_grains = res[v].capacity.grains;
       if (d.model == ModelKind::kConventional && !kVariants[v].default_pool) {
@@ -289,6 +298,19 @@ void ModelsOf(const Options& o, Report* report) {
     };
     ratio_target(0, "key particles");
     ratio_target(1, "key particles + splashes");
+    // What a droplet costs a step, per droplet and as groups: the step above key without
+    // splashes, over the droplets in the air (a group's each), both medians of this run.
+    auto per_droplet_ns = [&](int v) {
+      const double n = res[v].outcome.mean_droplets;
+      return n > 0 ? (res[v].median - res[0].median) * 1000.0 / n : 0.0;
+    };
+    std::printf(
+        "Per droplet (step median above key's, over the mean droplets in the air): per droplet "
+        "%.1f ns (%.1f droplets), as groups %.1f ns (%.1f droplets in %.1f groups); "
+        "key+groups / key+splash %.2fx (median step)\n",
+        per_droplet_ns(kReference), res[kReference].outcome.mean_droplets, per_droplet_ns(kGroups),
+        res[kGroups].outcome.mean_droplets, res[kGroups].outcome.mean_slots,
+        res[kGroups].median / res[kReference].median);
   }
 }
 
@@ -308,7 +330,7 @@ WorldCapacity Scaled(WorldCapacity c, const Profile& p) {
     const int v = n * p.num / p.den;
     return static_cast<uint16_t>(std::max(1, std::min(v, 65000)));
   };
-  return {s(c.particles), s(c.segments), s(c.droplets), s(c.grains)};
+  return {s(c.particles), s(c.segments), s(c.droplets), s(c.grains), c.groups};
 }
 
 struct MemoryRow {

@@ -10,7 +10,8 @@ namespace shizuku {
 namespace {
 
 constexpr const char* kNames[kCompareVariants] = {"key, no splashes", "key, splashes",
-                                                  "conventional"};
+                                                  "conventional", "key + group splashes"};
+constexpr int kConventional = 2;
 // Per round: every variant untimed (full frames), then every variant with the pass timed.
 constexpr int kRunsPerRound = 2 * kCompareVariants;
 
@@ -71,9 +72,12 @@ bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) 
   c->timed = i % kRunsPerRound >= kCompareVariants;
   c->variant = (i % kCompareVariants + c->round) % kCompareVariants;
   Renderer_TimeFallingPass(renderer, c->timed);
-  const uint32_t no_splash = c->features & ~static_cast<uint32_t>(kFeatureSplash);
-  scene->features = c->variant == 1 ? c->features | kFeatureSplash : no_splash;
-  scene->model = c->variant == 2 ? ModelKind::kConventional : ModelKind::kKey;
+  const uint32_t no_splash =
+      c->features & ~static_cast<uint32_t>(kFeatureSplash | kFeatureSplashGroups);
+  scene->features = c->variant == 1   ? no_splash | kFeatureSplash
+                    : c->variant == 3 ? no_splash | kFeatureSplash | kFeatureSplashGroups
+                                      : no_splash;
+  scene->model = c->variant == kConventional ? ModelKind::kConventional : ModelKind::kKey;
   scene->particles_per_ml = c->per_ml;
   return true;
 }
@@ -113,18 +117,22 @@ void CompareModels_Print(CompareModels* c, const SceneDesc& scene, const Platfor
   }
   printf("compare-models %s %dx%d (%s), conventional at N = %d/mL: %d rounds, in turn\n",
          scene.name, display.width, display.height, display.name, c->per_ml, kCompareRounds);
-  printf("  %-17s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
+  printf("  %-20s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
          "falling liquid, us per frame = steps + geometry + pass");
   for (int v = 0; v < kCompareVariants; ++v) {
-    printf("  %-17s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
+    printf("  %-20s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
            mean[v], mean[v] > 0 ? 1000.0 / mean[v] : 0.0, fall[v][0], fall[v][1], fall[v][2],
            fall[v][3]);
   }
-  for (int v = 0; v < 2; ++v) {
-    printf("  conventional / %-16s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
+  for (int v = 0; v < kCompareVariants; ++v) {
+    if (v == kConventional) continue;
+    printf("  conventional / %-20s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
            kNames[v], med[v] > 0 ? med[2] / med[v] : 0.0, mean[v] > 0 ? mean[2] / mean[v] : 0.0,
            fall[v][0] > 0 ? fall[2][0] / fall[v][0] : 0.0);
   }
+  printf(
+      "  group splashes / per-droplet splashes: full frame %.2fx (median); falling liquid %.2fx\n",
+      med[1] > 0 ? med[3] / med[1] : 0.0, fall[1][0] > 0 ? fall[3][0] / fall[1][0] : 0.0);
 }
 
 }  // namespace shizuku

@@ -1,6 +1,7 @@
 // --compare-models N (shizuku-demo): the thesis's comparison (its table 4.1: the
-// conventional model, key particles without splashes, key particles with splashes) in one
-// process, in turn, the order rotating by round. Two figures per run:
+// conventional model, key particles without splashes, key particles with splashes; and its
+// ch. 3.5.1's splashes as groups, the scene's `groups`) in one process, in turn, the order rotating
+// by round. Two figures per run:
 //  * the full frame (steps + mesh + draw + glFinish, one frame per step), median and mean;
 //  * the falling liquid's own cost per frame: the steps, building its geometry (envelope
 //    meshes and droplets, or the particle quads) and its pass on the GPU (upload + draw,
@@ -22,7 +23,7 @@
 namespace shizuku {
 
 constexpr int kCompareRounds = 5;
-constexpr int kCompareVariants = 3;  ///< key without splashes, key with, conventional
+constexpr int kCompareVariants = 4;  ///< key without splashes, key with, conventional, groups
 
 /// One run's figures, as the demo measured them.
 struct CompareRun {

@@ -132,6 +132,14 @@ template <class R>
 void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts = true,
                         MeshSources* sources = nullptr);
 
+/// Envelope_BuildMesh's part for droplet `slot` when it is a splash group (splash_groups.h):
+/// each of its droplets still in the air as an octahedron holding its share of the volume
+/// (6 vertices, 8 outward triangles), all written or, when they do not fit, none (counted).
+/// False, and nothing written, for a plain droplet (envelope_groups.cpp).
+template <class R>
+bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
+                             MeshSources* sources);
+
 /// The volume a closed, outward-wound mesh encloses (divergence theorem), cm^3.
 double Mesh_EnclosedVolume(const MeshBuffer& mesh);
 

@@ -40,6 +40,7 @@ constexpr int Segment_Emitter(uint8_t code) {
 enum KeyParticleFlags : uint8_t {
   kParticleLeftOrigin = 1u << 0,  ///< its whole ring has been outside the container it left
   kParticleDroplet = 1u << 1,     ///< a splash droplet: never splashes again
+  kParticleGroup = 1u << 2,       ///< a splash group's control particle (splash_groups.h)
 };
 
 /// One key particle: a point that moves ballistically and stands for a volume of liquid.
@@ -56,6 +57,22 @@ struct KeyParticle {
   uint8_t origin;     ///< kOriginTap, or Origin_OfContainer(the container it poured from)
   uint8_t flags;      ///< KeyParticleFlags
   uint16_t age;       ///< steps since it left its emitter (saturates at 65535)
+};
+
+/// A splash group's record (splash_groups.h): what it was launched with. Indexed by the slot
+/// of its control particle in the droplet pool (kParticleGroup).
+template <class R>
+struct SplashGroup {
+  Vec3<R> launch;     ///< cm, the impact point the splash stands on
+  R long_radius;      ///< cm, the elliptic cylinder's long radius at launch (along `axis`)
+  R short_radius;     ///< cm, its short radius
+  R height;           ///< cm, its height
+  R rate;             ///< 1/s: a droplet placed at offset o from `launch` moves at o * rate
+  R axis_x, axis_z;   ///< unit, horizontal: the long axis (the landing particle's heading)
+  int32_t launch_ul;  ///< µL the group held at launch (the splash's whole volume)
+  uint32_t seed;      ///< the droplets' seed (one draw of the world's generator)
+  uint16_t count;     ///< n, droplets the group stands for (eq. 3.5)
+  uint16_t pad;
 };
 
 /// A particle of the conventional model (MODEL.md §9): one of N equal parts of a mL.

@@ -76,6 +76,8 @@ enum Feature : uint32_t {
   kFeatureVortex = 1u << 3,
   kFeatureFlows = 1u << 4,
   kFeatureChemistry = 1u << 5,  ///< acid-base solutes and pH (chemistry.h); implies color
+  kFeatureSplashGroups =
+      1u << 6,  ///< `groups`: a splash is one group (splash_groups.h); implies splash
 };
 
 /// What a species is to the charge balance (chemistry.h). The salts are the built-ins

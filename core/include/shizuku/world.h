@@ -185,6 +185,11 @@ struct ModelParams {
   R rod_drag;       ///< C_d of a stirring rod (a cylinder across a flow: about 1.2)
   R viscosity;      ///< cm^2/s: the liquid's kinematic viscosity (water 0.01): spin-down
   R core_time;      ///< s: the vortex's core radius follows the stirrer's orbit this fast
+  /// Splashes (MODEL.md §10): 0, every droplet is a key particle (the default); 1, a splash
+  /// is one group whose droplets are drawn about its control particle (thesis 3.5.1,
+  /// splash_groups.h). Its records come with the scene's `groups` feature, which sets it
+  /// to 1; without them it stays 0.
+  int splash_groups;
 };
 template <class R>
 ModelParams<R> World_DefaultParams();
@@ -195,6 +200,7 @@ struct WorldCapacity {
   uint16_t segments;
   uint16_t droplets;  ///< 0 unless the scene lists `splash`
   uint16_t grains;    ///< 0 unless the scene uses the conventional model
+  uint16_t groups;    ///< 1: every droplet slot has a splash-group record (`groups`), else 0
 };
 WorldCapacity World_DefaultCapacity(const SceneDesc& desc);
 
@@ -261,6 +267,12 @@ class World {
   /// Splash droplets in flight (capacity 0 unless the scene lists `splash`).
   const Pool<KeyParticle<R>>& droplets() const { return droplets_; }
   int64_t droplets_created() const { return droplets_created_; }
+  /// The splash group whose control particle is droplet `slot` (splash_groups.h), or
+  /// nullptr for a plain droplet.
+  const SplashGroup<R>* splash_group(uint16_t slot) const {
+    return groups_ != nullptr && (droplets_.At(slot).flags & kParticleGroup) != 0 ? groups_ + slot
+                                                                                  : nullptr;
+  }
   /// The conventional model's particles (capacity 0 for the key-particle model).
   const Pool<Grain<R>>& grains() const { return grains_; }
   ModelKind model() const { return model_; }
@@ -328,6 +340,7 @@ class World {
   int32_t grain_ul_ = 100;  ///< µL of one conventional particle (1000 / N)
   int64_t droplets_ul_ = 0;
   int64_t droplets_created_ = 0;
+  SplashGroup<R>* groups_ = nullptr;  ///< with `groups`: a record per droplet slot
   // DropletRadius's last answer (a cache of a pure function, not state).
   mutable int32_t droplet_radius_ul_ = -1;
   mutable R droplet_radius_{};

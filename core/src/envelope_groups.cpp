@@ -1,0 +1,83 @@
+// A splash group drawn as its droplets (splash_groups.h): each droplet still in the air is an
+// octahedron about its place, a pure function of the group's record, its control particle
+// and the droplet's index. The cheapest closed shape with a face on every side: no
+// normalising, six vertices and eight triangles, against a plain droplet's A + 2 and 2 A.
+#include "shizuku/envelope.h"
+#include "shizuku/splash_groups.h"
+
+namespace shizuku {
+namespace {
+
+inline float AsFloat(Fixed v) {
+  return v.ToFloat();
+}
+inline float AsFloat(float v) {
+  return v;
+}
+inline float AsFloat(double v) {
+  return static_cast<float>(v);
+}
+
+}  // namespace
+
+template <class R>
+bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
+                             MeshSources* sources) {
+  const SplashGroup<R>* g = w.splash_group(slot);
+  if (g == nullptr) return false;
+  int flying = 0;
+  for (int k = 0; k < g->count; ++k) flying += SplashGroup_DropletFlies(w, slot, k) ? 1 : 0;
+  const uint32_t nv = 6u * static_cast<uint32_t>(flying), ni = 24u * static_cast<uint32_t>(flying);
+  const uint32_t base = mesh->vertex_count;
+  if (base + nv > mesh->vertex_capacity || base + nv > 65536 ||
+      mesh->index_count + ni > mesh->index_capacity) {
+    ++mesh->segments_dropped;
+    return true;
+  }
+  // The octahedron holds a droplet's share: (4/3) a^3 = V.
+  const int32_t share = g->launch_ul / (g->count > 0 ? g->count : 1);
+  const float a = AsFloat(Cbrt(FromRatio<R>(3 * static_cast<int64_t>(share), 4000)));
+  static constexpr float kAxes[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  MeshVertex* v = mesh->vertices + base;
+  uint16_t* idx = mesh->indices + mesh->index_count;
+  uint32_t at = base;
+  for (int k = 0; k < g->count; ++k) {
+    if (!SplashGroup_DropletFlies(w, slot, k)) continue;
+    const Vec3<R> c = SplashGroup_Droplet(w, slot, k);
+    const float cx = AsFloat(c.x), cy = AsFloat(c.y), cz = AsFloat(c.z);
+    for (int e = 0; e < 6; ++e, ++v) {
+      v->position[0] = cx + a * kAxes[e][0];
+      v->position[1] = cy + a * kAxes[e][1];
+      v->position[2] = cz + a * kAxes[e][2];
+      for (int q = 0; q < 3; ++q) v->normal[q] = kAxes[e][q];
+    }
+    // One face an octant: (x, y, z) counter-clockwise from outside when the octant's signs
+    // multiply to +1, (x, z, y) otherwise.
+    for (int o = 0; o < 8; ++o) {
+      const uint32_t x = at + ((o & 1) != 0 ? 1u : 0u), y = at + 2u + ((o & 2) != 0 ? 1u : 0u),
+                     z = at + 4u + ((o & 4) != 0 ? 1u : 0u);
+      const bool even = __builtin_popcount(static_cast<unsigned>(o)) % 2 == 0;
+      *idx++ = static_cast<uint16_t>(x);
+      *idx++ = static_cast<uint16_t>(even ? y : z);
+      *idx++ = static_cast<uint16_t>(even ? z : y);
+    }
+    at += 6;
+  }
+  if (sources != nullptr && sources->slot != nullptr) {
+    for (uint32_t k = base; k < base + nv; ++k) sources->slot[k] = slot;
+  }
+  mesh->vertex_count = base + nv;
+  mesh->index_count += ni;
+  mesh->droplets_drawn += static_cast<uint32_t>(flying);
+  return true;
+}
+
+#define SHIZUKU_X(R) \
+  template bool Envelope_AddSplashGroup(const World<R>&, uint16_t, MeshBuffer*, MeshSources*);
+SHIZUKU_X(Fixed)
+SHIZUKU_X(float)
+SHIZUKU_X(double)
+#undef SHIZUKU_X
+
+}  // namespace shizuku
