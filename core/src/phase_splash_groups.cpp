@@ -120,7 +120,7 @@ GroupRing<R> GroupRingOf(const SplashGroup<R>& g, const KeyParticle<R>& p, int s
 template <class R>
 void WorldPhases<R>::LandGroups(W& w) {
   const int corners = w.params_.corners;
-  for (uint16_t s = 1; s <= w.droplets_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= w.droplets_.last(); ++s) {
     if (!w.droplets_.AliveAt(s)) continue;
     KeyParticle<R>& p = w.droplets_.At(s);
     if ((p.flags & kParticleGroup) == 0) {
@@ -151,6 +151,9 @@ void WorldPhases<R>::LandGroups(W& w) {
                  Abs(p.position.y - c.pose.position.y) > cr ||
                  Abs(p.position.z - c.pose.position.z) > cr);
       }
+      int impact_at = -1;  // as AbsorbCorners: one impact a step into each container
+      int64_t impact_ul = 0;
+      const Vec3<R> velocity = m * FromInt<R>(w.step_hz_);
       for (int k = 0; k < corners && near; ++k) {
         if ((p.absorbed >> k) & 1u) continue;
         const R cs = w.ring_cos_[k], sn = w.ring_sin_[k];
@@ -164,11 +167,18 @@ void WorldPhases<R>::LandGroups(W& w) {
         p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
         const int64_t v0 = p.entry_volume_ul;
         const int64_t moved = v0 * (a + 1) / corners - v0 * a / corners;
-        const Vec3<R> velocity = (corner - before) * FromInt<R>(w.step_hz_);
-        const Crossing<R> at{corner, velocity};
+        const Crossing<R> at{corner, (corner - before) * FromInt<R>(w.step_hz_)};
         Transfer(w, Place::Droplet(s), target, moved, &at);
-        if (target.IsContainer()) Impact(w, target.index, corner, velocity, moved);
+        if (target.IsContainer()) {
+          if (target.index != impact_at && impact_ul > 0) {
+            Impact(w, impact_at, p.position, velocity, impact_ul);
+            impact_ul = 0;
+          }
+          impact_at = target.index;
+          impact_ul += moved;
+        }
       }
+      if (impact_ul > 0) Impact(w, impact_at, p.position, velocity, impact_ul);
     }
     if (__builtin_popcount(p.absorbed) >= corners) {
       // The exact rule leaves nothing; should anything be left, it is spilled, not lost.
@@ -180,7 +190,7 @@ void WorldPhases<R>::LandGroups(W& w) {
 
 template <class R>
 void WorldPhases<R>::HashGroups(const W& w, Hasher* h) {
-  for (uint16_t s = 1; s <= w.droplets_.capacity(); ++s) {
+  for (uint16_t s = 1; s <= w.droplets_.last(); ++s) {
     if (!w.droplets_.AliveAt(s) || (w.droplets_.At(s).flags & kParticleGroup) == 0) continue;
     const SplashGroup<R>& g = w.groups_[s];
     h->Add(g.launch.x);

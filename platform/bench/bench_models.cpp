@@ -3,13 +3,13 @@
 // models: each scene runs as four variants: key particles without splashes (the scene's
 // `splash` feature removed), key particles with splashes, and the conventional model at
 // N = 10 and N = 40 particles per mL; then (after the no-liquid baseline) key particles with
-// group splashes (`groups`, thesis 3.5.1), with each way's cost per droplet. A step's cost is the
-// core step plus building what a frame draws from it (Envelope_BuildMesh with held fronts, or
-// Conventional_BuildQuads) into static buffers. The conventional model's particle pool is sized to
-// what the run needs (its peak in an untimed run with a large pool, plus an eighth): it never
-// degrades (which would hold liquid back in a container) and does not pay for walking a larger pool
-// than it uses (every pass over the particles walks the pool's slots; the default pool, 40 mL in
-// the air per emitter, is two to three times what these scenes need).
+// splashes as groups (`groups`, thesis 3.5.1). A step's cost is the core step plus building what a
+// frame draws from it (Envelope_BuildMesh with held fronts, or Conventional_BuildQuads) into
+// static buffers. The conventional model's particle pool is sized to what the run needs
+// (its peak in an untimed run with a large pool, plus an eighth): it never degrades (which
+// would hold liquid back in a container) and does not pay for walking a larger pool than it
+// uses (every pass over the particles walks the pool's slots; the default pool, 40 mL in the
+// air per emitter, is two to three times what these scenes need).
 #include "platform/bench/bench_models.h"
 
 #include <algorithm>
@@ -50,8 +50,9 @@ struct Run {
   std::vector<double> total_us, core_us, mesh_us;
   int peak_elements = 0;
   double mean_elements = 0;
-  double mean_droplets = 0;  ///< splash droplets in the air (a group's each), mean per step
-  double mean_slots = 0;     ///< droplet-pool slots in use (droplets, or groups), mean per step
+  /// Per step (the outcome run's), after the step; droplets in the air count a group's each,
+  /// slots are the droplet pool's in use (droplets, or groups).
+  std::vector<int> elements, droplets, slots;
   std::vector<int64_t> place_ul;  ///< each container, then the ground (+ anything in the air)
   int64_t max_ledger_error = 0;
   DegradeCounters degrade{};
@@ -75,7 +76,7 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
     r.core_us.reserve(static_cast<size_t>(steps));
     r.mesh_us.reserve(static_cast<size_t>(steps));
   }
-  double elements_sum = 0, droplets_sum = 0, slots_sum = 0;
+  double elements_sum = 0;
   for (int64_t s = 0; s < steps; ++s) {
     const int64_t t0 = MonotonicNs();
     w.Step();
@@ -91,14 +92,15 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
         Elements(w.model(), w.particles().count(), w.droplets().count(), w.grains().count());
     r.peak_elements = std::max(r.peak_elements, e);
     elements_sum += e;
-    droplets_sum += SplashGroups_DropletsInFlight(w);
-    slots_sum += w.droplets().count();
+    if (!timed) {
+      r.elements.push_back(e);
+      r.droplets.push_back(SplashGroups_DropletsInFlight(w));
+      r.slots.push_back(w.droplets().count());
+    }
     const int64_t err = w.Ledger().error_ul;
     r.max_ledger_error = std::max(r.max_ledger_error, err < 0 ? -err : err);
   }
   r.mean_elements = steps > 0 ? elements_sum / static_cast<double>(steps) : 0.0;
-  r.mean_droplets = steps > 0 ? droplets_sum / static_cast<double>(steps) : 0.0;
-  r.mean_slots = steps > 0 ? slots_sum / static_cast<double>(steps) : 0.0;
   const VolumeLedger l = w.Ledger();
   for (int i = 0; i < w.container_count(); ++i) r.place_ul.push_back(w.container(i).volume_ul);
   r.place_ul.push_back(l.ground_ul + l.falling_ul + l.droplets_ul + l.flows_ul);
@@ -273,6 +275,57 @@ void ModelsOf(const Options& o, Report* report) {
         "key %.2f us, key+splash %.2f us, conv-40 %.2f us: conv-40 / key %.1fx, "
         "conv-40 / key+splash %.1fx\n",
         above(0), above(1), above(3), above(3) / above(0), above(3) / above(1));
+    // The steps while liquid falls (either model has some in the air after the step): a lab
+    // step's median has none, and then both models cost the same fixed part.
+    std::vector<double> falling[kVariantCount];
+    for (size_t k = 0; k < res[1].profile.size(); ++k) {
+      if (res[1].outcome.elements[k] == 0 && res[3].outcome.elements[k] == 0) continue;
+      for (int v = 0; v < kVariantCount; ++v) falling[v].push_back(res[v].profile[k]);
+    }
+    if (!falling[1].empty()) {
+      std::printf(
+          "While liquid falls (%zu of %zu steps; median): key %.2f us, key+splash %.2f us, "
+          "conv-40 %.2f us: conv-40 / key %.1fx, conv-40 / key+splash %.1fx\n",
+          falling[1].size(), res[1].profile.size(), Median(falling[0]), Median(falling[1]),
+          Median(falling[3]), Median(falling[3]) / Median(falling[0]),
+          Median(falling[3]) / Median(falling[1]));
+    }
+    // What a droplet costs: the key+splash step minus the key step, over the droplet-steps;
+    // the same for key+groups (a group's droplets each), and the groups' own steps.
+    auto droplet_cost = [&](int v, double* droplet_steps, double* slot_steps) {
+      double extra_us = 0;
+      *droplet_steps = *slot_steps = 0;
+      for (size_t k = 0; k < res[v].profile.size() && k < res[0].profile.size(); ++k) {
+        extra_us += res[v].profile[k] - res[0].profile[k];
+        *droplet_steps += res[v].outcome.droplets[k];
+        *slot_steps += res[v].outcome.slots[k];
+      }
+      return *droplet_steps > 0 ? extra_us * 1000.0 / *droplet_steps : 0.0;
+    };
+    double droplet_steps = 0, group_droplet_steps = 0, unused = 0, group_steps = 0;
+    const double per_droplet_ns = droplet_cost(1, &droplet_steps, &unused);
+    const double per_group_droplet_ns = droplet_cost(kGroups, &group_droplet_steps, &group_steps);
+    if (droplet_steps > 0) {
+      std::printf(
+          "Splashes: %.0f ns per droplet per step (key+splash minus key, summed over the run, "
+          "over %.0f droplet-steps: the step, its corner tests and its mesh); a conventional "
+          "particle %.0f ns (conv-40's step minus the baseline's, over its particle-steps)\n",
+          per_droplet_ns, droplet_steps, [&] {
+            double us = 0, n = 0;
+            for (size_t k = 0; k < res[3].profile.size(); ++k) {
+              us += res[3].profile[k] - res[kBaseline].profile[k];
+              n += res[3].outcome.elements[k];
+            }
+            return n > 0 ? us * 1000.0 / n : 0.0;
+          }());
+      std::printf(
+          "Splashes as groups: %.0f ns per droplet per step (key+groups minus key, over %.0f "
+          "droplet-steps in %.0f group-steps); key+groups / key+splash %.2fx (median step), "
+          "per droplet %.2fx\n",
+          per_group_droplet_ns, group_droplet_steps, group_steps,
+          res[kGroups].median / res[kReference].median,
+          per_droplet_ns > 0 ? per_group_droplet_ns / per_droplet_ns : 0.0);
+    }
     if (std::strcmp(scene, "lab") == 0) {
       const double m = res[1].median;
       report->targets.push_back(
@@ -298,19 +351,6 @@ void ModelsOf(const Options& o, Report* report) {
     };
     ratio_target(0, "key particles");
     ratio_target(1, "key particles + splashes");
-    // What a droplet costs a step, per droplet and as groups: the step above key without
-    // splashes, over the droplets in the air (a group's each), both medians of this run.
-    auto per_droplet_ns = [&](int v) {
-      const double n = res[v].outcome.mean_droplets;
-      return n > 0 ? (res[v].median - res[0].median) * 1000.0 / n : 0.0;
-    };
-    std::printf(
-        "Per droplet (step median above key's, over the mean droplets in the air): per droplet "
-        "%.1f ns (%.1f droplets), as groups %.1f ns (%.1f droplets in %.1f groups); "
-        "key+groups / key+splash %.2fx (median step)\n",
-        per_droplet_ns(kReference), res[kReference].outcome.mean_droplets, per_droplet_ns(kGroups),
-        res[kGroups].outcome.mean_droplets, res[kGroups].outcome.mean_slots,
-        res[kGroups].median / res[kReference].median);
   }
 }
 

@@ -108,7 +108,7 @@ template <class R>
 int SplashGroups_DropletsInFlight(const World<R>& w) {
   const Pool<KeyParticle<R>>& d = w.droplets();
   int n = 0;
-  for (uint16_t s = 1; s <= d.capacity(); ++s) {
+  for (uint16_t s = 1; s <= d.last(); ++s) {
     if (!d.AliveAt(s)) continue;
     const SplashGroup<R>* g = w.splash_group(s);
     if (g == nullptr) {
