@@ -9,9 +9,10 @@
 namespace shizuku {
 namespace {
 
-constexpr const char* kNames[kCompareVariants] = {"key, no splashes", "key, splashes",
-                                                  "conventional", "key + group splashes"};
-constexpr int kConventional = 2;
+constexpr const char* kNames[kCompareVariants] = {"key, no splashes",    "key, splashes",
+                                                  "conventional",        "marching cubes",
+                                                  "key, marching cubes", "key, group splashes"};
+constexpr int kMarchingCubes = 3, kKeyMarchingCubes = 4, kGroupSplashes = 5;
 // Per round: every variant untimed (full frames), then every variant with the pass timed.
 constexpr int kRunsPerRound = 2 * kCompareVariants;
 
@@ -62,6 +63,7 @@ void CompareModels_Begin(CompareModels* c, int per_ml, const SceneDesc& scene) {
 bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) {
   if (c->next == kCompareRounds * kRunsPerRound) {
     Renderer_TimeFallingPass(renderer, false);
+    c->metaballs = false;
     scene->features = c->features;
     scene->model = c->model;
     scene->particles_per_ml = c->scene_per_ml;
@@ -74,10 +76,13 @@ bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) 
   Renderer_TimeFallingPass(renderer, c->timed);
   const uint32_t no_splash =
       c->features & ~static_cast<uint32_t>(kFeatureSplash | kFeatureSplashGroups);
-  scene->features = c->variant == 1   ? no_splash | kFeatureSplash
-                    : c->variant == 3 ? no_splash | kFeatureSplash | kFeatureSplashGroups
-                                      : no_splash;
-  scene->model = c->variant == kConventional ? ModelKind::kConventional : ModelKind::kKey;
+  scene->features = c->variant == 1 ? no_splash | kFeatureSplash
+                    : c->variant == kGroupSplashes
+                        ? no_splash | kFeatureSplash | kFeatureSplashGroups
+                        : no_splash;
+  const bool conventional = c->variant == 2 || c->variant == kMarchingCubes;
+  scene->model = conventional ? ModelKind::kConventional : ModelKind::kKey;
+  c->metaballs = c->variant == kMarchingCubes || c->variant == kKeyMarchingCubes;
   scene->particles_per_ml = c->per_ml;
   return true;
 }
@@ -117,22 +122,25 @@ void CompareModels_Print(CompareModels* c, const SceneDesc& scene, const Platfor
   }
   printf("compare-models %s %dx%d (%s), conventional at N = %d/mL: %d rounds, in turn\n",
          scene.name, display.width, display.height, display.name, c->per_ml, kCompareRounds);
-  printf("  %-20s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
+  printf("  %-19s %12s %11s %7s   %s\n", "", "frame median", "frame mean", "fps",
          "falling liquid, us per frame = steps + geometry + pass");
   for (int v = 0; v < kCompareVariants; ++v) {
-    printf("  %-20s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
+    printf("  %-19s %9.3f ms %8.3f ms %7.1f   %6.1f = %5.1f + %5.1f + %5.1f\n", kNames[v], med[v],
            mean[v], mean[v] > 0 ? 1000.0 / mean[v] : 0.0, fall[v][0], fall[v][1], fall[v][2],
            fall[v][3]);
   }
-  for (int v = 0; v < kCompareVariants; ++v) {
-    if (v == kConventional) continue;
-    printf("  conventional / %-20s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
+  for (int v : {0, 1, kGroupSplashes}) {
+    printf("  conventional / %-19s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
            kNames[v], med[v] > 0 ? med[2] / med[v] : 0.0, mean[v] > 0 ? mean[2] / mean[v] : 0.0,
            fall[v][0] > 0 ? fall[2][0] / fall[v][0] : 0.0);
   }
+  printf("  marching cubes / key, no splashes: full frame %.2fx (median); falling liquid %.2fx\n",
+         med[0] > 0 ? med[kMarchingCubes] / med[0] : 0.0,
+         fall[0][0] > 0 ? fall[kMarchingCubes][0] / fall[0][0] : 0.0);
   printf(
       "  group splashes / per-droplet splashes: full frame %.2fx (median); falling liquid %.2fx\n",
-      med[1] > 0 ? med[3] / med[1] : 0.0, fall[1][0] > 0 ? fall[3][0] / fall[1][0] : 0.0);
+      med[1] > 0 ? med[kGroupSplashes] / med[1] : 0.0,
+      fall[1][0] > 0 ? fall[kGroupSplashes][0] / fall[1][0] : 0.0);
 }
 
 }  // namespace shizuku
