@@ -162,9 +162,10 @@ std::string FeaturesText(uint32_t f) {
   const struct {
     uint32_t bit;
     const char* name;
-  } names[] = {{kFeatureSplash, "splash"}, {kFeatureWaves, "waves"},
-               {kFeatureColor, "color"},   {kFeatureVortex, "vortex"},
-               {kFeatureFlows, "flows"},   {kFeatureChemistry, "chemistry"}};
+  } names[] = {{kFeatureSplash, "splash"},      {kFeatureWaves, "waves"},
+               {kFeatureColor, "color"},        {kFeatureVortex, "vortex"},
+               {kFeatureFlows, "flows"},        {kFeatureChemistry, "chemistry"},
+               {kFeatureSplashGroups, "groups"}};
   std::string s;
   for (const auto& n : names) {
     if ((f & n.bit) != 0) s += (s.empty() ? "" : " ") + std::string(n.name);
