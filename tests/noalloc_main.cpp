@@ -109,12 +109,13 @@ alignas(16) unsigned char g_buffer[1 << 20];
 SceneDesc g_desc;
 
 template <class R>
-long AllocationsWhileRunningEveryBuiltinScene(int steps) {
+long AllocationsWhileRunningEveryBuiltinScene(int steps, uint32_t extra_features = 0) {
   static World<R> world;
   const long before = g_allocations;
   for (int i = 0; i < Scene_BuiltinCount(); ++i) {
     SceneStatus status;
     if (!Scene_LoadBuiltin(Scene_BuiltinName(i), &g_desc, &status)) return -1;
+    if ((g_desc.features & kFeatureSplash) != 0) g_desc.features |= extra_features;
     if (world.Init(g_desc, g_buffer, sizeof g_buffer) != WorldError::kOk) return -1;
     for (int s = 0; s < steps; ++s) world.Step();
     (void)world.StateHash();
@@ -149,6 +150,10 @@ TEST(NoAllocation, EveryBuiltinSceneFloat) {
 }
 TEST(NoAllocation, EveryBuiltinSceneDouble) {
   EXPECT_EQ(AllocationsWhileRunningEveryBuiltinScene<double>(1000), 0);
+}
+// Every scene with splashes, its splashes as groups (splash_groups.h).
+TEST(NoAllocation, EveryBuiltinSceneWithSplashGroupsFixed) {
+  EXPECT_EQ(AllocationsWhileRunningEveryBuiltinScene<Fixed>(1000, kFeatureSplashGroups), 0);
 }
 
 // The marching-cubes mesh (metaballs.h) of lab's falling liquid, conventional and key: its
