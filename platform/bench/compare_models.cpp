@@ -9,9 +9,10 @@
 namespace shizuku {
 namespace {
 
-constexpr const char* kNames[kCompareVariants] = {
-    "key, no splashes", "key, splashes", "conventional", "marching cubes", "key, marching cubes"};
-constexpr int kMarchingCubes = 3, kKeyMarchingCubes = 4;
+constexpr const char* kNames[kCompareVariants] = {"key, no splashes",    "key, splashes",
+                                                  "conventional",        "marching cubes",
+                                                  "key, marching cubes", "key, group splashes"};
+constexpr int kMarchingCubes = 3, kKeyMarchingCubes = 4, kGroupSplashes = 5;
 // Per round: every variant untimed (full frames), then every variant with the pass timed.
 constexpr int kRunsPerRound = 2 * kCompareVariants;
 
@@ -73,8 +74,12 @@ bool CompareModels_Next(CompareModels* c, SceneDesc* scene, Renderer* renderer) 
   c->timed = i % kRunsPerRound >= kCompareVariants;
   c->variant = (i % kCompareVariants + c->round) % kCompareVariants;
   Renderer_TimeFallingPass(renderer, c->timed);
-  const uint32_t no_splash = c->features & ~static_cast<uint32_t>(kFeatureSplash);
-  scene->features = c->variant == 1 ? c->features | kFeatureSplash : no_splash;
+  const uint32_t no_splash =
+      c->features & ~static_cast<uint32_t>(kFeatureSplash | kFeatureSplashGroups);
+  scene->features = c->variant == 1 ? no_splash | kFeatureSplash
+                    : c->variant == kGroupSplashes
+                        ? no_splash | kFeatureSplash | kFeatureSplashGroups
+                        : no_splash;
   const bool conventional = c->variant == 2 || c->variant == kMarchingCubes;
   scene->model = conventional ? ModelKind::kConventional : ModelKind::kKey;
   c->metaballs = c->variant == kMarchingCubes || c->variant == kKeyMarchingCubes;
@@ -124,14 +129,18 @@ void CompareModels_Print(CompareModels* c, const SceneDesc& scene, const Platfor
            mean[v], mean[v] > 0 ? 1000.0 / mean[v] : 0.0, fall[v][0], fall[v][1], fall[v][2],
            fall[v][3]);
   }
-  for (int v = 0; v < 2; ++v) {
-    printf("  conventional / %-16s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
+  for (int v : {0, 1, kGroupSplashes}) {
+    printf("  conventional / %-19s full frame %.2fx (median) %.2fx (mean); falling liquid %.2fx\n",
            kNames[v], med[v] > 0 ? med[2] / med[v] : 0.0, mean[v] > 0 ? mean[2] / mean[v] : 0.0,
            fall[v][0] > 0 ? fall[2][0] / fall[v][0] : 0.0);
   }
   printf("  marching cubes / key, no splashes: full frame %.2fx (median); falling liquid %.2fx\n",
          med[0] > 0 ? med[kMarchingCubes] / med[0] : 0.0,
          fall[0][0] > 0 ? fall[kMarchingCubes][0] / fall[0][0] : 0.0);
+  printf(
+      "  group splashes / per-droplet splashes: full frame %.2fx (median); falling liquid %.2fx\n",
+      med[1] > 0 ? med[kGroupSplashes] / med[1] : 0.0,
+      fall[1][0] > 0 ? fall[kGroupSplashes][0] / fall[1][0] : 0.0);
 }
 
 }  // namespace shizuku

@@ -1,7 +1,8 @@
 // --compare-models N (shizuku-demo): the thesis's comparison (its table 4.1: the
 // conventional model, key particles without splashes, key particles with splashes; and its
 // reference [20], the conventional particles drawn as metaballs by marching cubes, with key
-// particles so drawn beside it) in one process, in turn, the order rotating by round. Two figures
+// particles so drawn beside it; and its ch. 3.5.1's splashes as groups, the scene's `groups`)
+// in one process, in turn, the order rotating by round. Two figures
 // per run:
 //  * the full frame (steps + mesh + draw + glFinish, one frame per step), median and mean;
 //  * the falling liquid's own cost per frame: the steps, building its geometry (envelope
@@ -24,8 +25,9 @@
 namespace shizuku {
 
 constexpr int kCompareRounds = 5;
-/// key without splashes, key with, conventional, conventional and key by marching cubes
-constexpr int kCompareVariants = 5;
+/// key without splashes, key with, conventional, conventional and key by marching cubes, key
+/// with splashes as groups
+constexpr int kCompareVariants = 6;
 
 /// One run's figures, as the demo measured them.
 struct CompareRun {
