@@ -56,6 +56,7 @@ void SetModel(Renderer* r, const M4& m) {
 
 namespace {
 
+using render_detail::BeginPass;
 using render_detail::BindMesh;
 using render_detail::Containers_Draw;
 using render_detail::Containers_Upload;
@@ -132,6 +133,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   const V3 forward = V3_Normalize(r->camera.target - eye);
   const V3 light = V3_Normalize({-0.35f, 0.85f, 0.45f});
 
+  BeginPass(r, RenderPass::kClear);
   glViewport(0, 0, width, height);
   glClearColor(0.17f, 0.19f, 0.23f, 1.0f);
   glDepthMask(GL_TRUE);
@@ -161,6 +163,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
 
   // Opaque: the table, the taps and the rods.
   if (L.table) {
+    BeginPass(r, RenderPass::kTable);
     const float wood[4] = {0.50f, 0.43f, 0.36f, 1};
     SetMaterial(r, wood, 1, kMatTable);
     r->stats.table_as_background = L.table_background && TableIsBackground(r, f, eye);
@@ -169,6 +172,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
     glEnable(GL_DEPTH_TEST);
   }
   if (L.taps) {
+    BeginPass(r, RenderPass::kTaps);
     const float metal[4] = {0.62f, 0.64f, 0.68f, 1};
     const float open[4] = {0.15f, 0.75f, 0.25f, 1}, closed[4] = {0.8f, 0.18f, 0.15f, 1};
     for (int i = 0; i < r->source_count; ++i) {
@@ -179,7 +183,8 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
       DrawPart(r, r->tap_knob[i]);
     }
   }
-  if (L.rods) {
+  if (L.rods && r->rod_count > 0) {
+    BeginPass(r, RenderPass::kRods);
     const int rods = f.rod_count < r->rod_count ? f.rod_count : r->rod_count;
     SetMaterial(r, kRodColor, 1, kMatRod);
     for (int i = 0; i < rods; ++i) {
@@ -195,6 +200,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   SetModel(r, identity);
   // The puddle: a disc on the table whose area is the spilled volume over a fixed depth.
   if (L.puddle && f.ground_ml > 0.05f) {
+    BeginPass(r, RenderPass::kPuddle);
     const float radius = std::sqrt(f.ground_ml / (kPuddleDepth * 3.14159265f));
     SetModel(r,
              M4_TranslateScale({f.puddle_x, r->ground_y + 0.03f, f.puddle_z}, {radius, 1, radius}));
@@ -213,6 +219,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   // Falling liquid: the envelope meshes, world coordinates. Drawn before the containers,
   // with depth, so that glass in front of a stream tints it.
   if (L.envelope && f.envelope != nullptr && f.envelope->index_count > 0) {
+    BeginPass(r, RenderPass::kFalling);
     std::chrono::steady_clock::time_point pass_start;
     if (r->time_falling_pass) {
       glFinish();
@@ -269,12 +276,14 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   }
 
   // The containers from the farthest to the nearest, each with its liquid.
+  BeginPass(r, RenderPass::kUpload);
   Containers_Upload(r, f);
   Containers_Draw(r, f, eye, forward);
   UseLit(r, &r->vertex_lit);
   SetModel(r, identity);
 
   if (L.hud && f.hud != nullptr && f.hud[0] != 0) {
+    BeginPass(r, RenderPass::kHud);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     Hud_Draw(r, f.hud, width, height);
@@ -284,6 +293,7 @@ void Renderer_Draw(Renderer* r, const RenderFrame& f, int width, int height) {
   glDisableVertexAttribArray(kAttribPosition);
   glDisableVertexAttribArray(kAttribNormal);
   glDisable(GL_BLEND);
+  BeginPass(r, RenderPass::kEnd);
 }
 
 }  // namespace shizuku

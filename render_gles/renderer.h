@@ -7,12 +7,14 @@
 //   translucent:  the spilled puddle; the falling liquid (the core's envelope meshes, or the
 //                 conventional model's camera-facing particle quads; with dyes each
 //                 particle in its own mixture's colour where the frame gives one); then
-//                 the containers from the farthest to the nearest, each as glass back faces,
-//                 the liquid body (its inner solid below the level plane, with the flat
-//                 top; with surface waves below the displaced surface, whose mesh is lit
-//                 on its own; coloured by its dye grid where the frame has one; a concave
-//                 container's parts each below its own level, with the flows between
-//                 them as tubes), glass front faces and the rim highlight
+//                 the containers from the farthest to the nearest, each as the liquid body
+//                 (its inner solid below the level plane, with the flat top; with surface
+//                 waves below the displaced surface, whose mesh is lit on its own; coloured
+//                 by its dye grid where the frame has one; a concave container's parts each
+//                 below its own level, with the flows between them as tubes), glass back
+//                 faces (depth-tested against the liquid: those behind it are not shaded;
+//                 RenderLayers::glass_after_liquid off draws them before the liquid), glass
+//                 front faces and the rim highlight
 //   overlay:      the heads-up text (built-in 5x7 font)
 //
 // GPU memory is fixed at Renderer_Create: one static vertex/index buffer pair for all the
@@ -147,6 +149,10 @@ struct RenderLayers {
   /// the eye is above it: the same picture, and a third of the table's cost on a software
   /// rasteriser. False: always with the depth test (the tests compare the two).
   bool table_background = true;
+  /// Each container's liquid before its glass's back faces: the liquid's depth then hides
+  /// the back faces behind it, which are not shaded (seen through the liquid, that far wall
+  /// is no longer drawn: a few levels of colour). False: back faces, liquid, front faces.
+  bool glass_after_liquid = true;
 };
 
 /// Counters of the last Renderer_Draw.
@@ -222,6 +228,31 @@ MeshBuffer Renderer_EnvelopeBuffer(Renderer* r);
 Camera* Renderer_Camera(Renderer* r);
 RenderLayers* Renderer_Layers(Renderer* r);
 RenderStats Renderer_Stats(const Renderer* r);
+/// The passes of a frame, in the order Renderer_Draw begins them (the containers' three
+/// interleave: each container's back faces, liquid and front faces in turn).
+enum class RenderPass : uint8_t {
+  kClear,       ///< state and the clear
+  kTable,       ///< the table (opaque)
+  kTaps,        ///< the taps (opaque)
+  kRods,        ///< the stirring rods (opaque)
+  kPuddle,      ///< the spilled puddle
+  kFalling,     ///< the falling liquid (upload and draw)
+  kUpload,      ///< the containers' liquid meshes built on the CPU and uploaded
+  kGlassBack,   ///< a container's glass seen from inside (its far side)
+  kLiquid,      ///< a container's liquid body and surface
+  kGlassFront,  ///< a container's glass front faces and rim
+  kHud,         ///< the heads-up text
+  kEnd,         ///< the frame is done (the hook's last call of a frame)
+};
+constexpr int kRenderPassCount = static_cast<int>(RenderPass::kEnd);
+/// The pass's name as the benchmarks print it ("glass back").
+const char* RenderPass_Name(RenderPass p);
+/// Called by Renderer_Draw as each pass begins (the last call: kEnd), with `user`; a
+/// benchmark's glFinish and clock there time each pass, or its stencil set-up counts one
+/// pass's fragments. Null (the default): no call.
+using RenderPassHook = void (*)(void* user, RenderPass pass);
+void Renderer_SetPassHook(Renderer* r, RenderPassHook hook, void* user);
+
 /// Benchmarks: time the falling liquid's pass on its own (RenderStats::falling_pass_ns).
 /// Costs two glFinish a frame, which stall the pipeline: off for frame-rate figures.
 void Renderer_TimeFallingPass(Renderer* r, bool on);

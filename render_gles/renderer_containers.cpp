@@ -212,6 +212,78 @@ void Containers_Upload(Renderer* r, const RenderFrame& f) {
   }
 }
 
+namespace {
+
+// Container i's glass seen from inside: its back faces (the far side), not writing depth.
+void DrawGlassBack(Renderer* r, int i, const M4& model, const float* glass, float layer) {
+  BeginPass(r, RenderPass::kGlassBack);
+  UseLit(r, &r->vertex_lit);
+  SetModel(r, model);
+  glDepthMask(GL_FALSE);
+  glCullFace(GL_FRONT);
+  SetFlip(r, true);
+  SetMaterial(r, glass, layer, kMatGlass);
+  DrawPart(r, r->containers[i].outer);
+  SetFlip(r, false);
+  glCullFace(GL_BACK);
+  glDepthMask(GL_TRUE);
+}
+
+// Container i's glass front faces (its near side) and the rim, not writing depth.
+void DrawGlassFront(Renderer* r, const RenderFrame& f, int i, const M4& model, const float* glass,
+                    float layer) {
+  const float highlight[4] = {1.0f, 0.85f, 0.25f, 1};
+  const float white[4] = {0.95f, 0.97f, 1.0f, 1};
+  BeginPass(r, RenderPass::kGlassFront);
+  UseLit(r, &r->vertex_lit);
+  SetModel(r, model);
+  glDepthMask(GL_FALSE);
+  SetMaterial(r, glass, layer, kMatGlass);
+  DrawPart(r, r->containers[i].outer);
+  SetMaterial(r, i == f.selected ? highlight : white, i == f.selected ? 0.9f : 0.55f, kMatRim);
+  DrawPart(r, r->containers[i].rim);
+  glDepthMask(GL_TRUE);
+}
+
+// Container i's liquid: the body (walls and bottom; the flat top too without a surface), then
+// the displaced surface, in the palette's colour or, with dyes, the colour of the container's
+// mean mixture (with a dye grid the texture's; the alpha stays the palette's). Depth written.
+void DrawLiquid(Renderer* r, const RenderContainer& c, int i, const M4& model, V3 eye) {
+  BeginPass(r, RenderPass::kLiquid);
+  const uint32_t body = r->liquid_count[i] - r->surface_count[i];
+  float dyed[4];
+  const float* liquid = r->palette.liquid[i];
+  if (c.dyed) {
+    const float mix[4] = {c.mix[0], c.mix[1], c.mix[2], r->palette.liquid[i][3]};
+    Render_LiquidColour(mix, dyed);
+    dyed[3] = r->palette.liquid[i][3];
+    liquid = dyed;
+  }
+  const bool grid = r->dye_drawn[i];
+  UseLit(r, grid ? &r->pixel_dyed : &r->pixel_lit);
+  SetModel(r, model);
+  if (grid) SetDyeUniforms(r, c, i, eye);
+  BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
+  SetMaterial(r, liquid, liquid[3], kMatLiquid);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(body));
+  ++r->stats.draw_calls;
+  if (r->surface_count[i] == 0) return;
+  UseLit(r, grid ? &r->surface_dyed : &r->surface_lit);
+  SetModel(r, model);
+  if (grid) SetDyeUniforms(r, c, i, eye);
+  // The sky this surface mirrors: where its level self would reflect the eye's ray through
+  // its centre (that ray reflected about world up).
+  const V3 ray = V3_Normalize(c.position + V3{0, c.level, 0} - eye);
+  const V3 sky = V3_Normalize({ray.x, -ray.y, ray.z});
+  glUniform4f(r->lit->sky, sky.x, sky.y, sky.z, kSurfaceSkyStrength);
+  BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
+  SetMaterial(r, liquid, liquid[3], kMatSurface);
+  glDrawArrays(GL_TRIANGLES, static_cast<GLint>(body), static_cast<GLsizei>(r->surface_count[i]));
+  ++r->stats.draw_calls;
+}
+
+}  // namespace
+
 void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
   const RenderLayers& L = r->layers;
   // Containers from the farthest to the nearest.
@@ -231,11 +303,11 @@ void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
     }
     order[j + 1] = k;
   }
-  const float highlight[4] = {1.0f, 0.85f, 0.25f, 1};
-  const float white[4] = {0.95f, 0.97f, 1.0f, 1};
   // Each container: glass back faces (its far side), the liquid, glass front faces (its near
   // side) and the rim. Only the glass's outer surface is drawn: the wall's thickness shows at
-  // the rim, and half the layers keep a software rasteriser fast.
+  // the rim, and half the layers keep a software rasteriser fast. With glass_after_liquid (the
+  // default) the liquid comes first: its depth then hides the back faces behind it, which are
+  // then not shaded.
   for (int oi = 0; oi < n; ++oi) {
     const int i = order[oi];
     const RenderContainer& c = f.containers[i];
@@ -245,65 +317,15 @@ void Containers_Draw(Renderer* r, const RenderFrame& f, V3 eye, V3 forward) {
     const float glass[4] = {0.55f + 0.45f * tint[0], 0.55f + 0.45f * tint[1],
                             0.55f + 0.45f * tint[2], 1};
     const float layer = LayerAlpha(tint[3] * 0.6f);
-    if (L.glass) {
-      UseLit(r, &r->vertex_lit);
-      SetModel(r, model);
-      glDepthMask(GL_FALSE);
-      glCullFace(GL_FRONT);
-      SetFlip(r, true);
-      SetMaterial(r, glass, layer, kMatGlass);
-      DrawPart(r, r->containers[i].outer);
-      SetFlip(r, false);
-      glCullFace(GL_BACK);
-      glDepthMask(GL_TRUE);
+    const bool liquid = r->liquid_count[i] > 0;
+    if (L.glass_after_liquid) {
+      if (liquid) DrawLiquid(r, c, i, model, eye);
+      if (L.glass) DrawGlassBack(r, i, model, glass, layer);
+    } else {
+      if (L.glass) DrawGlassBack(r, i, model, glass, layer);
+      if (liquid) DrawLiquid(r, c, i, model, eye);
     }
-    if (r->liquid_count[i] > 0) {
-      // The body (walls and bottom; the flat top too without a surface), then the surface,
-      // in the palette's colour or, with dyes, the colour of the container's mean mixture.
-      const uint32_t body = r->liquid_count[i] - r->surface_count[i];
-      float dyed[4];
-      const float* liquid = r->palette.liquid[i];
-      if (c.dyed) {
-        const float mix[4] = {c.mix[0], c.mix[1], c.mix[2], r->palette.liquid[i][3]};
-        Render_LiquidColour(mix, dyed);
-        dyed[3] = r->palette.liquid[i][3];
-        liquid = dyed;
-      }
-      // With a dye grid the colour is the texture's (the alpha stays the palette's).
-      const bool grid = r->dye_drawn[i];
-      UseLit(r, grid ? &r->pixel_dyed : &r->pixel_lit);
-      SetModel(r, model);
-      if (grid) SetDyeUniforms(r, c, i, eye);
-      BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
-      SetMaterial(r, liquid, liquid[3], kMatLiquid);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(body));
-      ++r->stats.draw_calls;
-      if (r->surface_count[i] > 0) {
-        UseLit(r, grid ? &r->surface_dyed : &r->surface_lit);
-        SetModel(r, model);
-        if (grid) SetDyeUniforms(r, c, i, eye);
-        // The sky this surface mirrors: where its level self would reflect the eye's ray
-        // through its centre (that ray reflected about world up).
-        const V3 ray = V3_Normalize(c.position + V3{0, c.level, 0} - eye);
-        const V3 sky = V3_Normalize({ray.x, -ray.y, ray.z});
-        glUniform4f(r->lit->sky, sky.x, sky.y, sky.z, kSurfaceSkyStrength);
-        BindMesh(r, r->liquid_vbo, r->liquid_first[i]);
-        SetMaterial(r, liquid, liquid[3], kMatSurface);
-        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(body),
-                     static_cast<GLsizei>(r->surface_count[i]));
-        ++r->stats.draw_calls;
-      }
-    }
-    if (L.glass) {
-      UseLit(r, &r->vertex_lit);
-      SetModel(r, model);
-      glDepthMask(GL_FALSE);
-      SetMaterial(r, glass, layer, kMatGlass);
-      DrawPart(r, r->containers[i].outer);
-      SetMaterial(r, i == f.selected ? highlight : white, i == f.selected ? 0.9f : 0.55f, kMatRim);
-      DrawPart(r, r->containers[i].rim);
-      glDepthMask(GL_TRUE);
-    }
+    if (L.glass) DrawGlassFront(r, f, i, model, glass, layer);
   }
 }
 

@@ -288,6 +288,19 @@ Camera* Renderer_Camera(Renderer* r) {
 RenderLayers* Renderer_Layers(Renderer* r) {
   return &r->layers;
 }
+void Renderer_SetPassHook(Renderer* r, RenderPassHook hook, void* user) {
+  r->pass_hook = hook;
+  r->pass_user = user;
+}
+
+const char* RenderPass_Name(RenderPass p) {
+  static const char* const kNames[] = {"clear",  "table",       "taps",   "rods",
+                                       "puddle", "falling",     "upload", "glass back",
+                                       "liquid", "glass front", "hud",    "end"};
+  const int i = static_cast<int>(p);
+  return i >= 0 && i <= kRenderPassCount ? kNames[i] : "?";
+}
+
 RenderStats Renderer_Stats(const Renderer* r) {
   return r->stats;
 }

@@ -127,6 +127,8 @@ struct Renderer {
   uint16_t* envelope_cpu_indices;
   float min_tap_y;  // the lowest point of any tap
   bool time_falling_pass;
+  RenderPassHook pass_hook;  // Renderer_SetPassHook; null: none
+  void* pass_user;
 
   // CPU side of the dynamic buffers and scratch, allocated once with the renderer.
   LiquidSolid solids[kMaxContainers];
@@ -168,6 +170,10 @@ void UseLit(Renderer* r, LitProgram* p);  // switches programs (no-op if in use)
 void SetFlip(Renderer* r, bool back);     // back faces lit as seen (vertex-lit program)
 void SetModel(Renderer* r, const M4& m);
 void DrawPart(Renderer* r, const Part& p);
+// The hook's call as pass p begins (nothing without a hook).
+inline void BeginPass(Renderer* r, RenderPass p) {
+  if (r->pass_hook != nullptr) r->pass_hook(r->pass_user, p);
+}
 M4 ContainerModel(const RenderContainer& c);
 
 // renderer_containers.cpp: every container's liquid into the dynamic buffer (below its

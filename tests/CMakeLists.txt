@@ -75,6 +75,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/web.cmake OPTIONAL)
 target_link_libraries(shizuku_tests PRIVATE shizuku_input shizuku_common)
 if(SHIZUKU_WITH_GLES)
   target_link_libraries(shizuku_tests PRIVATE shizuku_app shizuku_display shizuku_render)
+  # The fragment counter of shizuku-render-bench (test_render_glass.cpp checks it).
+  target_sources(shizuku_tests PRIVATE ${PROJECT_SOURCE_DIR}/platform/bench/render_count.cpp)
   target_compile_definitions(shizuku_tests PRIVATE SHIZUKU_TEST_RENDER=1
     SHIZUKU_DEMO_PATH="$<TARGET_FILE:shizuku-demo>")
   add_dependencies(shizuku_tests shizuku-demo)
