@@ -245,7 +245,12 @@ void Print(const char* scene, int w, int h, const Options& o, const Figures& fig
   printf("  before / lean    %7.2fx    %7.2fx", med[0] / med[1],
          Mean(fig.frame_ms[0]) / Mean(fig.frame_ms[1]));
   if (counted) printf(" %13.2fx", frag[0] / frag[1]);
-  printf("\n  per pass (a glFinish as each begins), ms median; fragments a frame\n");
+  putchar('\n');
+  if (o.frames_only) {
+    fputs(fig.pictures, stdout);
+    return;
+  }
+  printf("  per pass (a glFinish as each begins), ms median; fragments a frame\n");
   printf("  %-12s %9s %9s %12s %12s\n", "pass", "before", "lean", "before", "lean");
   for (int p = 0; p < kRenderPassCount; ++p) {
     if (!fig.pass_seen[p]) continue;
