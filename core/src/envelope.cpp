@@ -24,6 +24,11 @@ void Put(MeshVertex* v, Vec3<R> p, Vec3<R> n) {
   v->normal[2] = ToFloat(n.z);
 }
 
+template <class R>
+Vec3<float> ToFloat3(Vec3<R> p) {
+  return Vec3<float>{ToFloat(p.x), ToFloat(p.y), ToFloat(p.z)};
+}
+
 }  // namespace
 
 template <class R>
@@ -37,7 +42,7 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   uint16_t* const slot_of = sources != nullptr ? sources->slot : nullptr;
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
   const Pool<Segment<R>>& segments = w.segments();
-  for (uint16_t ss = 1; ss <= segments.capacity(); ++ss) {
+  for (uint16_t ss = 1; ss <= segments.last(); ++ss) {
     if (!segments.AliveAt(ss)) continue;
     const Segment<R>& s = segments.At(ss);
     const uint32_t nv = Envelope_SegmentVertices(s.count, a);
@@ -101,9 +106,26 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   // Droplets: one ring each, closed by two cones of height r (a segment of one particle).
   if (sources != nullptr) sources->droplet_first = mesh->vertex_count;
   const Pool<KeyParticle<R>>& droplets = w.droplets();
-  for (uint16_t ds = 1; ds <= droplets.capacity(); ++ds) {
+  float ring_cos[kMaxRingCorners] = {}, ring_sin[kMaxRingCorners] = {};
+  for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
+    ring_cos[k] = ToFloat(w.ring_cos(static_cast<int>(k)));
+    ring_sin[k] = ToFloat(w.ring_sin(static_cast<int>(k)));
+  }
+  const float ring_scale = ToFloat(w.ring_scale());
+  // A droplet's triangles, its first vertex's index added: the cone to the rear tip (m_f,
+  // b, a), then to the front tip (m_r, a, b), as a segment's caps.
+  uint16_t pattern[Envelope_SegmentIndices(1, kMaxRingCorners)] = {};
+  for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
+    const uint16_t next = static_cast<uint16_t>(k + 1 < a ? k + 1 : 0);
+    uint16_t* t = pattern + 3 * k;
+    t[0] = static_cast<uint16_t>(a), t[1] = next, t[2] = static_cast<uint16_t>(k);
+    t += 3 * a;
+    t[0] = static_cast<uint16_t>(a + 1), t[1] = static_cast<uint16_t>(k), t[2] = next;
+  }
+  for (uint16_t ds = 1; ds <= droplets.last(); ++ds) {
     if (!droplets.AliveAt(ds)) continue;
     const KeyParticle<R>& p = droplets.At(ds);
+    if ((p.flags & kParticleGroup) != 0 && Envelope_AddSplashGroup(w, ds, mesh, sources)) continue;
     const uint32_t nv = Envelope_SegmentVertices(1, a), ni = Envelope_SegmentIndices(1, a);
     const uint32_t base = mesh->vertex_count;
     if (base + nv > mesh->vertex_capacity || base + nv > 65536 ||
@@ -111,33 +133,27 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
       ++mesh->segments_dropped;
       continue;
     }
-    Vec3<R> n = Normalize(p.previous - p.position);  // as a segment's front ring: -u
-    if (n == Vec3_Zero<R>()) n = Vec3<R>{R(), FromInt<R>(1), R()};
-    const Vec3<R> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
-    const R tip = w.DropletRadius(ds);
-    const R r = tip * w.ring_scale();
+    // In float whatever R is: these are the mesh's own floats, and nothing else reads them
+    // (in Q16.16 the two square roots and the ring's products cost as much as the droplet's
+    // whole step).
+    const Vec3<float> at = ToFloat3(p.position);
+    Vec3<float> n = Normalize(ToFloat3(p.previous) - at);  // as a segment's front ring: -u
+    if (n == Vec3_Zero<float>()) n = Vec3<float>{0.0f, 1.0f, 0.0f};
+    const Vec3<float> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
+    const float tip = ToFloat(w.DropletRadius(ds));
+    const float r = tip * ring_scale;
     MeshVertex* v = mesh->vertices + base;
     for (uint32_t k = 0; k < a; ++k) {
-      const Vec3<R> dir =
-          ref * w.ring_cos(static_cast<int>(k)) + side * w.ring_sin(static_cast<int>(k));
-      Put(v + k, p.position + dir * r, dir);
+      const Vec3<float> dir = ref * ring_cos[k] + side * ring_sin[k];
+      Put(v + k, at + dir * r, dir);
     }
-    Put(v + a, p.position - n * tip, -n);
-    Put(v + a + 1, p.position + n * tip, n);
+    Put(v + a, at - n * tip, -n);
+    Put(v + a + 1, at + n * tip, n);
     if (slot_of != nullptr) {
       for (uint32_t k = 0; k < nv; ++k) slot_of[base + k] = ds;
     }
     uint16_t* idx = mesh->indices + mesh->index_count;
-    for (uint32_t k = 0; k < a; ++k) {
-      *idx++ = static_cast<uint16_t>(base + a);
-      *idx++ = static_cast<uint16_t>(base + (k + 1) % a);
-      *idx++ = static_cast<uint16_t>(base + k);
-    }
-    for (uint32_t k = 0; k < a; ++k) {
-      *idx++ = static_cast<uint16_t>(base + a + 1);
-      *idx++ = static_cast<uint16_t>(base + k);
-      *idx++ = static_cast<uint16_t>(base + (k + 1) % a);
-    }
+    for (uint32_t k = 0; k < ni; ++k) idx[k] = static_cast<uint16_t>(base + pattern[k]);
     mesh->vertex_count = base + nv;
     mesh->index_count += ni;
     ++mesh->droplets_drawn;
@@ -179,7 +195,7 @@ void Conventional_BuildQuads(const World<R>& w, const float right[3], const floa
   const float n[3] = {right[1] * up[2] - right[2] * up[1], right[2] * up[0] - right[0] * up[2],
                       right[0] * up[1] - right[1] * up[0]};
   const Pool<Grain<R>>& grains = w.grains();
-  for (uint16_t s = 1; s <= grains.capacity(); ++s) {
+  for (uint16_t s = 1; s <= grains.last(); ++s) {
     if (!grains.AliveAt(s)) continue;
     const uint32_t base = mesh->vertex_count;
     if (base + 4 > mesh->vertex_capacity || base + 4 > 65536 ||
@@ -238,15 +254,21 @@ R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length
   // Without any length the piece is one or two cones of height r: r^3 = 3 V / (caps pi).
   // The one-cone radius bounds r for very short pieces (and keeps r^2 = V / (pi l) from
   // overflowing).
-  const R bound = Cbrt(v * FromInt<R>(3) / pi);
+  const R x = v * FromInt<R>(3) / pi;
   const R base = length + cone_length / FromInt<R>(3);
+  // The bound's tests below are monotone in it, and the lengths only grow (l >= base): when
+  // the first passes with a lower bound of the cube root, every one passes with the root
+  // itself, which is then not needed (the same bits, without the cube root's divisions).
+  const R low = CbrtFloor(x);
+  const bool long_piece = SatMul(SatMul(pi, base), low * low) > v;
+  const R bound = long_piece ? R() : Cbrt(x);
   R r = bound;
-  if (SatMul(SatMul(pi, base), bound * bound) > v) r = Sqrt(v / SatMul(pi, base));
+  if (long_piece || SatMul(SatMul(pi, base), bound * bound) > v) r = Sqrt(v / SatMul(pi, base));
   if (round_caps > 0) {
     // Two fixed-point steps of r = sqrt(V / (pi (base + caps r / 3))) from the bound.
     for (int i = 0; i < 2; ++i) {
       const R l = base + r * FromInt<R>(round_caps) / FromInt<R>(3);
-      if (SatMul(SatMul(pi, l), bound * bound) > v) r = Sqrt(v / SatMul(pi, l));
+      if (long_piece || SatMul(SatMul(pi, l), bound * bound) > v) r = Sqrt(v / SatMul(pi, l));
     }
   }
   r = r * unit;
@@ -281,15 +303,25 @@ R World<R>::TubeRadius(uint16_t slot) const {
 
 template <class R>
 R World<R>::DropletRadius(uint16_t slot) const {
-  // A pure function of the droplet's volume, and a splash's droplets share one (the
-  // droplet volume w): the last answer is kept (not state: it is not hashed).
+  // A pure function of the droplet's volume, and a splash's droplets hold one of two (the
+  // share of its volume, or one µL more): the last two answers are kept (not state: they
+  // are not hashed).
   const int32_t ul = droplets_.At(slot).volume_ul;
-  if (ul != droplet_radius_ul_ || !(droplet_radius_min_ == params_.min_radius)) {
-    droplet_radius_ = Envelope_TubeRadius(ul, R(), 2, R(), params_.min_radius);
-    droplet_radius_ul_ = ul;
+  if (!(droplet_radius_min_ == params_.min_radius)) {
+    droplet_radius_ul_[0] = droplet_radius_ul_[1] = -1;
     droplet_radius_min_ = params_.min_radius;
   }
-  return droplet_radius_;
+  if (ul == droplet_radius_ul_[0]) return droplet_radius_[0];
+  if (ul != droplet_radius_ul_[1]) {
+    droplet_radius_ul_[1] = ul;
+    droplet_radius_[1] = Envelope_TubeRadius(ul, R(), 2, R(), params_.min_radius);
+  }
+  // The newest answer first.
+  const int32_t u = droplet_radius_ul_[0];
+  const R r = droplet_radius_[0];
+  droplet_radius_ul_[0] = droplet_radius_ul_[1], droplet_radius_[0] = droplet_radius_[1];
+  droplet_radius_ul_[1] = u, droplet_radius_[1] = r;
+  return droplet_radius_[0];
 }
 
 template <class R>

@@ -2,7 +2,8 @@
 //
 // models: each scene runs as four variants: key particles without splashes (the scene's
 // `splash` feature removed), key particles with splashes, and the conventional model at
-// N = 10 and N = 40 particles per mL. A step's cost is the core step plus building what a
+// N = 10 and N = 40 particles per mL; then (after the no-liquid baseline) key particles with
+// splashes as groups (`groups`, thesis 3.5.1). A step's cost is the core step plus building what a
 // frame draws from it (Envelope_BuildMesh with held fronts, or Conventional_BuildQuads) into
 // static buffers. The conventional model's particle pool is sized to what the run needs
 // (its peak in an untimed run with a large pool, plus an eighth): it never degrades (which
@@ -16,13 +17,15 @@
 #include <cmath>
 #include <cstring>
 
+#include "shizuku/splash_groups.h"
+
 namespace shizuku {
 namespace bench {
 namespace {
 
 struct Variant {
   const char* name;
-  bool splash;
+  int splash;  ///< 0: none; 1: per droplet; 2: as groups (the scene's `groups`)
   ModelKind model;
   int per_ml;
   bool default_pool;  ///< conventional: keep World_DefaultCapacity's pool (else sized to the run)
@@ -35,16 +38,21 @@ constexpr Variant kVariants[] = {
     {"conv-40", false, ModelKind::kConventional, 40, false, false},
     {"conv-40 default pool", false, ModelKind::kConventional, 40, true, false},
     {"no liquid (baseline)", false, ModelKind::kKey, 0, true, true},
+    {"key+groups", 2, ModelKind::kKey, 0, true, false},
 };
 constexpr int kBaseline = 5;
 constexpr int kVariantCount = static_cast<int>(sizeof kVariants / sizeof kVariants[0]);
 constexpr int kReference = 1;  // key+splash: the scene as written
+constexpr int kGroups = 6;     // key+groups
 
 /// One run of a scene: per-step times and what the world did.
 struct Run {
   std::vector<double> total_us, core_us, mesh_us;
   int peak_elements = 0;
   double mean_elements = 0;
+  /// Per step (the outcome run's), after the step; droplets in the air count a group's each,
+  /// slots are the droplet pool's in use (droplets, or groups).
+  std::vector<int> elements, droplets, slots;
   std::vector<int64_t> place_ul;  ///< each container, then the ground (+ anything in the air)
   int64_t max_ledger_error = 0;
   DegradeCounters degrade{};
@@ -84,6 +92,11 @@ Run RunScene(const SceneDesc& desc, const WorldCapacity* capacity, bool timed) {
         Elements(w.model(), w.particles().count(), w.droplets().count(), w.grains().count());
     r.peak_elements = std::max(r.peak_elements, e);
     elements_sum += e;
+    if (!timed) {
+      r.elements.push_back(e);
+      r.droplets.push_back(SplashGroups_DropletsInFlight(w));
+      r.slots.push_back(w.droplets().count());
+    }
     const int64_t err = w.Ledger().error_ul;
     r.max_ledger_error = std::max(r.max_ledger_error, err < 0 ? -err : err);
   }
@@ -130,11 +143,9 @@ void ModelsOf(const Options& o, Report* report) {
         for (int i = 0; i < d.source_count; ++i) d.sources[i].rate.e6 = 0;
         for (int i = 0; i < d.container_count; ++i) d.containers[i].volume_ul = 0;
       }
-      if (kVariants[v].splash) {
-        d.features |= kFeatureSplash;
-      } else {
-        d.features &= ~static_cast<uint32_t>(kFeatureSplash);
-      }
+      d.features &= ~static_cast<uint32_t>(kFeatureSplash | kFeatureSplashGroups);
+      if (kVariants[v].splash > 0) d.features |= kFeatureSplash;
+      if (kVariants[v].splash == 2) d.features |= kFeatureSplashGroups;
       res[v].capacity = World_DefaultCapacity(d);
       res[v].default_grains = res[v].capacity.grains;
       if (d.model == ModelKind::kConventional && !kVariants[v].default_pool) {
@@ -264,6 +275,57 @@ void ModelsOf(const Options& o, Report* report) {
         "key %.2f us, key+splash %.2f us, conv-40 %.2f us: conv-40 / key %.1fx, "
         "conv-40 / key+splash %.1fx\n",
         above(0), above(1), above(3), above(3) / above(0), above(3) / above(1));
+    // The steps while liquid falls (either model has some in the air after the step): a lab
+    // step's median has none, and then both models cost the same fixed part.
+    std::vector<double> falling[kVariantCount];
+    for (size_t k = 0; k < res[1].profile.size(); ++k) {
+      if (res[1].outcome.elements[k] == 0 && res[3].outcome.elements[k] == 0) continue;
+      for (int v = 0; v < kVariantCount; ++v) falling[v].push_back(res[v].profile[k]);
+    }
+    if (!falling[1].empty()) {
+      std::printf(
+          "While liquid falls (%zu of %zu steps; median): key %.2f us, key+splash %.2f us, "
+          "conv-40 %.2f us: conv-40 / key %.1fx, conv-40 / key+splash %.1fx\n",
+          falling[1].size(), res[1].profile.size(), Median(falling[0]), Median(falling[1]),
+          Median(falling[3]), Median(falling[3]) / Median(falling[0]),
+          Median(falling[3]) / Median(falling[1]));
+    }
+    // What a droplet costs: the key+splash step minus the key step, over the droplet-steps;
+    // the same for key+groups (a group's droplets each), and the groups' own steps.
+    auto droplet_cost = [&](int v, double* droplet_steps, double* slot_steps) {
+      double extra_us = 0;
+      *droplet_steps = *slot_steps = 0;
+      for (size_t k = 0; k < res[v].profile.size() && k < res[0].profile.size(); ++k) {
+        extra_us += res[v].profile[k] - res[0].profile[k];
+        *droplet_steps += res[v].outcome.droplets[k];
+        *slot_steps += res[v].outcome.slots[k];
+      }
+      return *droplet_steps > 0 ? extra_us * 1000.0 / *droplet_steps : 0.0;
+    };
+    double droplet_steps = 0, group_droplet_steps = 0, unused = 0, group_steps = 0;
+    const double per_droplet_ns = droplet_cost(1, &droplet_steps, &unused);
+    const double per_group_droplet_ns = droplet_cost(kGroups, &group_droplet_steps, &group_steps);
+    if (droplet_steps > 0) {
+      std::printf(
+          "Splashes: %.0f ns per droplet per step (key+splash minus key, summed over the run, "
+          "over %.0f droplet-steps: the step, its corner tests and its mesh); a conventional "
+          "particle %.0f ns (conv-40's step minus the baseline's, over its particle-steps)\n",
+          per_droplet_ns, droplet_steps, [&] {
+            double us = 0, n = 0;
+            for (size_t k = 0; k < res[3].profile.size(); ++k) {
+              us += res[3].profile[k] - res[kBaseline].profile[k];
+              n += res[3].outcome.elements[k];
+            }
+            return n > 0 ? us * 1000.0 / n : 0.0;
+          }());
+      std::printf(
+          "Splashes as groups: %.0f ns per droplet per step (key+groups minus key, over %.0f "
+          "droplet-steps in %.0f group-steps); key+groups / key+splash %.2fx (median step), "
+          "per droplet %.2fx\n",
+          per_group_droplet_ns, group_droplet_steps, group_steps,
+          res[kGroups].median / res[kReference].median,
+          per_droplet_ns > 0 ? per_group_droplet_ns / per_droplet_ns : 0.0);
+    }
     if (std::strcmp(scene, "lab") == 0) {
       const double m = res[1].median;
       report->targets.push_back(
@@ -308,7 +370,7 @@ WorldCapacity Scaled(WorldCapacity c, const Profile& p) {
     const int v = n * p.num / p.den;
     return static_cast<uint16_t>(std::max(1, std::min(v, 65000)));
   };
-  return {s(c.particles), s(c.segments), s(c.droplets), s(c.grains)};
+  return {s(c.particles), s(c.segments), s(c.droplets), s(c.grains), c.groups};
 }
 
 struct MemoryRow {
