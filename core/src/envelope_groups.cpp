@@ -25,8 +25,11 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
                              MeshSources* sources) {
   const SplashGroup<R>* g = w.splash_group(slot);
   if (g == nullptr) return false;
+  const int corners = w.params().corners;
+  const uint16_t absorbed = w.droplets().At(slot).absorbed;
+  auto flies = [&](int k) { return ((absorbed >> SplashGroup_Corner(*g, k, corners)) & 1u) == 0; };
   int flying = 0;
-  for (int k = 0; k < g->count; ++k) flying += SplashGroup_DropletFlies(w, slot, k) ? 1 : 0;
+  for (int k = 0; k < g->count; ++k) flying += flies(k) ? 1 : 0;
   const uint32_t nv = 6u * static_cast<uint32_t>(flying), ni = 24u * static_cast<uint32_t>(flying);
   const uint32_t base = mesh->vertex_count;
   if (base + nv > mesh->vertex_capacity || base + nv > 65536 ||
@@ -39,13 +42,29 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
   const float a = AsFloat(Cbrt(FromRatio<R>(3 * static_cast<int64_t>(share), 4000)));
   static constexpr float kAxes[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                         {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  // Where SplashGroup_Droplet places each droplet, in float (the mesh's own floats): the
+  // group's spread and record once, then per droplet its offset from its seeds.
+  const KeyParticle<R>& p = w.droplets().At(slot);
+  const float spread = AsFloat(SplashGroup_Spread(*g, p.age, w.step_hz()));
+  const float px = AsFloat(p.position.x), py = AsFloat(p.position.y), pz = AsFloat(p.position.z);
+  const float long_r = AsFloat(g->long_radius) * spread,
+              short_r = AsFloat(g->short_radius) * spread;
+  const float ax = AsFloat(g->axis_x), az = AsFloat(g->axis_z);
+  const float rise = AsFloat(g->height) * 0.9f * spread;
+  const float unit = 1.0f / 16777216.0f;  // 2^-24
   MeshVertex* v = mesh->vertices + base;
   uint16_t* idx = mesh->indices + mesh->index_count;
   uint32_t at = base;
   for (int k = 0; k < g->count; ++k) {
-    if (!SplashGroup_DropletFlies(w, slot, k)) continue;
-    const Vec3<R> c = SplashGroup_Droplet(w, slot, k);
-    const float cx = AsFloat(c.x), cy = AsFloat(c.y), cz = AsFloat(c.z);
+    if (!flies(k)) continue;
+    const float radial =
+        __builtin_sqrtf(static_cast<float>(SplashGroup_Random(g->seed, k, 0) >> 8) * unit);
+    const Angle turn = SplashGroup_Angle(*g, k);
+    const float up = static_cast<float>(SplashGroup_Random(g->seed, k, 2) >> 8) * unit;
+    const float along = long_r * radial * Cos<float>(turn),
+                across = short_r * radial * Sin<float>(turn);
+    const float cx = px + ax * along - az * across, cy = py + rise * (up - 0.5f),
+                cz = pz + az * along + ax * across;
     for (int e = 0; e < 6; ++e, ++v) {
       v->position[0] = cx + a * kAxes[e][0];
       v->position[1] = cy + a * kAxes[e][1];
@@ -57,7 +76,7 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
     for (int o = 0; o < 8; ++o) {
       const uint32_t x = at + ((o & 1) != 0 ? 1u : 0u), y = at + 2u + ((o & 2) != 0 ? 1u : 0u),
                      z = at + 4u + ((o & 4) != 0 ? 1u : 0u);
-      const bool even = __builtin_popcount(static_cast<unsigned>(o)) % 2 == 0;
+      const bool even = (((o & 1) + ((o >> 1) & 1) + ((o >> 2) & 1)) & 1) == 0;
       *idx++ = static_cast<uint16_t>(x);
       *idx++ = static_cast<uint16_t>(even ? y : z);
       *idx++ = static_cast<uint16_t>(even ? z : y);
