@@ -349,7 +349,10 @@ void ModelsOf(const Options& o, Report* report) {
       report->targets.push_back(
           {std::string(scene) + ": conventional N=40 / " + what + ", step + mesh (" +
                RealName<R>() + ")",
-           ">= 10x", Fmt("%.1fx median, %.1fx mean", ratio, conv40_mean / res[v].mean),
+           ">= 10x",
+           Fmt("%.1fx median, %.1fx mean, %.1fx while liquid falls", ratio,
+               conv40_mean / res[v].mean,
+               falling[v].empty() ? 0.0 : Median(falling[3]) / Median(falling[v])),
            ratio >= 10.0,
            Fmt("delivered volumes differ by at most %.2f %% of the liquid (%.1f mL); "
                "falling liquid alone (above the no-liquid baseline) %.1fx; with the "
@@ -360,6 +363,19 @@ void ModelsOf(const Options& o, Report* report) {
     };
     ratio_target(0, "key particles");
     ratio_target(1, "key particles + splashes");
+    ratio_target(6, "key particles + splashes as groups");
+    if (std::strcmp(scene, "lab") == 0) {
+      for (int v : {1, 6}) {
+        const double q = res[v].p99 / res[v].median;
+        report->targets.push_back(
+            {std::string("lab: ") + kVariants[v].name + " step p99 / median (" + RealName<R>() +
+                 ")",
+             "<= 5x", Fmt("%.1fx (p99 %.1f us, median %.2f us)", q, res[v].p99, res[v].median),
+             q <= 5.0,
+             q <= 5.0 ? ""
+                      : Fmt("missed by %.1fx: the steps while a splash's droplets fly", q / 5.0)});
+      }
+    }
   }
 }
 
