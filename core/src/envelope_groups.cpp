@@ -27,15 +27,24 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
   if (g == nullptr) return false;
   const int corners = w.params().corners;
   const uint16_t absorbed = w.droplets().At(slot).absorbed;
-  auto flies = [&](int k) { return ((absorbed >> SplashGroup_Corner(*g, k, corners)) & 1u) == 0; };
-  int flying = 0;
-  for (int k = 0; k < g->count; ++k) flying += flies(k) ? 1 : 0;
-  const uint32_t nv = 6u * static_cast<uint32_t>(flying), ni = 24u * static_cast<uint32_t>(flying);
+  // Droplet k flies while its ring corner (from its angle) has not landed.
+  auto corner_of = [corners](Angle turn) { return SplashGroup_CornerAt(turn, corners); };
+  // Room for every droplet of the group (the common case: one pass), else for those flying.
+  uint32_t room = static_cast<uint32_t>(g->count);
   const uint32_t base = mesh->vertex_count;
-  if (base + nv > mesh->vertex_capacity || base + nv > 65536 ||
-      mesh->index_count + ni > mesh->index_capacity) {
-    ++mesh->segments_dropped;
-    return true;
+  auto fits = [&](uint32_t n) {
+    return base + 6u * n <= mesh->vertex_capacity && base + 6u * n <= 65536 &&
+           mesh->index_count + 24u * n <= mesh->index_capacity;
+  };
+  if (!fits(room)) {
+    room = 0;
+    for (int k = 0; k < g->count; ++k) {
+      room += ((absorbed >> corner_of(SplashGroup_Angle(*g, k))) & 1u) == 0 ? 1u : 0u;
+    }
+    if (!fits(room)) {
+      ++mesh->segments_dropped;
+      return true;
+    }
   }
   // The octahedron holds a droplet's share: (4/3) a^3 = V.
   const int32_t share = g->launch_ul / (g->count > 0 ? g->count : 1);
@@ -56,10 +65,10 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
   uint16_t* idx = mesh->indices + mesh->index_count;
   uint32_t at = base;
   for (int k = 0; k < g->count; ++k) {
-    if (!flies(k)) continue;
+    const Angle turn = SplashGroup_Angle(*g, k);
+    if (((absorbed >> corner_of(turn)) & 1u) != 0) continue;
     const float radial =
         __builtin_sqrtf(static_cast<float>(SplashGroup_Random(g->seed, k, 0) >> 8) * unit);
-    const Angle turn = SplashGroup_Angle(*g, k);
     const float up = static_cast<float>(SplashGroup_Random(g->seed, k, 2) >> 8) * unit;
     const float along = long_r * radial * Cos<float>(turn),
                 across = short_r * radial * Sin<float>(turn);
@@ -83,12 +92,13 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
     }
     at += 6;
   }
+  const uint32_t nv = at - base, flying = nv / 6u;
   if (sources != nullptr && sources->slot != nullptr) {
     for (uint32_t k = base; k < base + nv; ++k) sources->slot[k] = slot;
   }
   mesh->vertex_count = base + nv;
-  mesh->index_count += ni;
-  mesh->droplets_drawn += static_cast<uint32_t>(flying);
+  mesh->index_count += 24u * flying;
+  mesh->droplets_drawn += flying;
   return true;
 }
 

@@ -56,11 +56,14 @@ Angle SplashGroup_Angle(const SplashGroup<R>& g, int k) {
 
 /// The corner (0..corners-1) of the group's ring nearest droplet k's angle: the droplet is
 /// drawn while that corner has not landed.
-template <class R>
-int SplashGroup_Corner(const SplashGroup<R>& g, int k, int corners) {
-  const uint64_t t = SplashGroup_Angle(g, k).turn;
+inline int SplashGroup_CornerAt(Angle turn, int corners) {
+  const uint64_t t = turn.turn;
   return static_cast<int>(((t * static_cast<uint64_t>(corners) + (1ull << 31)) >> 32) %
                           static_cast<uint64_t>(corners));
+}
+template <class R>
+int SplashGroup_Corner(const SplashGroup<R>& g, int k, int corners) {
+  return SplashGroup_CornerAt(SplashGroup_Angle(g, k), corners);
 }
 
 /// Droplet k's offset from the group's centre at launch, cm: as a per-droplet splash places
