@@ -42,12 +42,6 @@ inline float MulDiv(float a, float b, float c) {
 inline double MulDiv(double a, double b, double c) {
   return c != 0.0 ? a * b / c : 0.0;
 }
-inline float SatAdd(float a, float b) {
-  return a + b;
-}
-inline double SatAdd(double a, double b) {
-  return a + b;
-}
 inline float SatDiv(float a, float b) {
   return b != 0.0f ? a / b : 0.0f;
 }
@@ -113,9 +107,6 @@ inline Fixed MulDiv(Fixed a, Fixed b, Fixed c) {
   if (c.raw() == 0) return Fixed();
   const int64_t p = int64_t{a.raw()} * b.raw();  // Q32, |p| <= 2^62
   return Fixed::Saturate(Fixed::DivRound(p, c.raw()));
-}
-inline Fixed SatAdd(Fixed a, Fixed b) {
-  return Fixed_SatAdd(a, b);
 }
 inline Fixed SatDiv(Fixed a, Fixed b) {
   return b.raw() == 0 ? Fixed() : Fixed_SatDiv(a, b);

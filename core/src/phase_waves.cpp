@@ -255,7 +255,7 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
   const R down = Min(Max(R(), -velocity.y), FromInt<R>(kMaxSpeedCmS));
   const R column = f->cell * f->cell * deep;
   const R volume = FromMicrolitres<R>(ul);
-  const R speed = down * (volume / (volume + column)) * w.params_.impact_factor *
+  const R speed = down * (volume / SatAdd(volume, column)) * w.params_.impact_factor *
                   Min(FromInt<R>(1), f->depth / f->cell);
   const R kick = speed * w.dt_ / FromInt<R>(f->substeps) / FromInt<R>(4);
   // Shared among the four cells round the landing point by their bilinear weights, so that

@@ -88,6 +88,16 @@ constexpr Fixed Huge<Fixed>() {
   return Fixed::Max();
 }
 
+/// a + b, saturated for Fixed (the plain sum for float and double).
+template <class R>
+constexpr R SatAdd(R a, R b) {
+  return a + b;
+}
+template <>
+constexpr Fixed SatAdd<Fixed>(Fixed a, Fixed b) {
+  return Fixed_SatAdd(a, b);
+}
+
 /// a * b, saturated for Fixed (the plain product for float and double).
 template <class R>
 constexpr R SatMul(R a, R b) {

@@ -21,11 +21,7 @@ namespace shizuku {
 /// a + b, saturating in Q16.16 (plain for float and double).
 template <class R>
 R SplashGroup_Add(R a, R b) {
-  return a + b;
-}
-template <>
-inline Fixed SplashGroup_Add<Fixed>(Fixed a, Fixed b) {
-  return Fixed_SatAdd(a, b);
+  return SatAdd(a, b);
 }
 
 /// Where in the ring's radius its corners sit, as a fraction of the spread: half of a
