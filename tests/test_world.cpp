@@ -141,6 +141,51 @@ TYPED_TEST(WorldTest, SameSceneGivesTheSameHashAndADifferentStateADifferentOne) 
   EXPECT_NE(a.StateHash(), h);
 }
 
+// A clock that counts its readings: each phase run is charged exactly one tick.
+uint64_t CountingClock(void* context) {
+  return ++*static_cast<uint64_t*>(context);
+}
+
+TYPED_TEST(WorldTest, PhaseClockChargesEachPhaseRunAndChangesNothing) {
+  using R = TypeParam;
+  static SceneDesc desc;
+  SceneStatus status{};
+  ASSERT_TRUE(Scene_LoadBuiltin("lab", &desc, &status));  // key particles, splash, waves, color
+  static World<R> a, b;
+  static unsigned char buffer_b[1 << 18];
+  ASSERT_EQ(a.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
+  ASSERT_EQ(b.Init(desc, buffer_b, sizeof buffer_b), WorldError::kOk);
+  uint64_t readings = 0;
+  PhaseClock clock;
+  clock.now = CountingClock;
+  clock.context = &readings;
+  const int steps = 200;
+  for (int s = 0; s < steps; ++s) {
+    a.Step(&clock);
+    b.Step();
+    ASSERT_EQ(a.StateHash(), b.StateHash()) << "step " << s;
+  }
+  uint64_t sum = 0;
+  for (int i = 0; i < kStepPhaseCount; ++i) {
+    const StepPhase p = static_cast<StepPhase>(i);
+    sum += clock.ticks[i];
+    // lab has no conventional particles, no concave vessel, no chemistry, no shedding.
+    const bool absent = p == StepPhase::kMoveGrains || p == StepPhase::kConvertGrains ||
+                        p == StepPhase::kFlows || p == StepPhase::kChemistry ||
+                        p == StepPhase::kShed;
+    EXPECT_EQ(clock.ticks[i], absent ? 0u : static_cast<uint64_t>(steps)) << StepPhase_Name(p);
+  }
+  EXPECT_EQ(clock.laps, readings);
+  EXPECT_EQ(sum, readings - steps);  // the first reading of each step starts its first phase
+  EXPECT_TRUE(StepPhase_IsFalling(StepPhase::kConvert));
+  EXPECT_TRUE(StepPhase_IsFalling(StepPhase::kConvertGrains));
+  EXPECT_FALSE(StepPhase_IsFalling(StepPhase::kWaves));
+  EXPECT_STREQ(StepPhase_Name(StepPhase::kLandDroplets), "land droplets");
+  EXPECT_STREQ(StepPhase_Name(StepPhase::kCount), "?");
+  a.Step(nullptr);  // no clock: nothing is read
+  EXPECT_EQ(clock.laps, readings);
+}
+
 TYPED_TEST(WorldTest, BufferTooSmallIsAnErrorNotACrash) {
   using R = TypeParam;
   static SceneDesc desc;

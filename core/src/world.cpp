@@ -361,45 +361,118 @@ void World<R>::SetParams(const ModelParams<R>& p) {
   ring_scale_ = Sqrt(Lit<R>(3.14159265358979323846) / area_factor);
 }
 
+namespace {
+
+// Reads the caller's clock after a phase and charges the time since the last reading to it.
+class PhaseLap {
+ public:
+  explicit PhaseLap(PhaseClock* clock) : clock_(clock) {
+    if (clock_ != nullptr && clock_->now != nullptr) {
+      mark_ = clock_->now(clock_->context);
+      ++clock_->laps;
+    } else {
+      clock_ = nullptr;
+    }
+  }
+  void operator()(StepPhase p) {
+    if (clock_ == nullptr) return;
+    const uint64_t t = clock_->now(clock_->context);
+    clock_->ticks[static_cast<int>(p)] += t - mark_;
+    ++clock_->laps;
+    mark_ = t;
+  }
+
+ private:
+  PhaseClock* clock_;
+  uint64_t mark_ = 0;
+};
+
+}  // namespace
+
+const char* StepPhase_Name(StepPhase p) {
+  static constexpr const char* kNames[kStepPhaseCount] = {
+      "tracks",  "containers",    "scoop",          "move",  "move grains", "emit sources",
+      "convert", "land droplets", "convert grains", "stir",  "waves",       "dyes",
+      "flows",   "emit overflow", "shed",           "split", "chemistry"};
+  const int i = static_cast<int>(p);
+  return i >= 0 && i < kStepPhaseCount ? kNames[i] : "?";
+}
+
+bool StepPhase_IsFalling(StepPhase p) {
+  switch (p) {
+    case StepPhase::kMove:
+    case StepPhase::kMoveGrains:
+    case StepPhase::kEmitSources:
+    case StepPhase::kConvert:
+    case StepPhase::kLandDroplets:
+    case StepPhase::kConvertGrains:
+    case StepPhase::kEmitOverflow:
+    case StepPhase::kShed:
+    case StepPhase::kSplit:
+      return true;
+    default:
+      return false;
+  }
+}
+
 template <class R>
-void World<R>::Step() {
+void World<R>::Step(PhaseClock* clock) {
   using Phase = WorldPhases<R>;
+  using P = StepPhase;
+  PhaseLap lap(clock);
   // A source is open for the step [t, t + dt) when t lies in one of its intervals, so an
   // interval of length L at rate q emits exactly q L; poses are those at the step's end.
   const int64_t t = Phase::ScriptTime(*this);
   ++steps_;
-  Phase::Tracks(*this);      // containers take their pose: pending input, else their track
+  Phase::Tracks(*this);  // containers take their pose: pending input, else their track
+  lap(P::kTracks);
   Phase::Containers(*this);  // up, F, V_m and the level; dipping displaces (eq. 2.8-2.11)
-  Phase::Scoop(*this);       // a dipped container fills through its rim (Torricelli)
-  Phase::Move(*this);        // key particles and droplets fly (Verlet, eq. 2.1)
+  lap(P::kContainers);
+  Phase::Scoop(*this);  // a dipped container fills through its rim (Torricelli)
+  lap(P::kScoop);
+  Phase::Move(*this);  // key particles and droplets fly (Verlet, eq. 2.1)
+  lap(P::kMove);
   if (model_ == ModelKind::kConventional) {
     Phase::MoveGrains(*this);  // conventional: particles fly with a random spread (§9)
+    lap(P::kMoveGrains);
   }
   Phase::EmitSources(*this, t);  // taps emit an exact share of their rate (creation rule 3.1)
-  Phase::Convert(*this);         // corners reaching a surface convert (a/A, eq. 3.3); first
-                                 // contacts splash (phase_splash.cpp, MODEL.md §10)
-  Phase::LandDroplets(*this);    // splash droplets land by the same rule, never splashing again
+  lap(P::kEmitSources);
+  Phase::Convert(*this);  // corners reaching a surface convert (a/A, eq. 3.3); first
+                          // contacts splash (phase_splash.cpp, MODEL.md §10)
+  lap(P::kConvert);
+  Phase::LandDroplets(*this);  // splash droplets land by the same rule, never splashing again
+  lap(P::kLandDroplets);
   if (model_ == ModelKind::kConventional) {
     Phase::ConvertGrains(*this);  // conventional: a particle reaching a surface converts whole
+    lap(P::kConvertGrains);
   }
   if (containers_ != nullptr && container_count_ > 0 && containers_[0].surface != nullptr) {
-    Phase::Stir(*this);   // rods and dipped containers crossing a surface: waves, the vortex
+    Phase::Stir(*this);  // rods and dipped containers crossing a surface: waves, the vortex
+    lap(P::kStir);
     Phase::Waves(*this);  // the surfaces' height fields step (waves.h); crests over a rim
+    lap(P::kWaves);
   }
   if (dyes_ != nullptr) {
     Phase::Dyes(*this);  // the dye grids: arrivals spread, the swirl, diffusion (dye_field.h)
+    lap(P::kDyes);
   }
   if (parts_count_ > 0) {
     Phase::Flows(*this);  // concave containers: liquid runs between their parts (parts.h)
+    lap(P::kFlows);
   }
   Phase::EmitOverflow(*this);  // over-full containers pour the excess at F (eq. 2.12-2.14),
                                // and crests their spill, after what landed this step
+  lap(P::kEmitOverflow);
   if (params_.stream_shed > R() && droplets_.capacity() > 0) {
     Phase::Shed(*this);  // where the stream breaks up or thins it throws droplets (§10)
+    lap(P::kShed);
   }
   Phase::Split(*this);  // stretched segments break up (capillary time, 3.2.3)
+  lap(P::kSplit);
   if (solutes_ != nullptr) {
     Phase::Chemistry(*this);  // the pH where the composition changed (charge balance)
+    lap(P::kChemistry);
   }
 }
 

@@ -51,6 +51,10 @@ constexpr Command kCommands[] = {
      "metaballs [--csv FILE] [--real fixed|float|double] [--quick]\n"
      "      marching cubes at 0.75/1/2 mm cells beside the envelope and the quads on lab,\n"
      "      heavy-pour: geometry us, triangles, enclosed volume over the liquid"},
+    {"phases", shizuku::bench::RunPhases,
+     "phases [--csv FILE] [--real fixed|float|double] [--rounds N] [--quick]\n"
+     "      where a step's time goes, phase by phase: key (alone, splashes, groups) and\n"
+     "      conventional N=40 on lab, heavy-pour; the falling liquid's own cost and ratios"},
     {"memory", shizuku::bench::RunMemory,
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
     {"all", shizuku::bench::RunAll,

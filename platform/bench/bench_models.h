@@ -49,6 +49,7 @@ int RunWaves(int argc, char** argv);
 int RunDyes(int argc, char** argv);
 int RunChemistry(int argc, char** argv);
 int RunParts(int argc, char** argv);
+int RunPhases(int argc, char** argv);
 int RunAll(int argc, char** argv);
 
 /// One of the targets with the measured value beside it.

@@ -209,6 +209,49 @@ struct WorldCapacity {
 };
 WorldCapacity World_DefaultCapacity(const SceneDesc& desc);
 
+/// The step's phases, in the order World::Step runs them (world.cpp; a phase a scene does
+/// not need is not run, and takes no time).
+enum class StepPhase : uint8_t {
+  kTracks,         ///< containers and rods take their pose
+  kContainers,     ///< up, F, V_m and the level; dipping
+  kScoop,          ///< a dipped container fills through its rim
+  kMove,           ///< key particles and droplets fly
+  kMoveGrains,     ///< conventional particles fly
+  kEmitSources,    ///< taps emit
+  kConvert,        ///< key particles' corners land, first contacts splash
+  kLandDroplets,   ///< droplets (or splash groups) land
+  kConvertGrains,  ///< conventional particles land
+  kStir,           ///< rods and dipped containers stir the surfaces
+  kWaves,          ///< the surfaces' height fields step
+  kDyes,           ///< the dye grids
+  kFlows,          ///< concave containers' inner flows
+  kEmitOverflow,   ///< over-full containers pour
+  kShed,           ///< the stream throws droplets
+  kSplit,          ///< stretched segments break up
+  kChemistry,      ///< the pH
+  kCount
+};
+constexpr int kStepPhaseCount = static_cast<int>(StepPhase::kCount);
+
+/// The phase's name, as the bench prints it ("move", "convert", ...).
+const char* StepPhase_Name(StepPhase p);
+
+/// Whether the phase is the falling liquid's own work (what is emitted, flies, lands,
+/// splashes, sheds and splits: the key-particle or the conventional model), rather than the
+/// containers' (poses, levels, scooping, stirring, waves, dyes, flows, the pH), which both
+/// models share.
+bool StepPhase_IsFalling(StepPhase p);
+
+/// A caller's clock for World::Step: `now(context)` returns a monotonic count (ns, cycles:
+/// the core does not care), and Step adds each phase's share to `ticks`. The core reads no
+/// clock of its own; without a clock the step costs the same as before.
+struct PhaseClock {
+  uint64_t (*now)(void* context) = nullptr;
+  void* context = nullptr;
+  uint64_t ticks[kStepPhaseCount] = {};  ///< summed over the steps timed, per StepPhase
+  uint64_t laps = 0;                     ///< readings taken (to subtract the clock's own cost)
+};
+
 template <class R>
 struct EnvelopeRing;
 template <class R>
@@ -227,8 +270,9 @@ class World {
   WorldError Init(const SceneDesc& desc, void* buffer, size_t bytes,
                   const WorldCapacity* capacity = nullptr);
 
-  /// Advances one fixed step of 1/step_hz seconds.
-  void Step();
+  /// Advances one fixed step of 1/step_hz seconds; with `clock`, adds each phase's time to
+  /// it (PhaseClock).
+  void Step(PhaseClock* clock = nullptr);
 
   /// Sets the model constants (before the first Step; Init sets the defaults).
   void SetParams(const ModelParams<R>& p);
