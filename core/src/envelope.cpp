@@ -302,26 +302,9 @@ R World<R>::TubeRadius(uint16_t slot) const {
 }
 
 template <class R>
-R World<R>::DropletRadius(uint16_t slot) const {
-  // A pure function of the droplet's volume, and a splash's droplets hold one of two (the
-  // share of its volume, or one µL more): the last two answers are kept (not state: they
-  // are not hashed).
-  const int32_t ul = droplets_.At(slot).volume_ul;
-  if (!(droplet_radius_min_ == params_.min_radius)) {
-    droplet_radius_ul_[0] = droplet_radius_ul_[1] = -1;
-    droplet_radius_min_ = params_.min_radius;
-  }
-  if (ul == droplet_radius_ul_[0]) return droplet_radius_[0];
-  if (ul != droplet_radius_ul_[1]) {
-    droplet_radius_ul_[1] = ul;
-    droplet_radius_[1] = Envelope_TubeRadius(ul, R(), 2, R(), params_.min_radius);
-  }
-  // The newest answer first.
-  const int32_t u = droplet_radius_ul_[0];
-  const R r = droplet_radius_[0];
-  droplet_radius_ul_[0] = droplet_radius_ul_[1], droplet_radius_[0] = droplet_radius_[1];
-  droplet_radius_ul_[1] = u, droplet_radius_[1] = r;
-  return droplet_radius_[0];
+void World<R>::FillDropletRadius(DropletRadiusCache* c, int32_t ul) {
+  c->ul = ul;
+  c->radius = Envelope_TubeRadius(ul, R(), 2, R(), R());  // DropletRadius applies min_radius
 }
 
 template <class R>
@@ -330,9 +313,9 @@ Vec3<R> World<R>::EmitterPoint(int e) const {
   return containers_[e - source_count_].outflow_world;
 }
 
-#define SHIZUKU_X(R)                                  \
-  template R World<R>::TubeRadius(uint16_t) const;    \
-  template R World<R>::DropletRadius(uint16_t) const; \
+#define SHIZUKU_X(R)                                                       \
+  template R World<R>::TubeRadius(uint16_t) const;                         \
+  template void World<R>::FillDropletRadius(DropletRadiusCache*, int32_t); \
   template Vec3<R> World<R>::EmitterPoint(int) const;
 SHIZUKU_X(Fixed)
 SHIZUKU_X(float)

@@ -143,7 +143,10 @@ size_t World<R>::BufferBytes(const SceneDesc& desc, const WorldCapacity* capacit
   }
   n += Pool<KeyParticle<R>>::BytesFor(cap.particles);
   n += Pool<Segment<R>>::BytesFor(cap.segments);
-  if (cap.droplets > 0) n += Pool<KeyParticle<R>>::BytesFor(cap.droplets);
+  if (cap.droplets > 0) {
+    n += Pool<KeyParticle<R>>::BytesFor(cap.droplets);
+    n += Arena::BytesFor<DropletRadiusCache>(size_t{cap.droplets} + 1u);  // slots 1..capacity
+  }
   if (cap.grains > 0) n += Pool<Grain<R>>::BytesFor(cap.grains);
   n += WorldPhases<R>::DyeBytes(desc, cap);     // with `color`
   n += WorldPhases<R>::SoluteBytes(desc, cap);  // with `chemistry`
@@ -318,6 +321,12 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
       (capacity_.droplets > 0 && !droplets_.Init(&arena_, capacity_.droplets)) ||
       (capacity_.grains > 0 && !grains_.Init(&arena_, capacity_.grains)) || !arena_.Ok()) {
     return WorldError::kBufferTooSmall;
+  }
+  if (capacity_.droplets > 0) {
+    const size_t slots = size_t{capacity_.droplets} + 1u;
+    droplet_radius_ = arena_.TakeArray<DropletRadiusCache>(slots);
+    if (droplet_radius_ == nullptr) return WorldError::kBufferTooSmall;
+    for (size_t i = 0; i < slots; ++i) droplet_radius_[i] = DropletRadiusCache{-1, R()};
   }
   if (!WorldPhases<R>::InitGroups(*this)) return WorldError::kBufferTooSmall;  // `groups`
   // The dyes (with `color`): more than kMaxDyes colours is a scene the reader refuses.

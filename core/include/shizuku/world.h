@@ -326,7 +326,14 @@ class World {
   const Pool<Grain<R>>& grains() const { return grains_; }
   ModelKind model() const { return model_; }
   /// Radius of a droplet's ring (a double cone holding its volume), cm.
-  R DropletRadius(uint16_t slot) const;
+  R DropletRadius(uint16_t slot) const {
+    // A pure function of the droplet's volume, kept per slot until the volume changes: a
+    // droplet's volume changes only when it lands, and it is looked at every step.
+    DropletRadiusCache& c = droplet_radius_[slot];
+    const int32_t ul = droplets_.At(slot).volume_ul;
+    if (c.ul != ul) FillDropletRadius(&c, ul);
+    return c.radius < params_.min_radius ? params_.min_radius : c.radius;
+  }
   /// The world position of an emitter's outflow point (taps first, then containers).
   Vec3<R> EmitterPoint(int emitter) const;
   /// Tube radius of a particle: r = sqrt(V / (pi l)), l half the distance to each
@@ -390,11 +397,14 @@ class World {
   int64_t droplets_ul_ = 0;
   int64_t droplets_created_ = 0;
   SplashGroup<R>* groups_ = nullptr;  ///< with `groups`: a record per droplet slot
-  // DropletRadius's last two answers (a cache of a pure function, not state): a splash's
-  // droplets hold one of two volumes.
-  mutable int32_t droplet_radius_ul_[2] = {-1, -1};
-  mutable R droplet_radius_[2] = {};
-  mutable R droplet_radius_min_{};
+  // DropletRadius's answers per droplet slot, for the volume it was computed at (a cache of a
+  // pure function, not state: it is not hashed). In the buffer, with the droplet pool.
+  struct DropletRadiusCache {
+    int32_t ul;  ///< the volume `radius` is for; -1: none yet
+    R radius;    ///< without min_radius (DropletRadius applies it)
+  };
+  mutable DropletRadiusCache* droplet_radius_ = nullptr;
+  static void FillDropletRadius(DropletRadiusCache* c, int32_t ul);
   Emitter* emitters_ = nullptr;  // source_count_ taps, then container_count_ containers
   R ring_cos_[kMaxRingCorners] = {};
   R ring_sin_[kMaxRingCorners] = {};
