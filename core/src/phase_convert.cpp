@@ -70,7 +70,7 @@ R WorldPhases<R>::SurfaceHeight(const W& w, Place target) {
 // `self` is the particle's place (a key particle or a droplet).
 template <class R>
 Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring,
-                                    bool first_of_segment, int decide) {
+                                    bool first_of_segment, const CornerHint& hint) {
   KeyParticle<R>& p =
       self.kind == PlaceKind::kDroplet ? w.droplets_.At(self.index) : w.particles_.At(self.index);
   const int corners = w.params_.corners;
@@ -108,27 +108,36 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   int impact_at = -1;  // the container this step's impact is into, and its µL so far
   int64_t impact_ul = 0;
   // With a container to decide by: its index, and whether a corner may lie above its rim's
-  // plane (then that corner's height in the container's frame is looked at first).
-  const bool by_rim = decide >= kRimCheck;
-  const int by = by_rim ? decide - kRimCheck : decide;
+  // plane or below its bottom (then that corner's height in the container's frame is looked
+  // at first).
+  const int by = hint.container;
+  const bool by_height = by >= 0 && (hint.rim || hint.bottom);
   const R liquid_top = by >= 0 ? SurfaceHeight(w, Place::Container(by)) : R();
   for (int k = 0; k < corners; ++k) {
     if ((p.absorbed >> k) & 1u) continue;
     const Vec3<R> corner =
         ring.center + (ring.ref * w.ring_cos_[k] + ring.side * w.ring_sin_[k]) * ring.radius;
-    int mode = by_rim ? by : decide;
-    if (by_rim) {
-      // Well below the plane it is inside; well above, outside and not through it (the rule
-      // looks no further); within the margin of rounding, the whole rule decides.
+    int mode = by;
+    bool through = false;
+    if (by_height) {
+      // Well below the rim's plane and above the bottom it is inside; well above the plane,
+      // outside and not through it (the rule looks no further); well below the bottom, it
+      // went through it if the ring was inside a step ago; within the margin of rounding of
+      // either, the whole rule decides.
       const ContainerState<R>& c = w.containers_[by];
       const R qy = c.rotation.TransposeMul(corner - c.pose.position).y;
       const R margin = Lit<R>(0.01);
-      if (!(qy < c.half_height - margin)) {
+      if (hint.rim && !(qy < c.half_height - margin)) {
         mode = qy > c.half_height + margin ? kNoContainer : kTestCorners;
+      } else if (hint.bottom && !(qy > hint.bottom_y + margin)) {
+        through = hint.was_inside && qy < hint.bottom_y - margin;
+        mode = kTestCorners;
       }
     }
     Place target;
-    if (mode == kTestCorners) {
+    if (through) {
+      target = Place::Container(by);  // the wall rule (TargetAt)
+    } else if (mode == kTestCorners) {
       target = TargetAt(w, corner, corner - motion, p.origin, p.flags);
     } else if (mode >= 0 && !(corner.y > liquid_top)) {
       target = Place::Container(mode);
@@ -202,7 +211,7 @@ void WorldPhases<R>::Convert(W& w) {
   template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                             \
   template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                             \
   template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool,  \
-                                               int);                                            \
+                                               const typename WorldPhases<R>::CornerHint&);     \
   template void WorldPhases<R>::Convert(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

@@ -179,13 +179,25 @@ struct WorldPhases {
                         uint8_t flags);
   /// Converts the corners of one ring; returns the place of its first contact if that
   /// happened now, else nowhere (phase_convert.cpp).
-  // `decide`: kTestCorners, or what the caller knows of every corner (phase_splash.cpp's
-  // NearOf): kNoContainer can take one; or (a container's index) each lies inside that
-  // container's inner shape and no other container can take it, so its level decides; or
-  // (the index + kRimCheck) so, where it lies below the rim's plane.
-  static constexpr int kTestCorners = -1, kNoContainer = -2, kRimCheck = 64;
+  static constexpr int kTestCorners = -1, kNoContainer = -2;
+  /// What the caller knows of a ring's corners (phase_splash.cpp's NearOf), so that
+  /// AbsorbCorners tests as few of them as it can; its results are the rule's exactly.
+  struct CornerHint {
+    /// kTestCorners: nothing, every corner goes through TargetAt; kNoContainer: no container
+    /// can take one (the ground's rule is left); else the one container that can: a corner
+    /// inside its inner shape lands when it is at or below its liquid's surface.
+    int container = kTestCorners;
+    /// The ring may reach above the plane of that container's rim (`rim`) or below its inner
+    /// bottom (`bottom`, at `bottom_y` cm in its frame): then a corner's height in its frame
+    /// is looked at first, and within a margin of either TargetAt decides.
+    bool rim = false, bottom = false;
+    /// With `bottom`: a step ago the ring lay wholly inside the inner shape and the wall rule
+    /// applies to it, so a corner now below the bottom has gone through it.
+    bool was_inside = false;
+    R bottom_y{};
+  };
   static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment,
-                             int decide = kTestCorners);
+                             const CornerHint& hint = CornerHint{});
   /// Whether a point lies inside the world's bounds (liquid outside them is spilled).
   static bool InBounds(const W& w, Vec3<R> p);
   /// The height of the surface of a place a particle landed in, cm.
