@@ -194,3 +194,15 @@ TEST(SplashPool, FullDropletPoolKeepsTheVolumeInTheLandingParticle) {
 
 }  // namespace
 }  // namespace shizuku
+
+namespace shizuku {
+namespace {
+
+TEST(CornersAbsorbed, CountsTheBitsOfEveryMask) {
+  for (uint32_t m = 0; m <= 0xffffu; ++m) {
+    ASSERT_EQ(Corners_Absorbed(static_cast<uint16_t>(m)), __builtin_popcount(m)) << m;
+  }
+}
+
+}  // namespace
+}  // namespace shizuku

@@ -113,19 +113,34 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   const int by = hint.container;
   const bool by_height = by >= 0 && (hint.rim || hint.bottom);
   const R liquid_top = by >= 0 ? SurfaceHeight(w, Place::Container(by)) : R();
+  // A ring wholly inside the world's bounds: the ground's rule needs a corner's height alone.
+  const R bound = ring.radius + ring.radius / 64 + Lit<R>(0.01);
+  const bool ring_in_bounds = InBounds(w, ring.center - Vec3<R>{bound, bound, bound}) &&
+                              InBounds(w, ring.center + Vec3<R>{bound, bound, bound});
   for (int k = 0; k < corners; ++k) {
     if ((p.absorbed >> k) & 1u) continue;
-    const Vec3<R> corner =
-        ring.center + (ring.ref * w.ring_cos_[k] + ring.side * w.ring_sin_[k]) * ring.radius;
+    // The corner's height first (the same operations as the whole corner's y): where a
+    // container's level or the ground decides, it is all that is needed.
+    const R cos_k = w.ring_cos_[k], sin_k = w.ring_sin_[k];
+    const R corner_y = ring.center.y + (ring.ref.y * cos_k + ring.side.y * sin_k) * ring.radius;
     int mode = by;
     bool through = false;
+    Vec3<R> corner{};
+    bool have_corner = false;
+    auto whole = [&]() {
+      if (!have_corner) {
+        corner = ring.center + (ring.ref * cos_k + ring.side * sin_k) * ring.radius;
+        have_corner = true;
+      }
+      return corner;
+    };
     if (by_height) {
       // Well below the rim's plane and above the bottom it is inside; well above the plane,
       // outside and not through it (the rule looks no further); well below the bottom, it
       // went through it if the ring was inside a step ago; within the margin of rounding of
       // either, the whole rule decides.
       const ContainerState<R>& c = w.containers_[by];
-      const R qy = c.rotation.TransposeMul(corner - c.pose.position).y;
+      const R qy = c.rotation.TransposeMul(whole() - c.pose.position).y;
       const R margin = Lit<R>(0.01);
       if (hint.rim && !(qy < c.half_height - margin)) {
         mode = qy > c.half_height + margin ? kNoContainer : kTestCorners;
@@ -138,12 +153,14 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
     if (through) {
       target = Place::Container(by);  // the wall rule (TargetAt)
     } else if (mode == kTestCorners) {
-      target = TargetAt(w, corner, corner - motion, p.origin, p.flags);
-    } else if (mode >= 0 && !(corner.y > liquid_top)) {
+      const Vec3<R> at = whole();
+      target = TargetAt(w, at, at - motion, p.origin, p.flags);
+    } else if (mode >= 0 && !(corner_y > liquid_top)) {
       target = Place::Container(mode);
     } else {  // as TargetAt ends when no container takes the corner
-      target =
-          !(corner.y > w.ground_y_) || !InBounds(w, corner) ? Place::Ground() : Place::Nowhere();
+      target = !(corner_y > w.ground_y_) || (!ring_in_bounds && !InBounds(w, whole()))
+                   ? Place::Ground()
+                   : Place::Nowhere();
     }
     if (target.IsNowhere()) continue;
     if (p.absorbed == 0) {
@@ -153,7 +170,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
       }
       p.entry_volume_ul = p.volume_ul;
     }
-    const int before = __builtin_popcount(p.absorbed);
+    const int before = Corners_Absorbed(p.absorbed);
     p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
     // Exact a/A rule (eq. 3.3): after a of A corners, a/A of the entry volume has gone
     // (floor), so the last corner takes exactly what is left.
@@ -198,7 +215,7 @@ void WorldPhases<R>::Convert(W& w) {
           seg->land_y = SurfaceHeight(w, contact);
         }
       }
-      if (__builtin_popcount(p.absorbed) >= corners && emptied_count < kMaxRingCorners * 4) {
+      if (Corners_Absorbed(p.absorbed) >= corners && emptied_count < kMaxRingCorners * 4) {
         emptied[emptied_count++] = ring.slot;
       }
     });

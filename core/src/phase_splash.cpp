@@ -222,7 +222,7 @@ void WorldPhases<R>::LandDroplets(W& w) {
     ring.radius = radius;
     ring.slot = s;
     AbsorbCorners(w, Place::Droplet(s), ring, false, hint);
-    if (__builtin_popcount(p.absorbed) >= corners) {
+    if (Corners_Absorbed(p.absorbed) >= corners) {
       // The exact rule leaves nothing; should anything be left, it is spilled, not lost.
       Transfer(w, Place::Droplet(s), Place::Ground(), p.volume_ul);
       w.droplets_.Destroy(w.droplets_.HandleAt(s));

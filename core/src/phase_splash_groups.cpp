@@ -163,7 +163,7 @@ void WorldPhases<R>::LandGroups(W& w) {
         if (target.IsNowhere()) continue;
         if (p.absorbed == 0) p.entry_volume_ul = p.volume_ul;
         // Exact a/A rule (eq. 3.3), as AbsorbCorners: the last corner takes what is left.
-        const int a = __builtin_popcount(p.absorbed);
+        const int a = Corners_Absorbed(p.absorbed);
         p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
         const int64_t v0 = p.entry_volume_ul;
         const int64_t moved = v0 * (a + 1) / corners - v0 * a / corners;
@@ -180,7 +180,7 @@ void WorldPhases<R>::LandGroups(W& w) {
       }
       if (impact_ul > 0) Impact(w, impact_at, p.position, velocity, impact_ul);
     }
-    if (__builtin_popcount(p.absorbed) >= corners) {
+    if (Corners_Absorbed(p.absorbed) >= corners) {
       // The exact rule leaves nothing; should anything be left, it is spilled, not lost.
       Transfer(w, Place::Droplet(s), Place::Ground(), p.volume_ul);
       w.droplets_.Destroy(w.droplets_.HandleAt(s));

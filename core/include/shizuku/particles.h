@@ -11,6 +11,16 @@ namespace shizuku {
 /// Most polygon corners per envelope ring (the absorbed-corner mask has one bit a corner).
 constexpr int kMaxRingCorners = 16;
 
+/// Corners set in an absorbed-corner mask (a bit count without a library call: x86-64's
+/// baseline has no popcnt instruction).
+constexpr int Corners_Absorbed(uint16_t mask) {
+  uint32_t v = mask;
+  v = v - ((v >> 1) & 0x5555u);
+  v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+  v = (v + (v >> 4)) & 0x0f0fu;
+  return static_cast<int>((v + (v >> 8)) & 0x1fu);
+}
+
 /// Slot 0 of every pool is null: a particle's `older` / `newer` and a segment's `front` /
 /// `rear` hold it for "none".
 constexpr uint16_t kNoSlot = 0;
