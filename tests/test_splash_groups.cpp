@@ -183,6 +183,17 @@ TYPED_TEST(SplashGroups, DrawnDropletsAreAPureFunctionOfTheGroupAndHoldItsVolume
   ASSERT_TRUE(Envelope_AddSplashGroup(w, slot, &only, nullptr));
   EXPECT_EQ(only.vertex_count, 6u * g.count);
   EXPECT_EQ(only.index_count, 24u * g.count);
+  // Each octahedron about its droplet's place (the mesh's float trigonometry against the
+  // model's): its six vertices' mean within 10 um of SplashGroup_Droplet.
+  for (int k = 0; k < g.count; ++k) {
+    const Vec3<R> at = SplashGroup_Droplet(w, slot, k);
+    const double want[3] = {ToDouble(at.x), ToDouble(at.y), ToDouble(at.z)};
+    for (int i = 0; i < 3; ++i) {
+      double mean = 0;
+      for (int e = 0; e < 6; ++e) mean += vertices[6 * k + e].position[i] / 6.0;
+      EXPECT_NEAR(mean, want[i], 1e-3) << "droplet " << k << " axis " << i;
+    }
+  }
   const double drawn_ml = Mesh_EnclosedVolume(only);
   EXPECT_NEAR(drawn_ml, g.launch_ul / 1000.0, 0.01 * g.launch_ul / 1000.0);
 }

@@ -18,6 +18,54 @@ inline float AsFloat(double v) {
   return static_cast<float>(v);
 }
 
+// The octahedron's faces over its vertices +x, -x, +y, -y, +z, -z: one face an octant o (bit 0:
+// -x, bit 1: -y, bit 2: -z), (x, y, z) counter-clockwise from outside when the octant's signs
+// multiply to +1, (x, z, y) otherwise.
+struct OctahedronFaces {
+  uint8_t index[24];
+};
+constexpr OctahedronFaces MakeOctahedronFaces() {
+  OctahedronFaces f{};
+  for (int o = 0; o < 8; ++o) {
+    const int x = (o & 1) != 0 ? 1 : 0, y = 2 + ((o & 2) != 0 ? 1 : 0),
+              z = 4 + ((o & 4) != 0 ? 1 : 0);
+    const bool even = (((o & 1) + ((o >> 1) & 1) + ((o >> 2) & 1)) & 1) == 0;
+    f.index[3 * o] = static_cast<uint8_t>(x);
+    f.index[3 * o + 1] = static_cast<uint8_t>(even ? y : z);
+    f.index[3 * o + 2] = static_cast<uint8_t>(even ? z : y);
+  }
+  return f;
+}
+constexpr OctahedronFaces kOctahedronFaces = MakeOctahedronFaces();
+
+// cos and sin of a binary angle in float, for drawing (the core's Sin and Cos are double
+// polynomials of degree 15, for the model): the nearest quarter turn exactly in integers,
+// then Taylor polynomials on [-pi/4, pi/4] to float's precision (|error| < 2e-7).
+inline void CosSinTurn(uint32_t turn, float* c, float* s) {
+  const uint32_t q = ((turn + (1u << 29)) >> 30) & 3u;
+  const float x = static_cast<float>(static_cast<int32_t>(turn - (q << 30))) *
+                  (6.28318530717958647692f / 4294967296.0f);
+  const float x2 = x * x;
+  const float sn = x * (1.0f + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040))));
+  const float cs =
+      1.0f + x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320))));
+  switch (q) {
+    case 0:
+      *c = cs, *s = sn;
+      break;
+    case 1:
+      *c = -sn, *s = cs;
+      break;
+    case 2:
+      *c = -cs, *s = -sn;
+      break;
+    default:
+      *c = sn, *s = -cs;
+      break;
+  }
+}
+constexpr const uint8_t* kOctahedron = kOctahedronFaces.index;
+
 }  // namespace
 
 template <class R>
@@ -70,26 +118,18 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
     const float radial =
         __builtin_sqrtf(static_cast<float>(SplashGroup_Random(g->seed, k, 0) >> 8) * unit);
     const float up = static_cast<float>(SplashGroup_Random(g->seed, k, 2) >> 8) * unit;
-    const float along = long_r * radial * Cos<float>(turn),
-                across = short_r * radial * Sin<float>(turn);
+    float cos_t, sin_t;
+    CosSinTurn(turn.turn, &cos_t, &sin_t);
+    const float along = long_r * radial * cos_t, across = short_r * radial * sin_t;
     const float cx = px + ax * along - az * across, cy = py + rise * (up - 0.5f),
                 cz = pz + az * along + ax * across;
     for (int e = 0; e < 6; ++e, ++v) {
       v->position[0] = cx + a * kAxes[e][0];
       v->position[1] = cy + a * kAxes[e][1];
       v->position[2] = cz + a * kAxes[e][2];
-      for (int q = 0; q < 3; ++q) v->normal[q] = kAxes[e][q];
+      v->normal[0] = kAxes[e][0], v->normal[1] = kAxes[e][1], v->normal[2] = kAxes[e][2];
     }
-    // One face an octant: (x, y, z) counter-clockwise from outside when the octant's signs
-    // multiply to +1, (x, z, y) otherwise.
-    for (int o = 0; o < 8; ++o) {
-      const uint32_t x = at + ((o & 1) != 0 ? 1u : 0u), y = at + 2u + ((o & 2) != 0 ? 1u : 0u),
-                     z = at + 4u + ((o & 4) != 0 ? 1u : 0u);
-      const bool even = (((o & 1) + ((o >> 1) & 1) + ((o >> 2) & 1)) & 1) == 0;
-      *idx++ = static_cast<uint16_t>(x);
-      *idx++ = static_cast<uint16_t>(even ? y : z);
-      *idx++ = static_cast<uint16_t>(even ? z : y);
-    }
+    for (int i = 0; i < 24; ++i) *idx++ = static_cast<uint16_t>(at + kOctahedron[i]);
     at += 6;
   }
   const uint32_t nv = at - base, flying = nv / 6u;

@@ -57,6 +57,8 @@ double ClockCostNs() {
 struct PhaseRun {
   std::vector<double> falling, shared, mesh;
   double phase_us[kStepPhaseCount] = {};
+  /// Per step, each phase's µs and then the mesh's (kStepPhaseCount + 1 a step).
+  std::vector<double> step_phase;
   std::vector<int> in_air;  ///< elements in the air after each step
 };
 
@@ -78,16 +80,19 @@ PhaseRun TimePhases(const SceneDesc& desc, const WorldCapacity& cap, double cloc
     BuildDrawMesh(w, &mesh);
     const int64_t m1 = MonotonicNs();
     double falling = 0, shared = 0;
+    r.step_phase.resize(r.step_phase.size() + kStepPhaseCount + 1, 0.0);
     for (int i = 0; i < kStepPhaseCount; ++i) {
       if (clock.ticks[i] == before[i]) continue;  // not run
       const double us =
           std::max(0.0, (static_cast<double>(clock.ticks[i] - before[i]) - clock_ns) / 1000.0);
       r.phase_us[i] += us;
+      r.step_phase[r.step_phase.size() - kStepPhaseCount - 1 + static_cast<size_t>(i)] = us;
       (StepPhase_IsFalling(static_cast<StepPhase>(i)) ? falling : shared) += us;
     }
     r.falling.push_back(falling);
     r.shared.push_back(shared);
     r.mesh.push_back(std::max(0.0, (static_cast<double>(m1 - m0) - clock_ns) / 1000.0));
+    r.step_phase.back() = r.mesh.back();
     r.in_air.push_back(w.model() == ModelKind::kConventional
                            ? w.grains().count()
                            : w.particles().count() + SplashGroups_DropletsInFlight(w));
@@ -98,6 +103,7 @@ PhaseRun TimePhases(const SceneDesc& desc, const WorldCapacity& cap, double cloc
 struct PhaseResult {
   std::vector<std::vector<double>> falling, shared, mesh;  ///< [round][step]
   std::vector<std::vector<double>> phase;                  ///< [round][phase], µs per step
+  std::vector<std::vector<double>> step_phase;             ///< [round]: PhaseRun's
   std::vector<int> in_air;
   WorldCapacity capacity{};
 };
@@ -159,6 +165,7 @@ void PhasesOf(const Options& o, Report* report) {
         std::vector<double> per_step(kStepPhaseCount);
         for (int i = 0; i < kStepPhaseCount; ++i) per_step[i] = r.phase_us[i] / n;
         res[v].phase.push_back(per_step);
+        res[v].step_phase.push_back(r.step_phase);
       }
     }
     const size_t steps = res[0].in_air.size();
@@ -234,6 +241,54 @@ void PhasesOf(const Options& o, Report* report) {
         "Liquid falls in %d of %zu steps (key+splash or conv-40 has some in the air). "
         "Falling = the falling liquid's phases + building its mesh.\n\n%s\n",
         falls_count, steps, costs.Markdown().c_str());
+    // The slowest steps: those at or above each variant's p99 of the whole step, each phase's
+    // median over the rounds, averaged over them.
+    Table slow_table({"variant", "whole step median us", "p99 us", "p99 / median",
+                      "slowest 1 %: steps", "their falling phases us",
+                      "their containers' phases us", "their mesh us", "largest phase there"});
+    for (int v = 0; v < kPhaseVariantCount; ++v) {
+      std::vector<std::vector<double>> whole(static_cast<size_t>(rounds));
+      for (int r = 0; r < rounds; ++r) {
+        whole[r] = Sum(Sum(res[v].falling[r], res[v].mesh[r]), res[v].shared[r]);
+      }
+      const std::vector<double> w_steps = StepwiseMedian(whole);
+      const double median = Median(w_steps), p99 = Quantile(w_steps, 0.99);
+      double per_phase[kStepPhaseCount + 1] = {};
+      int picked = 0;
+      for (size_t st = 0; st < w_steps.size(); ++st) {
+        if (w_steps[st] < p99) continue;
+        ++picked;
+        for (int i = 0; i <= kStepPhaseCount; ++i) {
+          std::vector<double> x;
+          for (int r = 0; r < rounds; ++r) {
+            x.push_back(res[v].step_phase[r][st * (kStepPhaseCount + 1) + static_cast<size_t>(i)]);
+          }
+          per_phase[i] += Median(x);
+        }
+      }
+      double fall = 0, shared = 0;
+      int largest = 0;
+      for (int i = 0; i < kStepPhaseCount; ++i) {
+        (StepPhase_IsFalling(static_cast<StepPhase>(i)) ? fall : shared) += per_phase[i];
+        if (per_phase[i] > per_phase[largest]) largest = i;
+      }
+      const double n = picked > 0 ? picked : 1;
+      const bool mesh_largest = per_phase[kStepPhaseCount] > per_phase[largest];
+      slow_table.Add({kPhaseVariants[v].name, Fmt("%.2f", median), Fmt("%.1f", p99),
+                      Fmt("%.1fx", p99 / median), Fmt("%d", picked), Fmt("%.1f", fall / n),
+                      Fmt("%.1f", shared / n), Fmt("%.1f", per_phase[kStepPhaseCount] / n),
+                      mesh_largest
+                          ? std::string("the mesh")
+                          : Fmt("%s (%.1f us)", StepPhase_Name(static_cast<StepPhase>(largest)),
+                                per_phase[largest] / n)});
+      if (std::string(scene) == "lab" && v >= 1 && v <= 2) {
+        report->targets.push_back({Fmt("lab, %s: whole step p99 / median", kPhaseVariants[v].name),
+                                   "<= 5x", Fmt("%.1fx", p99 / median), p99 / median <= 5.0,
+                                   Fmt("p99 %.1f us, median %.2f us", p99, median)});
+      }
+    }
+    std::printf("The whole step's p99, and what its slowest steps spend:\n\n%s\n",
+                slow_table.Markdown().c_str());
     for (int v = 1; v <= 2; ++v) {
       const double ratio = fig[kConv].falling_while / fig[v].falling_while;
       report->targets.push_back(

@@ -53,9 +53,10 @@ Angle SplashGroup_Angle(const SplashGroup<R>& g, int k) {
 /// The corner (0..corners-1) of the group's ring nearest droplet k's angle: the droplet is
 /// drawn while that corner has not landed.
 inline int SplashGroup_CornerAt(Angle turn, int corners) {
+  // Rounded to the nearest corner, 0..corners (the last is corner 0 again): no division.
   const uint64_t t = turn.turn;
-  return static_cast<int>(((t * static_cast<uint64_t>(corners) + (1ull << 31)) >> 32) %
-                          static_cast<uint64_t>(corners));
+  const int c = static_cast<int>((t * static_cast<uint64_t>(corners) + (1ull << 31)) >> 32);
+  return c >= corners ? c - corners : c;
 }
 template <class R>
 int SplashGroup_Corner(const SplashGroup<R>& g, int k, int corners) {
