@@ -17,6 +17,7 @@ void WorldPhases<R>::Containers(W& w) {
     c.max_volume = Container_MaxVolume(c.geometry, c.up_local);
     c.max_volume_ul = Container_ToMicrolitres(c.geometry, c.max_volume);
     c.dipped_into = kNotDipped;
+    c.upright = c.rotation == Mat3_Identity<R>();
   }
   // Dipping (eq. 2.8-2.11): a movable container i inside the opening of a larger container
   // j (under its opening, its centre above j's inner bottom), whose sphere reaches below j's

@@ -25,13 +25,13 @@ Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uin
         Max(d.y, e.y) < -reach || Min(d.z, e.z) > reach || Max(d.z, e.z) < -reach) {
       continue;
     }
-    const Vec3<R> q = c.rotation.TransposeMul(d);
+    const Vec3<R> q = ToFrame(c, d);
     if (Container_Contains(c.geometry, Container_FromCm(c.geometry, q))) {
       if (!(corner.y > c.pose.position.y + c.level)) return Place::Container(k);
       continue;
     }
     if (!(q.y < c.half_height)) continue;  // above the rim's plane: not in or through it
-    const Vec3<R> q0 = c.rotation.TransposeMul(e);
+    const Vec3<R> q0 = ToFrame(c, e);
     // The wall rule is not for liquid leaving the container it poured from: its ring
     // straddles that container's rim when it is made.
     if (!from_here && Container_Contains(c.geometry, Container_FromCm(c.geometry, q0))) {
@@ -140,7 +140,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
       // went through it if the ring was inside a step ago; within the margin of rounding of
       // either, the whole rule decides.
       const ContainerState<R>& c = w.containers_[by];
-      const R qy = c.rotation.TransposeMul(whole() - c.pose.position).y;
+      const R qy = ToFrame(c, whole() - c.pose.position).y;
       const R margin = Lit<R>(0.01);
       if (hint.rim && !(qy < c.half_height - margin)) {
         mode = qy > c.half_height + margin ? kNoContainer : kTestCorners;

@@ -120,7 +120,7 @@ NearResult<R> NearOf(const ContainerState<R>& c, Vec3<R> p, Vec3<R> previous, R 
   const Vec3<R> d = p - c.pose.position;
   const R sr = c.sphere_radius + reach;
   if (Abs(d.x) > sr || Abs(d.y) > sr || Abs(d.z) > sr) return out;
-  const Vec3<R> q = c.rotation.TransposeMul(d);  // cm, the container's frame
+  const Vec3<R> q = WorldPhases<R>::ToFrame(c, d);  // cm, the container's frame
   // Above the rim's plane: not in it, not through it.
   if (q.y - ring_reach > c.half_height) return out;
   const ContainerShape<R>& g = c.geometry;
@@ -152,7 +152,7 @@ NearResult<R> NearOf(const ContainerState<R>& c, Vec3<R> p, Vec3<R> previous, R 
   if (out.bottom && may_wall) {
     // Each corner a step ago is its ring's corner less this step's motion: that ring about
     // `previous`, wholly inside the inner shape, is the wall rule's.
-    const Vec3<R> q0 = c.rotation.TransposeMul(previous - c.pose.position);
+    const Vec3<R> q0 = WorldPhases<R>::ToFrame(c, previous - c.pose.position);
     R b0, t0;
     out.was_inside = q0.y - ring_reach > bottom_y && q0.y + ring_reach < top_y &&
                      WithinWalls(c, q0, ring_reach, &b0, &t0);

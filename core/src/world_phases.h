@@ -198,6 +198,11 @@ struct WorldPhases {
   };
   static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment,
                              const CornerHint& hint = CornerHint{});
+  /// A vector from a container's centre in its own frame, R^T d: d itself, exactly, for an
+  /// upright container (its rotation the identity: the same bits as the product).
+  static Vec3<R> ToFrame(const ContainerState<R>& c, Vec3<R> d) {
+    return c.upright ? d : c.rotation.TransposeMul(d);
+  }
   /// Whether a point lies inside the world's bounds (liquid outside them is spilled).
   static bool InBounds(const W& w, Vec3<R> p);
   /// The height of the surface of a place a particle landed in, cm.

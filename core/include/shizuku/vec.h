@@ -96,6 +96,9 @@ struct Mat3 {
   constexpr Mat3 operator*(const Mat3& b) const {
     return {*this * b.c0, *this * b.c1, *this * b.c2};
   }
+  friend constexpr bool operator==(const Mat3& a, const Mat3& b) {
+    return a.c0 == b.c0 && a.c1 == b.c1 && a.c2 == b.c2;
+  }
 };
 
 template <class R>

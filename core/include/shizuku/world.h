@@ -81,6 +81,7 @@ struct ContainerState {
   Pose<R> pose;
   Mat3<R> rotation;            ///< local to world
   Mat3<R> previous_rotation;   ///< at the previous step (rim velocity)
+  bool upright;                ///< rotation is exactly the identity (the Containers phase)
   Vec3<R> velocity;            ///< cm/s, from the track
   int64_t volume_ul;           ///< liquid inside, µL
   int64_t displaced_ul;        ///< U: volume displaced by containers dipped into it, µL
