@@ -114,9 +114,11 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   const bool by_height = by >= 0 && (hint.rim || hint.bottom);
   const R liquid_top = by >= 0 ? SurfaceHeight(w, Place::Container(by)) : R();
   // A ring wholly inside the world's bounds: the ground's rule needs a corner's height alone.
-  const R bound = ring.radius + ring.radius / 64 + Lit<R>(0.01);
+  const R bound = ring.radius + ring.radius * Lit<R>(1.0 / 64) + Lit<R>(0.01);
   const bool ring_in_bounds = InBounds(w, ring.center - Vec3<R>{bound, bound, bound}) &&
                               InBounds(w, ring.center + Vec3<R>{bound, bound, bound});
+  Vec3<R> velocity{};  // cm/s, this step's motion: once a corner has landed
+  bool have_velocity = false;
   for (int k = 0; k < corners; ++k) {
     if ((p.absorbed >> k) & 1u) continue;
     // The corner's height first (the same operations as the whole corner's y): where a
@@ -176,21 +178,22 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
     // (floor), so the last corner takes exactly what is left.
     const int64_t v0 = p.entry_volume_ul;
     const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
-    const Crossing<R> at{p.position, motion * FromInt<R>(w.step_hz_)};
+    if (!have_velocity) velocity = motion * FromInt<R>(w.step_hz_), have_velocity = true;
+    const Crossing<R> at{p.position, velocity};
     Transfer(w, self, target, moved, &at);
     // The landing excites the surface at the particle's centre (its landing point), the
     // ring's corners only share its volume out: one impact a step of all it moved into that
     // container this step.
     if (target.IsContainer()) {
       if (target.index != impact_at && impact_ul > 0) {
-        Impact(w, impact_at, p.position, motion * FromInt<R>(w.step_hz_), impact_ul);
+        Impact(w, impact_at, p.position, velocity, impact_ul);
         impact_ul = 0;
       }
       impact_at = target.index;
       impact_ul += moved;
     }
   }
-  if (impact_ul > 0) Impact(w, impact_at, p.position, motion * FromInt<R>(w.step_hz_), impact_ul);
+  if (impact_ul > 0) Impact(w, impact_at, p.position, velocity, impact_ul);
   return first_contact;
 }
 

@@ -179,7 +179,7 @@ void WorldPhases<R>::LandDroplets(W& w) {
     const R radius = w.DropletRadius(s) * w.ring_scale_;
     {
       const Vec3<R> m = p.position - p.previous;
-      const R ring_reach = radius + radius / 64 + margin;
+      const R ring_reach = radius + radius * Lit<R>(1.0 / 64) + margin;
       const R reach = ring_reach + Abs(m.x) + Abs(m.y) + Abs(m.z);
       if (p.origin != kOriginTap && (p.flags & kParticleLeftOrigin) == 0) {
         // As AbsorbCorners does: it has left its container's sphere once its ring has.
