@@ -4,16 +4,6 @@
 namespace shizuku {
 namespace {
 
-inline float ToFloat(Fixed v) {
-  return v.ToFloat();
-}
-inline float ToFloat(float v) {
-  return v;
-}
-inline float ToFloat(double v) {
-  return static_cast<float>(v);
-}
-
 template <class R>
 void Put(MeshVertex* v, Vec3<R> p, Vec3<R> n) {
   v->position[0] = ToFloat(p.x);

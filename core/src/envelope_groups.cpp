@@ -8,16 +8,6 @@
 namespace shizuku {
 namespace {
 
-inline float AsFloat(Fixed v) {
-  return v.ToFloat();
-}
-inline float AsFloat(float v) {
-  return v;
-}
-inline float AsFloat(double v) {
-  return static_cast<float>(v);
-}
-
 // The octahedron's faces over its vertices +x, -x, +y, -y, +z, -z: one face an octant o (bit 0:
 // -x, bit 1: -y, bit 2: -z), (x, y, z) counter-clockwise from outside when the octant's signs
 // multiply to +1, (x, z, y) otherwise.
@@ -96,18 +86,18 @@ bool Envelope_AddSplashGroup(const World<R>& w, uint16_t slot, MeshBuffer* mesh,
   }
   // The octahedron holds a droplet's share: (4/3) a^3 = V.
   const int32_t share = g->launch_ul / (g->count > 0 ? g->count : 1);
-  const float a = AsFloat(Cbrt(FromRatio<R>(3 * static_cast<int64_t>(share), 4000)));
+  const float a = ToFloat(Cbrt(FromRatio<R>(3 * static_cast<int64_t>(share), 4000)));
   static constexpr float kAxes[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                         {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
   // Where SplashGroup_Droplet places each droplet, in float (the mesh's own floats): the
   // group's spread and record once, then per droplet its offset from its seeds.
   const KeyParticle<R>& p = w.droplets().At(slot);
-  const float spread = AsFloat(SplashGroup_Spread(*g, p.age, w.step_hz()));
-  const float px = AsFloat(p.position.x), py = AsFloat(p.position.y), pz = AsFloat(p.position.z);
-  const float long_r = AsFloat(g->long_radius) * spread,
-              short_r = AsFloat(g->short_radius) * spread;
-  const float ax = AsFloat(g->axis_x), az = AsFloat(g->axis_z);
-  const float rise = AsFloat(g->height) * 0.9f * spread;
+  const float spread = ToFloat(SplashGroup_Spread(*g, p.age, w.step_hz()));
+  const float px = ToFloat(p.position.x), py = ToFloat(p.position.y), pz = ToFloat(p.position.z);
+  const float long_r = ToFloat(g->long_radius) * spread,
+              short_r = ToFloat(g->short_radius) * spread;
+  const float ax = ToFloat(g->axis_x), az = ToFloat(g->axis_z);
+  const float rise = ToFloat(g->height) * 0.9f * spread;
   const float unit = 1.0f / 16777216.0f;  // 2^-24
   MeshVertex* v = mesh->vertices + base;
   uint16_t* idx = mesh->indices + mesh->index_count;

@@ -9,18 +9,17 @@
 
 namespace shizuku {
 
-// Called by the corner rule at a particle's first contact, before its volume is shared out.
 template <class R>
-void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_segment) {
-  if (w.params_.splash_groups != 0) return SplashAsGroup(w, slot, target, first_of_segment);
-  KeyParticle<R>& p = w.particles_.At(slot);
+bool WorldPhases<R>::SplashShapeOf(const W& w, uint16_t slot, Place target, bool first_of_segment,
+                                   SplashShape* out) {
+  const KeyParticle<R>& p = w.particles_.At(slot);
   const ModelParams<R>& m = w.params_;
   const int32_t threshold = first_of_segment ? m.splash_small_ul : m.splash_big_ul;
-  if (p.volume_ul <= threshold || m.droplet_ul <= 0) return;
-  const int32_t total = p.volume_ul / 10;
-  int32_t n = (p.volume_ul + 10 * m.droplet_ul - 1) / (10 * m.droplet_ul);
-  if (n > total) n = total;  // at least 1 µL a droplet
-  if (n <= 0) return;
+  if (p.volume_ul <= threshold || m.droplet_ul <= 0) return false;
+  out->total = p.volume_ul / 10;
+  out->n = (p.volume_ul + 10 * m.droplet_ul - 1) / (10 * m.droplet_ul);
+  if (out->n > out->total) out->n = out->total;  // at least 1 µL a droplet
+  if (out->n <= 0) return false;
   const Vec3<R> u = SatScale(p.position - p.previous, FromInt<R>(w.step_hz_));  // cm/s
   R j = m.splash_j * Cbrt(FromRatio<R>(p.volume_ul, 1000));
   if (first_of_segment) j = j * m.splash_first_factor;
@@ -28,27 +27,37 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
   const R ux = Abs(u.x), uz = Abs(u.z), uy = Abs(u.y);
   // A nearly vertical impact still throws a crown: radii at least a fifth of j |u|.
   const R floor_r = j * Length(u) / FromInt<R>(5);
-  const R long_r = Max(j * Max(ux, uz), floor_r), short_r = Max(j * Min(ux, uz), floor_r);
-  const R height = Max(j * uy, Lit<R>(0.2));
-  Vec3<R> e1 = Normalize(Vec3<R>{u.x, R(), u.z});
-  if (e1 == Vec3_Zero<R>()) e1 = Vec3<R>{FromInt<R>(1), R(), R()};
-  const Vec3<R> e2{-e1.z, R(), e1.x};
-  const Vec3<R> impact{p.position.x, SurfaceHeight(w, target), p.position.z};
+  out->long_r = Max(j * Max(ux, uz), floor_r);
+  out->short_r = Max(j * Min(ux, uz), floor_r);
+  out->height = Max(j * uy, Lit<R>(0.2));
+  out->e1 = Normalize(Vec3<R>{u.x, R(), u.z});
+  if (out->e1 == Vec3_Zero<R>()) out->e1 = Vec3<R>{FromInt<R>(1), R(), R()};
+  out->impact = Vec3<R>{p.position.x, SurfaceHeight(w, target), p.position.z};
   // Launched from the impact point towards where it was placed, fast enough that the
   // highest droplets rise about the cylinder's height again: v = offset / sqrt(H / (2 g)).
-  const R rate = Max(w.sqrt_2g_, Lit<R>(1.4142135623730951)) / Sqrt(height);  // 1 / tau
-  for (int32_t i = 0; i < n; ++i) {
+  out->rate = Max(w.sqrt_2g_, Lit<R>(1.4142135623730951)) / Sqrt(out->height);  // 1 / tau
+  return true;
+}
+
+// Called by the corner rule at a particle's first contact, before its volume is shared out.
+template <class R>
+void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_segment) {
+  if (w.params_.splash_groups != 0) return SplashAsGroup(w, slot, target, first_of_segment);
+  SplashShape sh;
+  if (!SplashShapeOf(w, slot, target, first_of_segment, &sh)) return;
+  const Vec3<R> e1 = sh.e1, e2{-e1.z, R(), e1.x};
+  for (int32_t i = 0; i < sh.n; ++i) {
     if (w.droplets_.Full()) {
       ++w.degrade_.droplet_pool_full;  // the rest stays in the landing particle
       break;
     }
-    const int32_t share = total / n + (i < total % n ? 1 : 0);
+    const int32_t share = sh.total / sh.n + (i < sh.total % sh.n ? 1 : 0);
     const R radial = Sqrt(RandomUnit(w));
     const Angle a{NextRandom(w)};
-    const R up = height * (Lit<R>(0.1) + Lit<R>(0.9) * RandomUnit(w));
-    const Vec3<R> offset = e1 * (long_r * radial * Cos<R>(a)) +
-                           e2 * (short_r * radial * Sin<R>(a)) + Vec3<R>{R(), up, R()};
-    MakeDroplet(w, slot, impact + offset, offset * rate, share, kParticleDroplet);
+    const R up = sh.height * (Lit<R>(0.1) + Lit<R>(0.9) * RandomUnit(w));
+    const Vec3<R> offset = e1 * (sh.long_r * radial * Cos<R>(a)) +
+                           e2 * (sh.short_r * radial * Sin<R>(a)) + Vec3<R>{R(), up, R()};
+    MakeDroplet(w, slot, sh.impact + offset, offset * sh.rate, share, kParticleDroplet);
   }
 }
 
@@ -230,8 +239,10 @@ void WorldPhases<R>::LandDroplets(W& w) {
   }
 }
 
-#define SHIZUKU_X(R)                                                      \
-  template void WorldPhases<R>::Splash(World<R>&, uint16_t, Place, bool); \
+#define SHIZUKU_X(R)                                                                  \
+  template void WorldPhases<R>::Splash(World<R>&, uint16_t, Place, bool);             \
+  template bool WorldPhases<R>::SplashShapeOf(const World<R>&, uint16_t, Place, bool, \
+                                              typename WorldPhases<R>::SplashShape*); \
   template void WorldPhases<R>::LandDroplets(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

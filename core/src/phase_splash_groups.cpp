@@ -29,30 +29,14 @@ bool WorldPhases<R>::InitGroups(W& w) {
 
 template <class R>
 void WorldPhases<R>::SplashAsGroup(W& w, uint16_t slot, Place target, bool first_of_segment) {
-  KeyParticle<R>& p = w.particles_.At(slot);
-  const ModelParams<R>& m = w.params_;
   // The splash as phase_splash.cpp's Splash makes it: when, how many, how large, how fast.
-  const int32_t threshold = first_of_segment ? m.splash_small_ul : m.splash_big_ul;
-  if (p.volume_ul <= threshold || m.droplet_ul <= 0) return;
-  const int32_t total = p.volume_ul / 10;
-  int32_t n = (p.volume_ul + 10 * m.droplet_ul - 1) / (10 * m.droplet_ul);
-  if (n > total) n = total;  // at least 1 µL a droplet
-  if (n > 0xffff) n = 0xffff;
-  if (n <= 0) return;
-  const Vec3<R> u = SatScale(p.position - p.previous, FromInt<R>(w.step_hz_));  // cm/s
-  R j = m.splash_j * Cbrt(FromRatio<R>(p.volume_ul, 1000));
-  if (first_of_segment) j = j * m.splash_first_factor;
-  if (target.IsContainer()) j = j * m.splash_liquid_factor;
-  const R ux = Abs(u.x), uz = Abs(u.z), uy = Abs(u.y);
-  const R floor_r = j * Length(u) / FromInt<R>(5);
+  SplashShape sh;
+  if (!SplashShapeOf(w, slot, target, first_of_segment, &sh)) return;
+  const int32_t total = sh.total, n = sh.n < 0xffff ? sh.n : 0xffff;
   // At least 0.1 mm: the ring's short axis is its long one scaled by short / long.
-  const R long_r = Max(Max(j * Max(ux, uz), floor_r), Lit<R>(0.01));
-  const R short_r = Max(Max(j * Min(ux, uz), floor_r), Lit<R>(0.01));
-  const R height = Max(j * uy, Lit<R>(0.2));
-  Vec3<R> e1 = Normalize(Vec3<R>{u.x, R(), u.z});
-  if (e1 == Vec3_Zero<R>()) e1 = Vec3<R>{FromInt<R>(1), R(), R()};
-  const Vec3<R> impact{p.position.x, SurfaceHeight(w, target), p.position.z};
-  const R rate = Max(w.sqrt_2g_, Lit<R>(1.4142135623730951)) / Sqrt(height);  // 1 / tau
+  const R long_r = Max(sh.long_r, Lit<R>(0.01)), short_r = Max(sh.short_r, Lit<R>(0.01));
+  const R height = sh.height, rate = sh.rate;
+  const Vec3<R> e1 = sh.e1, impact = sh.impact;
 
   const Handle h = w.droplets_.Create();
   if (h.IsNull()) {

@@ -219,6 +219,18 @@ struct WorldPhases {
 
   /// A particle landing with enough volume throws droplets (phase_splash.cpp).
   static void Splash(W& w, uint16_t slot, Place target, bool first_of_segment);
+  /// What a landing particle's splash is (MODEL.md §10, eq. 3.4-3.5), per droplet or as a
+  /// group alike: n droplets holding `total` µL in all, placed in an elliptic cylinder of
+  /// radii long_r along e1 (horizontal, unit) and short_r across it, `height` tall, standing
+  /// on `impact`, launched at their offset times `rate` (1/s).
+  struct SplashShape {
+    int32_t total, n;
+    R long_r, short_r, height, rate;
+    Vec3<R> e1, impact;
+  };
+  /// False when particle `slot` landing on `target` does not splash.
+  static bool SplashShapeOf(const W& w, uint16_t slot, Place target, bool first_of_segment,
+                            SplashShape* out);
   /// A droplet of `ul` µL out of key particle `slot`, at `position` with `velocity` (cm/s),
   /// through Transfer; false (counted: droplet_pool_full) when the pool is full. Splash and
   /// Shed both make their droplets with it.

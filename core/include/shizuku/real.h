@@ -60,6 +60,16 @@ constexpr double ToDouble(float v) {
 constexpr double ToDouble(Fixed v) {
   return v.ToDouble();
 }
+/// The value as a float (the meshes' own numbers).
+constexpr float ToFloat(double v) {
+  return static_cast<float>(v);
+}
+constexpr float ToFloat(float v) {
+  return v;
+}
+constexpr float ToFloat(Fixed v) {
+  return v.ToFloat();
+}
 
 /// The name used on command lines and in reports.
 template <class R>
