@@ -200,6 +200,23 @@ TYPED_TEST(WorldTest, BufferTooSmallIsAnErrorNotACrash) {
   EXPECT_LE(w.memory_bytes(), sizeof(World<R>) + need);
 }
 
+// The memory budgets of issue 4 (docs/performance.md, "Targets"): tap-cup's world within
+// 4 KiB and lab's within 64 KiB in Q16.16, pools and all (World::memory_bytes()).
+TEST(World, BuiltinWorldsKeepTheirMemoryBudgets) {
+  static SceneDesc desc;
+  static World<Fixed> w;
+  const struct {
+    const char* scene;
+    size_t budget;
+  } kBudgets[] = {{"tap-cup", 4096}, {"lab", 65536}};
+  for (const auto& b : kBudgets) {
+    SceneStatus status{};
+    ASSERT_TRUE(Scene_LoadBuiltin(b.scene, &desc, &status)) << status.message;
+    ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk) << b.scene;
+    EXPECT_LE(w.memory_bytes(), b.budget) << b.scene << ": sizeof(World) " << sizeof(World<Fixed>);
+  }
+}
+
 TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
   // Every built-in scene, run for its duration in Q16.16, must end in the same state on
   // x86-64, arm64 and armhf (CI runs this test under qemu for both ARM targets). The

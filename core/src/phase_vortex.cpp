@@ -71,7 +71,7 @@ int32_t SampleAt(const WaveField<R>& f, const int32_t* a, Open open, R x, R z, R
 template <class R>
 void WorldPhases<R>::Stir(W& w) {
   const R zero{}, one = FromInt<R>(1);
-  const R g = Abs(w.gravity_.y);
+  const R g = w.gravity_abs_y_;
   const R hz = FromInt<R>(w.step_hz_);
   const bool waves = (w.features_ & kFeatureWaves) != 0;
   const bool vortex = (w.features_ & kFeatureVortex) != 0;

@@ -145,7 +145,7 @@ void WorldPhases<R>::RefreshSurface(W& w, int index) {
   // tanh(k d) / k (cm) until the sub-step is known: c^2 dt_s^2 / cell^2 = that x g dt_s^2 / cell^2.
   // (In integers: k d in Q16 from the depth's units and k in Q16, tanh from the table, and
   // tanh(k d) x (1 / k) in units.)
-  const R g = Abs(w.gravity_.y);
+  const R g = w.gravity_abs_y_;
   const int64_t k_q16 = waves_detail::ToQ16Wide(f.wavenumber);
   const int64_t per_k = ToUnits(FromInt<R>(1) / f.wavenumber);
   int32_t longest_units = 0;
@@ -218,7 +218,7 @@ void WorldPhases<R>::RefreshDepth(W& w, int index) {
   f.built_level = c.level;
   f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
   f.centre_local = c.rotation.TransposeMul(f.centre - c.pose.position);
-  const R g = Abs(w.gravity_.y);
+  const R g = w.gravity_abs_y_;
   const R span = Tanh(f.wavenumber * f.depth) / f.wavenumber;
   const R boost =
       c.shape == Shape::kBox ? FromInt<R>(1) : FromInt<R>(1) + Lit<R>(0.19) * f.cell / f.radius;
@@ -287,7 +287,7 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
 template <class R>
 void WorldPhases<R>::Waves(W& w) {
   const R zero{};
-  const R g = Abs(w.gravity_.y);
+  const R g = w.gravity_abs_y_;
   for (int index = 0; index < w.container_count_; ++index) {
     ContainerState<R>& c = w.containers_[index];
     if (c.surface == nullptr) continue;

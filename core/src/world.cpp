@@ -170,8 +170,7 @@ WorldError World<R>::Init(const SceneDesc& desc, void* buffer, size_t bytes,
   arena_.Init(buffer, bytes);
   step_hz_ = desc.step_hz;
   dt_ = FromRatio<R>(1, step_hz_);
-  gravity_ = {FromE6<R>(desc.gravity.x.e6), FromE6<R>(desc.gravity.y.e6),
-              FromE6<R>(desc.gravity.z.e6)};
+  gravity_abs_y_ = Abs(FromE6<R>(desc.gravity.y.e6));
   // g dt^2 from the exact integers: (cm/s^2 x 10^6) / hz^2.
   const int64_t hz2 = int64_t{step_hz_} * step_hz_;
   gdt2_ = {FromRatio<R>(desc.gravity.x.e6, hz2 * 1000000),

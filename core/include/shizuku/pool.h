@@ -30,7 +30,8 @@ class Arena {
  public:
   void Init(void* buffer, size_t bytes) {
     base_ = static_cast<unsigned char*>(buffer);
-    capacity_ = buffer != nullptr ? bytes : 0;
+    constexpr size_t kMost = 0xfffffffeu;  // room for the failure mark, capacity + 1
+    capacity_ = buffer != nullptr ? static_cast<uint32_t>(bytes < kMost ? bytes : kMost) : 0;
     used_ = 0;
   }
   /// Aligned block of `bytes`, or nullptr when the buffer is exhausted.
@@ -40,7 +41,7 @@ class Arena {
       used_ = capacity_ + 1;  // remember the failure; Ok() turns false
       return nullptr;
     }
-    used_ = start + bytes;
+    used_ = static_cast<uint32_t>(start + bytes);
     return base_ + start;
   }
   template <class T>
@@ -60,8 +61,8 @@ class Arena {
 
  private:
   unsigned char* base_ = nullptr;
-  size_t capacity_ = 0;
-  size_t used_ = 0;
+  uint32_t capacity_ = 0;  ///< a world's buffer is far below 4 GiB (Init caps it there)
+  uint32_t used_ = 0;
 };
 
 /// A pool of trivially copyable T over external storage. Capacity 0..65534 items.
@@ -74,32 +75,35 @@ class Pool {
 
   /// Bytes of storage needed for `capacity` items (slot 0 included), for Arena sizing.
   static constexpr size_t BytesFor(uint16_t capacity) {
-    return Arena::BytesFor<T>(capacity + 1u) + Arena::BytesFor<uint16_t>(capacity + 1u) * 2;
+    return Arena::BytesFor<T>(capacity + 1u) + Arena::BytesFor<Link>(capacity + 1u);
   }
 
   /// Carves the storage from `arena`; false when it does not fit.
   bool Init(Arena* arena, uint16_t capacity) {
     capacity_ = 0;
     items_ = arena->TakeArray<T>(capacity + 1u);
-    gen_ = arena->TakeArray<uint16_t>(capacity + 1u);
-    next_ = arena->TakeArray<uint16_t>(capacity + 1u);
-    if (items_ == nullptr || gen_ == nullptr || next_ == nullptr) return false;
-    Attach(items_, gen_, next_, capacity);
+    links_ = arena->TakeArray<Link>(capacity + 1u);
+    if (items_ == nullptr || links_ == nullptr) return false;
+    Attach(items_, links_, capacity);
     return true;
   }
-  /// Uses caller storage: items, gen and next each hold capacity + 1 entries (any contents).
-  void Attach(T* items, uint16_t* gen, uint16_t* next, uint16_t capacity) {
+  /// A slot's free-list link and generation.
+  struct Link {
+    uint16_t next;  ///< the next free slot; kAlive for a live one
+    uint16_t gen;   ///< its generation: a handle names it only while they agree
+  };
+  /// Uses caller storage: items and links each hold capacity + 1 entries (any contents).
+  void Attach(T* items, Link* links, uint16_t capacity) {
     items_ = items;
-    gen_ = gen;
-    next_ = next;
+    links_ = links;
     capacity_ = capacity;
-    for (uint32_t i = 0; i <= capacity_; ++i) gen_[i] = 1;
+    for (uint32_t i = 0; i <= capacity_; ++i) links_[i].gen = 1;
     Rebuild();
   }
   /// Frees every item; the generations of live items advance so that their handles go stale.
   void Clear() {
     for (uint32_t i = 1; i <= capacity_; ++i) {
-      if (next_[i] == kAlive) gen_[i] = NextGeneration(gen_[i]);
+      if (links_[i].next == kAlive) links_[i].gen = NextGeneration(links_[i].gen);
     }
     Rebuild();
   }
@@ -108,41 +112,41 @@ class Pool {
   Handle Create() {
     if (free_head_ == 0) return kNullHandle;
     const uint16_t slot = free_head_;
-    free_head_ = next_[slot];
-    next_[slot] = kAlive;
+    free_head_ = links_[slot].next;
+    links_[slot].next = kAlive;
     items_[slot] = T{};
     ++count_;
     if (slot > last_) last_ = slot;
     if (count_ > peak_) peak_ = count_;
-    return Handle{static_cast<uint32_t>(gen_[slot]) << 16 | slot};
+    return Handle{static_cast<uint32_t>(links_[slot].gen) << 16 | slot};
   }
   /// The item, or nullptr for a null or stale handle.
   T* Get(Handle h) { return Valid(h) ? &items_[h.slot()] : nullptr; }
   const T* Get(Handle h) const { return Valid(h) ? &items_[h.slot()] : nullptr; }
   bool Valid(Handle h) const {
     const uint16_t s = h.slot();
-    return s != 0 && s <= capacity_ && next_[s] == kAlive && gen_[s] == h.generation();
+    return s != 0 && s <= capacity_ && links_[s].next == kAlive && links_[s].gen == h.generation();
   }
   /// Frees the item; false (and nothing happens) for a null or stale handle.
   bool Destroy(Handle h) {
     if (!Valid(h)) return false;
     const uint16_t s = h.slot();
-    gen_[s] = NextGeneration(gen_[s]);
-    next_[s] = free_head_;
+    links_[s].gen = NextGeneration(links_[s].gen);
+    links_[s].next = free_head_;
     free_head_ = s;
     --count_;
-    while (last_ > 0 && next_[last_] != kAlive) --last_;
+    while (last_ > 0 && links_[last_].next != kAlive) --last_;
     return true;
   }
 
   /// Slot-order iteration: for (uint16_t s = 1; s <= last(); ++s) if (AliveAt(s)) ...
   bool AliveAt(uint16_t slot) const {
-    return slot != 0 && slot <= capacity_ && next_[slot] == kAlive;
+    return slot != 0 && slot <= capacity_ && links_[slot].next == kAlive;
   }
   T& At(uint16_t slot) { return items_[slot]; }
   const T& At(uint16_t slot) const { return items_[slot]; }
   Handle HandleAt(uint16_t slot) const {
-    return Handle{static_cast<uint32_t>(gen_[slot]) << 16 | slot};
+    return Handle{static_cast<uint32_t>(links_[slot].gen) << 16 | slot};
   }
 
   uint16_t capacity() const { return capacity_; }
@@ -154,11 +158,11 @@ class Pool {
   bool Full() const { return free_head_ == 0; }
   /// Bytes this pool's storage occupies.
   size_t bytes() const {
-    return items_ == nullptr ? 0 : (sizeof(T) + 2 * sizeof(uint16_t)) * (capacity_ + 1u);
+    return items_ == nullptr ? 0 : (sizeof(T) + sizeof(Link)) * (capacity_ + 1u);
   }
 
  private:
-  static constexpr uint16_t kAlive = 0xffff;  // next_[slot] of a live slot
+  static constexpr uint16_t kAlive = 0xffff;  // links_[slot].next of a live slot
   static constexpr uint16_t NextGeneration(uint16_t g) {
     return static_cast<uint16_t>(g == 0xffff ? 1 : g + 1);  // never 0: 0 means null
   }
@@ -169,13 +173,12 @@ class Pool {
     peak_ = 0;
     free_head_ = capacity_ > 0 ? 1 : 0;
     for (uint32_t i = 0; i <= capacity_; ++i) {
-      next_[i] = static_cast<uint16_t>(i + 1 <= capacity_ ? i + 1 : 0);
+      links_[i].next = static_cast<uint16_t>(i + 1 <= capacity_ ? i + 1 : 0);
       items_[i] = T{};
     }
   }
   T* items_ = nullptr;
-  uint16_t* gen_ = nullptr;
-  uint16_t* next_ = nullptr;
+  Link* links_ = nullptr;
   uint16_t capacity_ = 0;
   uint16_t count_ = 0;
   uint16_t peak_ = 0;
@@ -187,14 +190,13 @@ class Pool {
 template <class T, uint16_t N>
 class InlinePool : public Pool<T> {
  public:
-  InlinePool() : items_(), gen_(), next_() { this->Attach(items_, gen_, next_, N); }
+  InlinePool() : items_(), links_() { this->Attach(items_, links_, N); }
   InlinePool(const InlinePool&) = delete;
   InlinePool& operator=(const InlinePool&) = delete;
 
  private:
   T items_[N + 1];
-  uint16_t gen_[N + 1];
-  uint16_t next_[N + 1];
+  typename Pool<T>::Link links_[N + 1];
 };
 
 }  // namespace shizuku

@@ -79,27 +79,27 @@ struct ContainerState {
   R opening_radius;            ///< cm, inner radius of the rim (box: half the smaller side)
   R half_height;               ///< cm, rim height above C along the container's axis
   Pose<R> pose;
-  Mat3<R> rotation;            ///< local to world
-  Mat3<R> previous_rotation;   ///< at the previous step (rim velocity)
-  bool upright;                ///< rotation is exactly the identity (the Containers phase)
-  Vec3<R> velocity;            ///< cm/s, from the track
-  int64_t volume_ul;           ///< liquid inside, µL
-  int64_t displaced_ul;        ///< U: volume displaced by containers dipped into it, µL
-  int64_t max_volume_ul;       ///< V_m at the present tilt, µL
-  R max_volume;                ///< V_m at the present tilt, in the container's unit (8^scale mL)
-  R level;                     ///< H: resting level above C for volume + displaced, cm
-  Vec3<R> up_local;            ///< world up in container coordinates
-  Vec3<R> outflow_local;       ///< F relative to C, container coordinates
-  Vec3<R> outflow_world;       ///< F in the world, cm
-  int8_t dipped_into;          ///< index of the container it is dipped into, or kNotDipped
-  bool input_driven;           ///< its pose comes from input (SetContainerPose), not the track
-  bool pose_pending;           ///< a pose from input waits for the next step
-  Pose<R> pending;             ///< that pose
-  const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
-  uint16_t track_count;
+  Mat3<R> rotation;           ///< local to world
+  Mat3<R> previous_rotation;  ///< at the previous step (rim velocity)
+  int64_t volume_ul;          ///< liquid inside, µL
+  int64_t displaced_ul;       ///< U: volume displaced by containers dipped into it, µL
+  int64_t max_volume_ul;      ///< V_m at the present tilt, µL
+  R max_volume;               ///< V_m at the present tilt, in the container's unit (8^scale mL)
+  R level;                    ///< H: resting level above C for volume + displaced, cm
+  Vec3<R> up_local;           ///< world up in container coordinates
+  Vec3<R> outflow_local;      ///< F relative to C, container coordinates
+  Vec3<R> outflow_world;      ///< F in the world, cm
+  Vec3<R> velocity;           ///< cm/s, from the track
+  int8_t dipped_into;         ///< index of the container it is dipped into, or kNotDipped
+  bool upright;               ///< rotation is exactly the identity (the Containers phase)
+  bool input_driven;          ///< its pose comes from input (SetContainerPose), not the track
+  bool pose_pending;          ///< a pose from input waits for the next step
   bool movable;
-  WaveField<R>* surface;   ///< into the world buffer, with `waves` or `vortex`; else null
-  DyeField<R>* dye_field;  ///< into the world buffer, with `color` and a dye; else null
+  uint16_t track_count;
+  Pose<R> pending;             ///< the pose from input that waits (pose_pending)
+  const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
+  WaveField<R>* surface;       ///< into the world buffer, with `waves` or `vortex`; else null
+  DyeField<R>* dye_field;      ///< into the world buffer, with `color` and a dye; else null
   /// A concave profile's convex parts and the flows between them (parts.h), in the world
   /// buffer; null for a convex container. volume_ul is then the sum of its parts' liquid.
   ContainerParts<R>* parts;
@@ -379,9 +379,9 @@ class World {
 
  private:
   struct Emitter {
-    Handle segment;      ///< the segment still attached to it, or null
     int64_t backlog_ul;  ///< tap: µL due but not yet emitted (pools were full)
     int64_t accum;       ///< tap: µL x step_hz not yet emitted (exact rate division)
+    Handle segment;      ///< the segment still attached to it, or null
     bool flowed;         ///< liquid left it at the previous step
   };
 
@@ -393,8 +393,6 @@ class World {
   Pool<Segment<R>> segments_;
   Pool<KeyParticle<R>> droplets_;
   Pool<Grain<R>> grains_;
-  ModelKind model_ = ModelKind::kKey;
-  int32_t grain_ul_ = 100;  ///< µL of one conventional particle (1000 / N)
   int64_t droplets_ul_ = 0;
   int64_t droplets_created_ = 0;
   SplashGroup<R>* groups_ = nullptr;  ///< with `groups`: a record per droplet slot
@@ -427,19 +425,21 @@ class World {
   int step_hz_ = 60;
   int64_t steps_ = 0;
   int64_t loop_us_ = 0;
-  Vec3<R> gravity_{};
-  Vec3<R> gdt2_{};  ///< g dt^2, cm
+  R gravity_abs_y_{};  ///< |g_y|, cm/s^2 (the surfaces' wave speed)
+  Vec3<R> gdt2_{};     ///< g dt^2, cm
   R ground_y_{};
   Vec3<R> bounds_min_{}, bounds_max_{};  ///< cm: see bounds_min()
   R sqrt_2g_{};   ///< sqrt(2 |g_y|), sqrt(cm)/s: Torricelli and splashes (2 g wraps in Q16.16)
   R max_step_{};  ///< cm: kMaxSpeedCmS / step_hz, the most liquid moves in one step
   uint32_t rng_state_ = 1;
   uint32_t features_ = 0;
+  int32_t grain_ul_ = 100;  ///< µL of one conventional particle (1000 / N)
   WorldCapacity capacity_{};
+  ModelKind model_ = ModelKind::kKey;
+  DegradeCounters degrade_{};  // (the small members together: no padding between them)
   int64_t initial_ul_ = 0;
   int64_t emitted_ul_ = 0;
   int64_t ground_ul_ = 0;
-  DegradeCounters degrade_{};
 };
 
 extern template class World<Fixed>;
