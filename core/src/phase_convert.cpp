@@ -67,6 +67,158 @@ R WorldPhases<R>::SurfaceHeight(const W& w, Place target) {
   return c.pose.position.y + c.level;
 }
 
+namespace {
+
+// What container c can do to a ring under the corner rule (TargetAt above).
+// Its ring's corners lie within `ring_reach` of p, and within `reach` of p the step before
+// (the ring's reach and this step's motion):
+//  * kClear: take none of them: the droplet is above the plane of c's rim, or beside c
+//    altogether, or inside c's inner space clear of its walls and bottom and above its liquid;
+//  * kLiquidOnly: take exactly the corners at or below its liquid's surface: every corner is
+//    inside c's inner shape, where the rule looks at the level alone (and not at where the
+//    corner was the step before);
+//  * kByHeight: so for the corners between the plane of its rim and its inner bottom, the
+//    ring being inside its walls but reaching past either (`rim`, `bottom`): a corner above
+//    the rim's plane is not inside nor through it; one below the bottom has gone through it
+//    when the whole ring was inside it a step ago (`was_inside`: the wall rule);
+//  * kTest: it cannot tell; the corners are tested. Conservative: the results are the
+//    corner rule's exactly.
+enum class Near : uint8_t { kClear, kLiquidOnly, kByHeight, kTest };
+
+template <class R>
+struct NearResult {
+  Near kind = Near::kClear;
+  bool rim = false, bottom = false, was_inside = false;
+  R bottom_y{};  ///< cm, c's inner bottom in its frame
+};
+
+// Whether a ring about q (cm, c's frame) whose corners lie within `ring_reach` of it is
+// inside c's inner walls side to side, wherever over its height range they are above the
+// bottom and below the top; the inner bottom and top in *bottom_y, *top_y.
+template <class R>
+bool WithinWalls(const ContainerState<R>& c, Vec3<R> q, R ring_reach, R* bottom_y, R* top_y) {
+  const ContainerShape<R>& g = c.geometry;
+  if (g.shape == Shape::kBox) {
+    const R hx = Container_ToCm(g, g.half.x), hy = Container_ToCm(g, g.half.y),
+            hz = Container_ToCm(g, g.half.z);
+    *bottom_y = -hy, *top_y = hy;
+    return Abs(q.x) + ring_reach < hx && Abs(q.z) + ring_reach < hz;
+  }
+  const ContainerProfile<R>& pr = g.inner;
+  *bottom_y = Container_ToCm(g, pr.y[0]), *top_y = Container_ToCm(g, pr.y[pr.count - 1]);
+  const R lo_y = q.y - ring_reach, hi_y = q.y + ring_reach;
+  R r_min = Huge<R>();
+  for (int i = 0; i < pr.count; ++i) {
+    const R y = Container_ToCm(g, pr.y[i]);
+    if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, Container_ToCm(g, pr.r[i]));
+  }
+  // The radius at both ends of the ring's height range (the profile is linear between
+  // points, so its least over the range is at an end or at a point inside it).
+  for (int i = 0; i + 1 < pr.count; ++i) {
+    const R y0 = Container_ToCm(g, pr.y[i]), y1 = Container_ToCm(g, pr.y[i + 1]);
+    const R r0 = Container_ToCm(g, pr.r[i]), r1 = Container_ToCm(g, pr.r[i + 1]);
+    const R ends[2] = {lo_y, hi_y};
+    for (R y : ends) {
+      if (y < y0 || y > y1 || !(y1 > y0)) continue;
+      r_min = Min(r_min, r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
+    }
+  }
+  return Length(Vec3<R>{q.x, R(), q.z}) + ring_reach < r_min;
+}
+
+// `previous`: the droplet's centre a step ago; `may_wall`: the wall rule applies (c is not
+// the container the droplet poured from).
+template <class R>
+NearResult<R> NearOf(const ContainerState<R>& c, Vec3<R> p, Vec3<R> previous, R reach, R ring_reach,
+                     bool may_wall) {
+  NearResult<R> out;
+  const Vec3<R> d = p - c.pose.position;
+  const R sr = c.sphere_radius + reach;
+  if (Abs(d.x) > sr || Abs(d.y) > sr || Abs(d.z) > sr) return out;
+  const Vec3<R> q = WorldPhases<R>::ToFrame(c, d);  // cm, the container's frame
+  // Above the rim's plane: not in it, not through it.
+  if (q.y - ring_reach > c.half_height) return out;
+  const ContainerShape<R>& g = c.geometry;
+  if (g.shape == Shape::kBox) {
+    const R hx = Container_ToCm(g, g.half.x), hy = Container_ToCm(g, g.half.y),
+            hz = Container_ToCm(g, g.half.z);
+    if (Abs(q.x) - reach > hx || Abs(q.z) - reach > hz || q.y + reach < -hy) return out;
+  } else {
+    const ContainerProfile<R>& pr = g.inner;
+    if (q.y + reach < Container_ToCm(g, pr.y[0])) return out;  // below the bottom, beside nothing
+    R r_max = R();
+    for (int i = 0; i < pr.count; ++i) r_max = Max(r_max, Container_ToCm(g, pr.r[i]));
+    if (Length(Vec3<R>{q.x, R(), q.z}) - reach > r_max) return out;  // beside it
+  }
+  R bottom_y, top_y;
+  if (!WithinWalls(c, q, ring_reach, &bottom_y, &top_y)) {
+    out.kind = Near::kTest;
+    return out;
+  }
+  const R rim_y = g.shape == Shape::kBox ? top_y : c.half_height;
+  out.bottom = !(q.y - ring_reach > bottom_y);
+  out.rim = !(q.y + ring_reach < rim_y);
+  out.bottom_y = bottom_y;
+  if (!out.bottom && !out.rim) {
+    out.kind = p.y - ring_reach > c.pose.position.y + c.level ? Near::kClear : Near::kLiquidOnly;
+    return out;
+  }
+  out.kind = Near::kByHeight;
+  if (out.bottom && may_wall) {
+    // Each corner a step ago is its ring's corner less this step's motion: that ring about
+    // `previous`, wholly inside the inner shape, is the wall rule's.
+    const Vec3<R> q0 = WorldPhases<R>::ToFrame(c, previous - c.pose.position);
+    R b0, t0;
+    out.was_inside = q0.y - ring_reach > bottom_y && q0.y + ring_reach < top_y &&
+                     WithinWalls(c, q0, ring_reach, &b0, &t0);
+  }
+  return out;
+}
+
+}  // namespace
+
+// A particle or droplet far from every surface has no corner to test: tell it from its
+// centre and its ring's reach first (the ring's radius, a margin for rounding, and this
+// step's motion); inside a container clear of its walls, only the liquid's level decides.
+template <class R>
+bool WorldPhases<R>::HintFor(W& w, KeyParticle<R>* particle, R radius, CornerHint* hint) {
+  KeyParticle<R>& p = *particle;
+  *hint = CornerHint{};
+  hint->container = kNoContainer;
+  const Vec3<R> m = p.position - p.previous;
+  const R ring_reach = radius + radius * Lit<R>(1.0 / 64) + Lit<R>(0.01);
+  const R reach = ring_reach + Abs(m.x) + Abs(m.y) + Abs(m.z);
+  if (p.origin != kOriginTap && (p.flags & kParticleLeftOrigin) == 0) {
+    // As AbsorbCorners does: it has left its container's sphere once its ring has.
+    const ContainerState<R>& o = w.containers_[Origin_Container(p.origin)];
+    if (Length(p.position - o.pose.position) > o.sphere_radius + radius) {
+      p.flags |= kParticleLeftOrigin;
+    }
+  }
+  for (int k = 0; k < w.container_count_; ++k) {
+    // TargetAt passes over the container it came from until it has left it.
+    const bool from_here = p.origin == Origin_OfContainer(k);
+    if (from_here && (p.flags & kParticleLeftOrigin) == 0) continue;
+    const NearResult<R> n =
+        NearOf(w.containers_[k], p.position, p.previous, reach, ring_reach, !from_here);
+    if (n.kind == Near::kClear) continue;
+    if (n.kind == Near::kTest || hint->container >= 0) {
+      *hint = CornerHint{};  // kTestCorners
+      return true;
+    }
+    hint->container = k;
+    if (n.kind == Near::kByHeight) {
+      hint->rim = n.rim, hint->bottom = n.bottom, hint->was_inside = n.was_inside;
+      hint->bottom_y = n.bottom_y;
+    }
+  }
+  const Vec3<R> lo = w.bounds_min_, hi = w.bounds_max_;
+  return !(hint->container == kNoContainer && p.position.y - reach > w.ground_y_ &&
+           p.position.x - reach > lo.x && p.position.y - reach > lo.y &&
+           p.position.z - reach > lo.z && p.position.x + reach < hi.x &&
+           p.position.y + reach < hi.y && p.position.z + reach < hi.z);
+}
+
 // `self` is the particle's place (a key particle or a droplet).
 template <class R>
 Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring,
@@ -208,9 +360,12 @@ void WorldPhases<R>::Convert(W& w) {
     uint16_t emptied[kMaxRingCorners * 4];
     int emptied_count = 0;
     Envelope_ForEachRing(w, *seg, [&](const EnvelopeRing<R>& ring) {
-      const KeyParticle<R>& p = w.particles_.At(ring.slot);
+      KeyParticle<R>& p = w.particles_.At(ring.slot);
       const bool first = (seg->flags & kSegmentFirstSplashDone) == 0;
-      const Place contact = AbsorbCorners(w, Place::Particle(ring.slot), ring, first);
+      CornerHint hint;
+      const Place contact = HintFor(w, &p, ring.radius, &hint)
+                                ? AbsorbCorners(w, Place::Particle(ring.slot), ring, first, hint)
+                                : Place::Nowhere();
       if (!contact.IsNowhere()) {
         seg->flags |= kSegmentFirstSplashDone;  // the segment's first landing is past
         if (ring.slot == seg->front) {
@@ -227,6 +382,8 @@ void WorldPhases<R>::Convert(W& w) {
 }
 
 #define SHIZUKU_X(R)                                                                            \
+  template bool WorldPhases<R>::HintFor(World<R>&, KeyParticle<R>*, R,                          \
+                                        typename WorldPhases<R>::CornerHint*);                  \
   template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \
   template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                             \
   template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                             \

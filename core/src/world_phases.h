@@ -196,6 +196,9 @@ struct WorldPhases {
     bool was_inside = false;
     R bottom_y{};
   };
+  /// What particle (or droplet) p's ring of `radius` can do this step: false when no corner
+  /// of it can land (nothing to test); else *hint for AbsorbCorners (phase_convert.cpp).
+  static bool HintFor(W& w, KeyParticle<R>* p, R radius, CornerHint* hint);
   static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment,
                              const CornerHint& hint = CornerHint{});
   /// A vector from a container's centre in its own frame, R^T d: d itself, exactly, for an
