@@ -111,6 +111,65 @@ TYPED_TEST(EnvelopeSlots, EveryVertexIsNearTheLiveParticleItNames) {
   EXPECT_GT(with_droplets, 5);
 }
 
+// Each droplet is drawn as a closed spindle about its place: a ring of A corners across its
+// motion, holding pi r^2, and two tips r along and against it; so it encloses 2/3 pi r^3, faces
+// out, and whatever frame the ring takes about the motion, each corner lies across it.
+TYPED_TEST(EnvelopeSlots, EachDropletIsAClosedSpindleAcrossItsMotion) {
+  using R = TypeParam;
+  static World<R> w;
+  const SceneDesc& desc = Parse(
+      "[scene]\nfeatures = splash\n[source tap]\nposition = 0 20 0\nrate = 60\nopen = 0-2\n"
+      "velocity = 0 0 0\n");
+  ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
+  const uint32_t a = static_cast<uint32_t>(w.params().corners);
+  Mesh tagged;
+  int checked = 0;
+  for (int step = 0; step < 90; ++step) {
+    w.Step();
+    Envelope_BuildMesh(w, &tagged.mesh, false, &tagged.sources);
+    const MeshBuffer& m = tagged.mesh;
+    for (uint32_t d = 0; d < m.droplets_drawn; ++d) {
+      const uint32_t first = tagged.sources.droplet_first + d * (a + 2);
+      const uint16_t s = tagged.slots[first];
+      const KeyParticle<R>& p = w.droplets().At(s);
+      const double c[3] = {ToDouble(p.position.x), ToDouble(p.position.y), ToDouble(p.position.z)};
+      double n[3] = {ToDouble(p.previous.x) - c[0], ToDouble(p.previous.y) - c[1],
+                     ToDouble(p.previous.z) - c[2]};
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len < 1e-3) continue;  // hardly moving: its axis is a guess either way
+      for (double& x : n) x /= len;
+      const double tip = ToDouble(w.DropletRadius(s));
+      const double r = tip * ToDouble(w.ring_scale());
+      for (uint32_t k = 0; k < a; ++k) {
+        const float* v = tagged.vertices[first + k].position;
+        const double q[3] = {v[0] - c[0], v[1] - c[1], v[2] - c[2]};
+        EXPECT_NEAR(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]), r, 1e-4 + 1e-4 * r);
+        EXPECT_NEAR(q[0] * n[0] + q[1] * n[1] + q[2] * n[2], 0.0, 1e-4 + 1e-3 * r);
+      }
+      double six_v = 0;  // its own triangles: the enclosed volume
+      for (uint32_t i = 0; i < 6 * a; i += 3) {
+        const uint32_t t = (first - tagged.sources.droplet_first) / (a + 2) * 6 * a + i;
+        const uint32_t base_index = m.index_count - 6 * a * m.droplets_drawn;
+        const float* p0 = tagged.vertices[tagged.indices[base_index + t]].position;
+        const float* p1 = tagged.vertices[tagged.indices[base_index + t + 1]].position;
+        const float* p2 = tagged.vertices[tagged.indices[base_index + t + 2]].position;
+        double e1[3], e2[3], e0[3];
+        for (int j = 0; j < 3; ++j) {
+          e0[j] = p0[j] - c[0 + j];
+          e1[j] = p1[j] - c[j];
+          e2[j] = p2[j] - c[j];
+        }
+        six_v += e0[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + e0[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
+                 e0[2] * (e1[0] * e2[1] - e1[1] * e2[0]);
+      }
+      const double want = 2.0 / 3.0 * 3.14159265358979 * tip * tip * tip;
+      EXPECT_NEAR(six_v / 6.0, want, 1e-3 * want + 1e-9) << "droplet " << s << " step " << step;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
 TYPED_TEST(EnvelopeSlots, EveryQuadNamesItsGrain) {
   using R = TypeParam;
   static World<R> w;

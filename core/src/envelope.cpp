@@ -125,11 +125,19 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
     }
     // In float whatever R is: these are the mesh's own floats, and nothing else reads them
     // (in Q16.16 the two square roots and the ring's products cost as much as the droplet's
-    // whole step).
+    // whole step). The ring's frame about the motion n is Duff et al.'s ("Building an
+    // orthonormal basis, revisited", 2017): one division, no square root, where projecting
+    // an axis and normalising it took a chain of two roots and four divisions, half of the
+    // droplet's drawing time. A droplet's ring is a frame of its own (no neighbour's to
+    // follow), so any turn of it about n draws the same spindle.
     const Vec3<float> at = ToFloat3(p.position);
-    Vec3<float> n = Normalize(ToFloat3(p.previous) - at);  // as a segment's front ring: -u
-    if (n == Vec3_Zero<float>()) n = Vec3<float>{0.0f, 1.0f, 0.0f};
-    const Vec3<float> ref = Envelope_Perpendicular(n), side = Cross(n, ref);
+    Vec3<float> n = ToFloat3(p.previous) - at;  // as a segment's front ring: -u
+    const float len2 = Dot(n, n);
+    n = len2 > 0.0f ? n * (1.0f / __builtin_sqrtf(len2)) : Vec3<float>{0.0f, 1.0f, 0.0f};
+    const float sign = n.z >= 0.0f ? 1.0f : -1.0f;
+    const float fa = -1.0f / (sign + n.z), fb = n.x * n.y * fa;
+    const Vec3<float> ref{1.0f + sign * n.x * n.x * fa, sign * fb, -sign * n.x};
+    const Vec3<float> side{fb, sign + n.y * n.y * fa, -n.y};  // n x ref
     const float tip = ToFloat(w.DropletRadius(ds));
     const float r = tip * ring_scale;
     MeshVertex* v = mesh->vertices + base;

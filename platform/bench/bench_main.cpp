@@ -59,8 +59,8 @@ constexpr Command kCommands[] = {
      "memory [--csv FILE]   bytes of every built-in scene's world, per type and profile"},
     {"all", shizuku::bench::RunAll,
      "all [--out DIR] [--quick] [--rounds N]\n"
-     "      models, scalars, knobs and memory (not waves); CSV + knobs.svg into DIR (docs/data),\n"
-     "      the issue's targets"},
+     "      models, phases, scalars, knobs and memory (not waves); CSV + knobs.svg into DIR\n"
+     "      (docs/data), the issue's targets"},
 };
 
 void Usage(FILE* out) {

@@ -596,8 +596,11 @@ int RunAll(int argc, char** argv) {
     const char* name;
     void (*bench)(const Options&, Report*);
   };
-  const Step steps[] = {
-      {"models", Models}, {"scalars", Scalars}, {"knobs", Knobs}, {"memory", Memory}};
+  const Step steps[] = {{"models", Models},
+                        {"phases", Phases},
+                        {"scalars", Scalars},
+                        {"knobs", Knobs},
+                        {"memory", Memory}};
   std::vector<Target> targets;
   bool ok = true;
   for (const Step& s : steps) {
@@ -616,7 +619,7 @@ int RunAll(int argc, char** argv) {
     t.Add({x.what, x.goal, x.measured, x.pass ? "PASS" : "MISS", x.note});
   std::fputs(t.Markdown().c_str(), stdout);
   if (ok) {
-    std::printf("\nfiles: %s/{models,scalars,knobs,memory}.csv, %s/knobs.svg\n", dir.c_str(),
+    std::printf("\nfiles: %s/{models,phases,scalars,knobs,memory}.csv, %s/knobs.svg\n", dir.c_str(),
                 dir.c_str());
   }
   std::printf("(all: %.1f s%s)\n", static_cast<double>(MonotonicNs() - t0) / 1e9,

@@ -77,6 +77,7 @@ void Waves(const Options& o, Report* report);
 void Dyes(const Options& o, Report* report);
 void Chemistry(const Options& o, Report* report);
 void Parts(const Options& o, Report* report);
+void Phases(const Options& o, Report* report);
 
 /// A subcommand's run: parses argv for the flags in `allowed`, checks the output paths
 /// (--csv, --svg, or the defaults given), prints the command line and the machine, runs

@@ -202,6 +202,16 @@ void PhasesOf(const Options& o, Report* report) {
       for (int v = 0; v < kPhaseVariantCount; ++v) row.push_back(Fmt("%.3f", phase_median[v][i]));
       table.Add(row);
     }
+    {
+      // The mesh a frame draws of the falling liquid (the bench builds it after each step).
+      std::vector<std::string> row = {"mesh (drawn)", "yes"};
+      for (int v = 0; v < kPhaseVariantCount; ++v) {
+        std::vector<double> x;
+        for (const std::vector<double>& round : res[v].mesh) x.push_back(Mean(round));
+        row.push_back(Fmt("%.3f", Median(x)));
+      }
+      table.Add(row);
+    }
     std::printf("%s\n", table.Markdown().c_str());
 
     // The falling liquid's cost per step (its phases + the mesh) and the whole step.
@@ -301,6 +311,8 @@ void PhasesOf(const Options& o, Report* report) {
   }
 }
 
+}  // namespace
+
 void Phases(const Options& o, Report* report) {
   report->csv =
       "scene,variant,real,steps,rounds,falling_us_median,falling_us_median_while_falling,"
@@ -317,8 +329,6 @@ void Phases(const Options& o, Report* report) {
       break;
   }
 }
-
-}  // namespace
 
 int RunPhases(int argc, char** argv) {
   return RunBench(argc, argv, "phases", "--csv --real --rounds --quick",
