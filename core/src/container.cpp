@@ -457,20 +457,6 @@ R Container_OuterVolume(const ContainerShape<R>& shape, Vec3<R> u, R H) {
       ProfileVolume(shape.outer, f, hs, ClampNodes(shape.nodes), static_cast<R*>(nullptr)), k);
 }
 
-namespace {
-// x^2 + z^2 <= r^2, without a square root (the surface waves ask it of every cell of their
-// grid whenever a container turns): exact in Q16.16 (the raw squares in 64 bits).
-template <class R>
-bool WithinRadius(R x, R z, R r) {
-  return !(x * x + z * z > r * r);
-}
-template <>
-bool WithinRadius<Fixed>(Fixed x, Fixed z, Fixed r) {
-  const int64_t a = x.raw(), b = z.raw(), c = r.raw();
-  return a * a + b * b <= c * c;
-}
-}  // namespace
-
 template <class R>
 bool Container_Contains(const ContainerShape<R>& shape, Vec3<R> p) {
   if (shape.shape == Shape::kBox) {
@@ -483,7 +469,7 @@ bool Container_Contains(const ContainerShape<R>& shape, Vec3<R> p) {
   const R L = q.y[i + 1] - q.y[i];
   const R dr = q.r[i + 1] - q.r[i];
   const R r = L > R() && dr != R() ? q.r[i] + MulDiv(dr, p.y - q.y[i], L) : q.r[i];
-  return WithinRadius(p.x, p.z, r);
+  return Container_WithinRadius(p.x, p.z, r);  // (the waves ask it of every cell)
 }
 
 template <class R>

@@ -120,10 +120,12 @@ bool WithinWalls(const ContainerState<R>& c, Vec3<R> q, R ring_reach, R* bottom_
     const R ends[2] = {lo_y, hi_y};
     for (R y : ends) {
       if (y < y0 || y > y1 || !(y1 > y0)) continue;
-      r_min = Min(r_min, r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
+      r_min = Min(r_min, r1 == r0 ? r0 : r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
     }
   }
-  return Length(Vec3<R>{q.x, R(), q.z}) + ring_reach < r_min;
+  // rho + ring_reach < r_min, without the square root (exact in Q16.16).
+  const R lim = r_min - ring_reach;
+  return lim > R() && Container_WithinRadius(q.x, q.z, lim);
 }
 
 // `previous`: the droplet's centre a step ago; `may_wall`: the wall rule applies (c is not
@@ -148,7 +150,7 @@ NearResult<R> NearOf(const ContainerState<R>& c, Vec3<R> p, Vec3<R> previous, R 
     if (q.y + reach < Container_ToCm(g, pr.y[0])) return out;  // below the bottom, beside nothing
     R r_max = R();
     for (int i = 0; i < pr.count; ++i) r_max = Max(r_max, Container_ToCm(g, pr.r[i]));
-    if (Length(Vec3<R>{q.x, R(), q.z}) - reach > r_max) return out;  // beside it
+    if (!Container_WithinRadius(q.x, q.z, r_max + reach)) return out;  // beside it
   }
   R bottom_y, top_y;
   if (!WithinWalls(c, q, ring_reach, &bottom_y, &top_y)) {

@@ -105,6 +105,17 @@ struct ContainerShape {
 };
 
 /// A length of the container's unit in cm, and back.
+/// x^2 + z^2 <= r^2, without a square root: exact in Q16.16 (the raw squares in 64 bits).
+template <class R>
+bool Container_WithinRadius(R x, R z, R r) {
+  return !(x * x + z * z > r * r);
+}
+template <>
+inline bool Container_WithinRadius<Fixed>(Fixed x, Fixed z, Fixed r) {
+  const int64_t a = x.raw(), b = z.raw(), c = r.raw();
+  return a * a + b * b <= c * c;
+}
+
 template <class R>
 R Container_ToCm(const ContainerShape<R>& shape, R length) {
   return shape.scale == 0 ? length : length * FromInt<R>(int64_t{1} << shape.scale);
