@@ -221,6 +221,28 @@ bool WorldPhases<R>::HintFor(W& w, KeyParticle<R>* particle, R radius, CornerHin
            p.position.y + reach < hi.y && p.position.z + reach < hi.z);
 }
 
+template <class R>
+void WorldPhases<R>::LandCorner(W& w, Place self, KeyParticle<R>* particle, int k, Place target,
+                                const Crossing<R>& at, Vec3<R> velocity, StepImpact* impact) {
+  KeyParticle<R>& p = *particle;
+  const int before = Corners_Absorbed(p.absorbed);
+  p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
+  // Exact a/A rule (eq. 3.3): after a of A corners, a/A of the entry volume has gone
+  // (floor), so the last corner takes exactly what is left.
+  const int corners = w.params_.corners;
+  const int64_t v0 = p.entry_volume_ul;
+  const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
+  Transfer(w, self, target, moved, &at);
+  // The landing excites the surface at the particle's centre (its landing point), the
+  // ring's corners only share its volume out: one impact a step of all it moved into that
+  // container this step.
+  if (target.IsContainer()) {
+    if (target.index != impact->container) impact->Flush(w, p.position, velocity);
+    impact->container = target.index;
+    impact->ul += moved;
+  }
+}
+
 // `self` is the particle's place (a key particle or a droplet).
 template <class R>
 Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring,
@@ -259,8 +281,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   }
   if (!near) return Place::Nowhere();
   Place first_contact = Place::Nowhere();
-  int impact_at = -1;  // the container this step's impact is into, and its µL so far
-  int64_t impact_ul = 0;
+  StepImpact impact;
   // With a container to decide by: its index, and whether a corner may lie above its rim's
   // plane or below its bottom (then that corner's height in the container's frame is looked
   // at first).
@@ -326,28 +347,10 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
       }
       p.entry_volume_ul = p.volume_ul;
     }
-    const int before = Corners_Absorbed(p.absorbed);
-    p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
-    // Exact a/A rule (eq. 3.3): after a of A corners, a/A of the entry volume has gone
-    // (floor), so the last corner takes exactly what is left.
-    const int64_t v0 = p.entry_volume_ul;
-    const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
     if (!have_velocity) velocity = motion * FromInt<R>(w.step_hz_), have_velocity = true;
-    const Crossing<R> at{p.position, velocity};
-    Transfer(w, self, target, moved, &at);
-    // The landing excites the surface at the particle's centre (its landing point), the
-    // ring's corners only share its volume out: one impact a step of all it moved into that
-    // container this step.
-    if (target.IsContainer()) {
-      if (target.index != impact_at && impact_ul > 0) {
-        Impact(w, impact_at, p.position, velocity, impact_ul);
-        impact_ul = 0;
-      }
-      impact_at = target.index;
-      impact_ul += moved;
-    }
+    LandCorner(w, self, &p, k, target, Crossing<R>{p.position, velocity}, velocity, &impact);
   }
-  if (impact_ul > 0) Impact(w, impact_at, p.position, velocity, impact_ul);
+  impact.Flush(w, p.position, velocity);
   return first_contact;
 }
 
@@ -384,6 +387,9 @@ void WorldPhases<R>::Convert(W& w) {
 }
 
 #define SHIZUKU_X(R)                                                                            \
+  template void WorldPhases<R>::LandCorner(World<R>&, Place, KeyParticle<R>*, int, Place,       \
+                                           const Crossing<R>&, Vec3<R>,                         \
+                                           typename WorldPhases<R>::StepImpact*);               \
   template bool WorldPhases<R>::HintFor(World<R>&, KeyParticle<R>*, R,                          \
                                         typename WorldPhases<R>::CornerHint*);                  \
   template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \

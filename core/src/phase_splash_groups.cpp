@@ -135,8 +135,7 @@ void WorldPhases<R>::LandGroups(W& w) {
                  Abs(p.position.y - c.pose.position.y) > cr ||
                  Abs(p.position.z - c.pose.position.z) > cr);
       }
-      int impact_at = -1;  // as AbsorbCorners: one impact a step into each container
-      int64_t impact_ul = 0;
+      StepImpact impact;  // as AbsorbCorners: one impact a step into each container
       const Vec3<R> velocity = m * FromInt<R>(w.step_hz_);
       for (int k = 0; k < corners && near; ++k) {
         if ((p.absorbed >> k) & 1u) continue;
@@ -146,23 +145,11 @@ void WorldPhases<R>::LandGroups(W& w) {
         const Place target = TargetAt(w, corner, before, p.origin, p.flags);
         if (target.IsNowhere()) continue;
         if (p.absorbed == 0) p.entry_volume_ul = p.volume_ul;
-        // Exact a/A rule (eq. 3.3), as AbsorbCorners: the last corner takes what is left.
-        const int a = Corners_Absorbed(p.absorbed);
-        p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
-        const int64_t v0 = p.entry_volume_ul;
-        const int64_t moved = v0 * (a + 1) / corners - v0 * a / corners;
-        const Crossing<R> at{corner, (corner - before) * FromInt<R>(w.step_hz_)};
-        Transfer(w, Place::Droplet(s), target, moved, &at);
-        if (target.IsContainer()) {
-          if (target.index != impact_at && impact_ul > 0) {
-            Impact(w, impact_at, p.position, velocity, impact_ul);
-            impact_ul = 0;
-          }
-          impact_at = target.index;
-          impact_ul += moved;
-        }
+        LandCorner(w, Place::Droplet(s), &p, k, target,
+                   Crossing<R>{corner, (corner - before) * FromInt<R>(w.step_hz_)}, velocity,
+                   &impact);
       }
-      if (impact_ul > 0) Impact(w, impact_at, p.position, velocity, impact_ul);
+      impact.Flush(w, p.position, velocity);
     }
     if (Corners_Absorbed(p.absorbed) >= corners) {
       // The exact rule leaves nothing; should anything be left, it is spilled, not lost.

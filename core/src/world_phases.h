@@ -196,6 +196,22 @@ struct WorldPhases {
     bool was_inside = false;
     R bottom_y{};
   };
+  /// A landing's one wave impact a step into each container it lands in (Impact): the
+  /// container it is into, and the µL moved there so far.
+  struct StepImpact {
+    int container = -1;
+    int64_t ul = 0;
+    void Flush(W& w, Vec3<R> point, Vec3<R> velocity) {
+      if (ul > 0) Impact(w, container, point, velocity, ul);
+      ul = 0;
+    }
+  };
+  /// Corner k of particle p (at `self`) lands in `target`, the particle's entry volume set:
+  /// its exact a/A share moves there through Transfer (crossing `at`, eq. 3.3), and what it
+  /// moved into a container joins `impact` (flushed when the container changes). Both
+  /// AbsorbCorners and a splash group's landing (LandGroups) take their corners so.
+  static void LandCorner(W& w, Place self, KeyParticle<R>* p, int k, Place target,
+                         const Crossing<R>& at, Vec3<R> velocity, StepImpact* impact);
   /// What particle (or droplet) p's ring of `radius` can do this step: false when no corner
   /// of it can land (nothing to test); else *hint for AbsorbCorners (phase_convert.cpp).
   static bool HintFor(W& w, KeyParticle<R>* p, R radius, CornerHint* hint);
