@@ -180,7 +180,7 @@ struct WorldPhases {
   /// Converts the corners of one ring; returns the place of its first contact if that
   /// happened now, else nowhere (phase_convert.cpp).
   static constexpr int kTestCorners = -1, kNoContainer = -2;
-  /// What the caller knows of a ring's corners (phase_splash.cpp's NearOf), so that
+  /// What the caller knows of a ring's corners (phase_convert.cpp's NearOf, by HintFor), so that
   /// AbsorbCorners tests as few of them as it can; its results are the rule's exactly.
   struct CornerHint {
     /// kTestCorners: nothing, every corner goes through TargetAt; kNoContainer: no container
