@@ -45,12 +45,14 @@ struct Mesh {
 };
 
 // A tap over the table with splashes: streams in the air and droplets off the table.
+constexpr const char* kTapWithSplashes =
+    "[scene]\nfeatures = splash\n[source tap]\nposition = 0 20 0\nrate = 60\nopen = 0-2\n"
+    "velocity = 0 0 0\n";
+
 TYPED_TEST(EnvelopeSlots, EveryVertexIsNearTheLiveParticleItNames) {
   using R = TypeParam;
   static World<R> w;
-  const SceneDesc& desc = Parse(
-      "[scene]\nfeatures = splash\n[source tap]\nposition = 0 20 0\nrate = 60\nopen = 0-2\n"
-      "velocity = 0 0 0\n");
+  const SceneDesc& desc = Parse(kTapWithSplashes);
   ASSERT_LE(World<R>::BufferBytes(desc), sizeof g_buffer);
   ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
@@ -117,9 +119,7 @@ TYPED_TEST(EnvelopeSlots, EveryVertexIsNearTheLiveParticleItNames) {
 TYPED_TEST(EnvelopeSlots, EachDropletIsAClosedSpindleAcrossItsMotion) {
   using R = TypeParam;
   static World<R> w;
-  const SceneDesc& desc = Parse(
-      "[scene]\nfeatures = splash\n[source tap]\nposition = 0 20 0\nrate = 60\nopen = 0-2\n"
-      "velocity = 0 0 0\n");
+  const SceneDesc& desc = Parse(kTapWithSplashes);
   ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
   Mesh tagged;
@@ -147,15 +147,15 @@ TYPED_TEST(EnvelopeSlots, EachDropletIsAClosedSpindleAcrossItsMotion) {
         EXPECT_NEAR(q[0] * n[0] + q[1] * n[1] + q[2] * n[2], 0.0, 1e-4 + 1e-3 * r);
       }
       double six_v = 0;  // its own triangles: the enclosed volume
+      // The droplets' triangles are the mesh's last, 2 A each, in the droplets' order.
+      const uint16_t* tri = tagged.indices.data() + m.index_count - 6 * a * (m.droplets_drawn - d);
       for (uint32_t i = 0; i < 6 * a; i += 3) {
-        const uint32_t t = (first - tagged.sources.droplet_first) / (a + 2) * 6 * a + i;
-        const uint32_t base_index = m.index_count - 6 * a * m.droplets_drawn;
-        const float* p0 = tagged.vertices[tagged.indices[base_index + t]].position;
-        const float* p1 = tagged.vertices[tagged.indices[base_index + t + 1]].position;
-        const float* p2 = tagged.vertices[tagged.indices[base_index + t + 2]].position;
+        const float* p0 = tagged.vertices[tri[i]].position;
+        const float* p1 = tagged.vertices[tri[i + 1]].position;
+        const float* p2 = tagged.vertices[tri[i + 2]].position;
         double e1[3], e2[3], e0[3];
         for (int j = 0; j < 3; ++j) {
-          e0[j] = p0[j] - c[0 + j];
+          e0[j] = p0[j] - c[j];
           e1[j] = p1[j] - c[j];
           e2[j] = p2[j] - c[j];
         }

@@ -68,10 +68,7 @@ void WorldPhases<R>::LandDroplets(W& w) {
   for (uint16_t s = 1; s <= w.droplets_.last(); ++s) {
     if (!w.droplets_.AliveAt(s)) continue;
     KeyParticle<R>& p = w.droplets_.At(s);
-    // A droplet far from every surface has no corner to test: tell it from its centre and
-    // its ring's reach first (the ring's radius, a margin for rounding, and this step's
-    // motion), and build its ring only where it might land; inside a container clear of its
-    // walls, only the liquid's level decides.
+    // Its ring is built only where a corner might land (HintFor, phase_convert.cpp).
     const R radius = w.DropletRadius(s) * w.ring_scale_;
     CornerHint hint;
     if (!HintFor(w, &p, radius, &hint)) continue;  // no corner can land
