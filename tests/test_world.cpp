@@ -231,7 +231,7 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
       {"spill-tilt", UINT64_C(0xd75b42f1da966839)}, {"dunk-scoop", UINT64_C(0x4d11e140e4c37db3)},
       {"pause-tap", UINT64_C(0xdf1e7696d5d552ce)},  {"trickle", UINT64_C(0xbbeee723ccd930c7)},
       {"slosh", UINT64_C(0x41d1500438bdd357)},      {"ripple", UINT64_C(0xc705776e6833ad73)},
-      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0xe6aad71422b32761)},
+      {"stir", UINT64_C(0xf4954ba2bd1ecd32)},       {"dye-mix", UINT64_C(0x8f5de4a022b014a9)},
       {"ph-lab", UINT64_C(0x417821545b7af162)},     {"flask-pour", UINT64_C(0x6491d432f8d7299f)},
   };
   static SceneDesc desc;

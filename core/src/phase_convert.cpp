@@ -222,16 +222,19 @@ bool WorldPhases<R>::HintFor(W& w, KeyParticle<R>* particle, R radius, CornerHin
 }
 
 template <class R>
-void WorldPhases<R>::LandCorner(W& w, Place self, KeyParticle<R>* particle, int k, Place target,
-                                const Crossing<R>& at, Vec3<R> velocity, StepImpact* impact) {
+void WorldPhases<R>::LandCorners(W& w, Place self, KeyParticle<R>* particle, uint16_t mask,
+                                 Place target, const Crossing<R>& at, Vec3<R> velocity,
+                                 StepImpact* impact) {
   KeyParticle<R>& p = *particle;
   const int before = Corners_Absorbed(p.absorbed);
-  p.absorbed = static_cast<uint16_t>(p.absorbed | (1u << k));
+  const int landing = Corners_Absorbed(mask);
+  p.absorbed = static_cast<uint16_t>(p.absorbed | mask);
   // Exact a/A rule (eq. 3.3): after a of A corners, a/A of the entry volume has gone
-  // (floor), so the last corner takes exactly what is left.
+  // (floor), so the last corner takes exactly what is left. The shares of corners landing
+  // together add up to the difference of the floors at either end.
   const int corners = w.params_.corners;
   const int64_t v0 = p.entry_volume_ul;
-  const int64_t moved = v0 * (before + 1) / corners - v0 * before / corners;
+  const int64_t moved = v0 * (before + landing) / corners - v0 * before / corners;
   Transfer(w, self, target, moved, &at);
   // The landing excites the surface at the particle's centre (its landing point), the
   // ring's corners only share its volume out: one impact a step of all it moved into that
@@ -294,6 +297,15 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
                               InBounds(w, ring.center + Vec3<R>{bound, bound, bound});
   Vec3<R> velocity{};  // cm/s, this step's motion: once a corner has landed
   bool have_velocity = false;
+  // Corners landing in the same place one after another move their shares in one transfer.
+  Place pending = Place::Nowhere();
+  uint16_t pending_mask = 0;
+  auto land_pending = [&]() {
+    if (pending_mask == 0) return;
+    LandCorners(w, self, &p, pending_mask, pending, Crossing<R>{p.position, velocity}, velocity,
+                &impact);
+    pending_mask = 0;
+  };
   for (int k = 0; k < corners; ++k) {
     if ((p.absorbed >> k) & 1u) continue;
     // The corner's height first (the same operations as the whole corner's y): where a
@@ -340,7 +352,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
                    : Place::Nowhere();
     }
     if (target.IsNowhere()) continue;
-    if (p.absorbed == 0) {
+    if (p.absorbed == 0 && pending_mask == 0) {
       first_contact = target;
       if ((p.flags & kParticleDroplet) == 0 && w.droplets_.capacity() > 0) {
         Splash(w, self.index, target, first_of_segment);
@@ -348,8 +360,13 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
       p.entry_volume_ul = p.volume_ul;
     }
     if (!have_velocity) velocity = motion * FromInt<R>(w.step_hz_), have_velocity = true;
-    LandCorner(w, self, &p, k, target, Crossing<R>{p.position, velocity}, velocity, &impact);
+    if (pending_mask != 0 && (target.kind != pending.kind || target.index != pending.index)) {
+      land_pending();
+    }
+    pending = target;
+    pending_mask = static_cast<uint16_t>(pending_mask | (1u << k));
   }
+  land_pending();
   impact.Flush(w, p.position, velocity);
   return first_contact;
 }
@@ -387,9 +404,9 @@ void WorldPhases<R>::Convert(W& w) {
 }
 
 #define SHIZUKU_X(R)                                                                            \
-  template void WorldPhases<R>::LandCorner(World<R>&, Place, KeyParticle<R>*, int, Place,       \
-                                           const Crossing<R>&, Vec3<R>,                         \
-                                           typename WorldPhases<R>::StepImpact*);               \
+  template void WorldPhases<R>::LandCorners(World<R>&, Place, KeyParticle<R>*, uint16_t, Place, \
+                                            const Crossing<R>&, Vec3<R>,                        \
+                                            typename WorldPhases<R>::StepImpact*);              \
   template bool WorldPhases<R>::HintFor(World<R>&, KeyParticle<R>*, R,                          \
                                         typename WorldPhases<R>::CornerHint*);                  \
   template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \

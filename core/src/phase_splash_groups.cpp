@@ -145,9 +145,9 @@ void WorldPhases<R>::LandGroups(W& w) {
         const Place target = TargetAt(w, corner, before, p.origin, p.flags);
         if (target.IsNowhere()) continue;
         if (p.absorbed == 0) p.entry_volume_ul = p.volume_ul;
-        LandCorner(w, Place::Droplet(s), &p, k, target,
-                   Crossing<R>{corner, (corner - before) * FromInt<R>(w.step_hz_)}, velocity,
-                   &impact);
+        LandCorners(w, Place::Droplet(s), &p, static_cast<uint16_t>(1u << k), target,
+                    Crossing<R>{corner, (corner - before) * FromInt<R>(w.step_hz_)}, velocity,
+                    &impact);
       }
       impact.Flush(w, p.position, velocity);
     }

@@ -206,12 +206,12 @@ struct WorldPhases {
       ul = 0;
     }
   };
-  /// Corner k of particle p (at `self`) lands in `target`, the particle's entry volume set:
-  /// its exact a/A share moves there through Transfer (crossing `at`, eq. 3.3), and what it
-  /// moved into a container joins `impact` (flushed when the container changes). Both
-  /// AbsorbCorners and a splash group's landing (LandGroups) take their corners so.
-  static void LandCorner(W& w, Place self, KeyParticle<R>* p, int k, Place target,
-                         const Crossing<R>& at, Vec3<R> velocity, StepImpact* impact);
+  /// The corners in `mask` of particle p (at `self`) land in `target`, the particle's entry
+  /// volume set: their exact a/A shares move there in one Transfer (crossing `at`, eq. 3.3),
+  /// and what they moved into a container joins `impact` (flushed when the container
+  /// changes). Both AbsorbCorners and a splash group's landing (LandGroups) take corners so.
+  static void LandCorners(W& w, Place self, KeyParticle<R>* p, uint16_t mask, Place target,
+                          const Crossing<R>& at, Vec3<R> velocity, StepImpact* impact);
   /// What particle (or droplet) p's ring of `radius` can do this step: false when no corner
   /// of it can land (nothing to test); else *hint for AbsorbCorners (phase_convert.cpp).
   static bool HintFor(W& w, KeyParticle<R>* p, R radius, CornerHint* hint);
