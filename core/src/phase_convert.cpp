@@ -89,38 +89,44 @@ template <class R>
 struct NearResult {
   Near kind = Near::kClear;
   bool rim = false, bottom = false, was_inside = false;
-  R bottom_y{};  ///< cm, c's inner bottom in its frame
+  bool all_in = false;  ///< kLiquidOnly, and the whole ring at or below the liquid's surface
+  R bottom_y{};         ///< cm, c's inner bottom in its frame
 };
 
 // Whether a ring about q (cm, c's frame) whose corners lie within `ring_reach` of it is
 // inside c's inner walls side to side, wherever over its height range they are above the
-// bottom and below the top; the inner bottom and top in *bottom_y, *top_y.
+// bottom and below the top.
 template <class R>
-bool WithinWalls(const ContainerState<R>& c, Vec3<R> q, R ring_reach, R* bottom_y, R* top_y) {
-  const ContainerShape<R>& g = c.geometry;
-  if (g.shape == Shape::kBox) {
-    const R hx = Container_ToCm(g, g.half.x), hy = Container_ToCm(g, g.half.y),
-            hz = Container_ToCm(g, g.half.z);
-    *bottom_y = -hy, *top_y = hy;
-    return Abs(q.x) + ring_reach < hx && Abs(q.z) + ring_reach < hz;
+bool WithinWalls(const typename WorldPhases<R>::NearGate& gate, const ContainerState<R>& c,
+                 Vec3<R> q, R ring_reach) {
+  using P = WorldPhases<R>;
+  if (gate.form == P::kGateBox) {
+    return Abs(q.x) + ring_reach < gate.side_x && Abs(q.z) + ring_reach < gate.side_z;
   }
-  const ContainerProfile<R>& pr = g.inner;
-  *bottom_y = Container_ToCm(g, pr.y[0]), *top_y = Container_ToCm(g, pr.y[pr.count - 1]);
   const R lo_y = q.y - ring_reach, hi_y = q.y + ring_reach;
-  R r_min = Huge<R>();
-  for (int i = 0; i < pr.count; ++i) {
-    const R y = Container_ToCm(g, pr.y[i]);
-    if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, Container_ToCm(g, pr.r[i]));
-  }
-  // The radius at both ends of the ring's height range (the profile is linear between
-  // points, so its least over the range is at an end or at a point inside it).
-  for (int i = 0; i + 1 < pr.count; ++i) {
-    const R y0 = Container_ToCm(g, pr.y[i]), y1 = Container_ToCm(g, pr.y[i + 1]);
-    const R r0 = Container_ToCm(g, pr.r[i]), r1 = Container_ToCm(g, pr.r[i + 1]);
-    const R ends[2] = {lo_y, hi_y};
-    for (R y : ends) {
-      if (y < y0 || y > y1 || !(y1 > y0)) continue;
-      r_min = Min(r_min, r1 == r0 ? r0 : r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
+  R r_min;
+  if (gate.form == P::kGateTwoPoint) {
+    // Linear in y: least at an end of the ring's height range within the profile.
+    const R a = Max(lo_y, gate.bottom_y), b = Min(hi_y, gate.top_y);
+    r_min = gate.r0 + gate.slope * ((gate.slope < R() ? b : a) - gate.y0);
+  } else {
+    const ContainerShape<R>& g = c.geometry;
+    const ContainerProfile<R>& pr = g.inner;
+    r_min = Huge<R>();
+    for (int i = 0; i < pr.count; ++i) {
+      const R y = Container_ToCm(g, pr.y[i]);
+      if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, Container_ToCm(g, pr.r[i]));
+    }
+    // The radius at both ends of the ring's height range (the profile is linear between
+    // points, so its least over the range is at an end or at a point inside it).
+    for (int i = 0; i + 1 < pr.count; ++i) {
+      const R y0 = Container_ToCm(g, pr.y[i]), y1 = Container_ToCm(g, pr.y[i + 1]);
+      const R r0 = Container_ToCm(g, pr.r[i]), r1 = Container_ToCm(g, pr.r[i + 1]);
+      const R ends[2] = {lo_y, hi_y};
+      for (R y : ends) {
+        if (y < y0 || y > y1 || !(y1 > y0)) continue;
+        r_min = Min(r_min, r1 == r0 ? r0 : r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
+      }
     }
   }
   // rho + ring_reach < r_min, without the square root (exact in Q16.16).
@@ -131,48 +137,43 @@ bool WithinWalls(const ContainerState<R>& c, Vec3<R> q, R ring_reach, R* bottom_
 // `previous`: the droplet's centre a step ago; `may_wall`: the wall rule applies (c is not
 // the container the droplet poured from).
 template <class R>
-NearResult<R> NearOf(const ContainerState<R>& c, Vec3<R> p, Vec3<R> previous, R reach, R ring_reach,
-                     bool may_wall) {
+NearResult<R> NearOf(const typename WorldPhases<R>::NearGate& gate, const ContainerState<R>& c,
+                     Vec3<R> p, Vec3<R> previous, R reach, R ring_reach, bool may_wall) {
+  using P = WorldPhases<R>;
   NearResult<R> out;
-  const Vec3<R> d = p - c.pose.position;
-  const R sr = c.sphere_radius + reach;
+  const Vec3<R> d = p - gate.centre;
+  const R sr = gate.sphere + reach;
   if (Abs(d.x) > sr || Abs(d.y) > sr || Abs(d.z) > sr) return out;
-  const Vec3<R> q = WorldPhases<R>::ToFrame(c, d);  // cm, the container's frame
+  const Vec3<R> q = gate.upright ? d : c.rotation.TransposeMul(d);  // cm, the container's frame
   // Above the rim's plane: not in it, not through it.
-  if (q.y - ring_reach > c.half_height) return out;
-  const ContainerShape<R>& g = c.geometry;
-  if (g.shape == Shape::kBox) {
-    const R hx = Container_ToCm(g, g.half.x), hy = Container_ToCm(g, g.half.y),
-            hz = Container_ToCm(g, g.half.z);
-    if (Abs(q.x) - reach > hx || Abs(q.z) - reach > hz || q.y + reach < -hy) return out;
-  } else {
-    const ContainerProfile<R>& pr = g.inner;
-    if (q.y + reach < Container_ToCm(g, pr.y[0])) return out;  // below the bottom, beside nothing
-    R r_max = R();
-    for (int i = 0; i < pr.count; ++i) r_max = Max(r_max, Container_ToCm(g, pr.r[i]));
-    if (!Container_WithinRadius(q.x, q.z, r_max + reach)) return out;  // beside it
+  if (q.y - ring_reach > gate.rim) return out;
+  if (q.y + reach < gate.bottom_y) return out;  // below the bottom, beside nothing
+  if (gate.form == P::kGateBox) {
+    if (Abs(q.x) - reach > gate.side_x || Abs(q.z) - reach > gate.side_z) return out;
+  } else if (!Container_WithinRadius(q.x, q.z, gate.side_x + reach)) {
+    return out;  // beside it
   }
-  R bottom_y, top_y;
-  if (!WithinWalls(c, q, ring_reach, &bottom_y, &top_y)) {
+  if (!WithinWalls(gate, c, q, ring_reach)) {
     out.kind = Near::kTest;
     return out;
   }
-  const R rim_y = g.shape == Shape::kBox ? top_y : c.half_height;
-  out.bottom = !(q.y - ring_reach > bottom_y);
+  const R rim_y = gate.form == P::kGateBox ? gate.top_y : gate.rim;
+  out.bottom = !(q.y - ring_reach > gate.bottom_y);
   out.rim = !(q.y + ring_reach < rim_y);
-  out.bottom_y = bottom_y;
+  out.bottom_y = gate.bottom_y;
   if (!out.bottom && !out.rim) {
-    out.kind = p.y - ring_reach > c.pose.position.y + c.level ? Near::kClear : Near::kLiquidOnly;
+    out.kind = p.y - ring_reach > gate.liquid_top ? Near::kClear : Near::kLiquidOnly;
+    out.all_in = !(p.y + ring_reach > gate.liquid_top);
     return out;
   }
   out.kind = Near::kByHeight;
   if (out.bottom && may_wall) {
     // Each corner a step ago is its ring's corner less this step's motion: that ring about
     // `previous`, wholly inside the inner shape, is the wall rule's.
-    const Vec3<R> q0 = WorldPhases<R>::ToFrame(c, previous - c.pose.position);
-    R b0, t0;
-    out.was_inside = q0.y - ring_reach > bottom_y && q0.y + ring_reach < top_y &&
-                     WithinWalls(c, q0, ring_reach, &b0, &t0);
+    const Vec3<R> e = previous - gate.centre;
+    const Vec3<R> q0 = gate.upright ? e : c.rotation.TransposeMul(e);
+    out.was_inside = q0.y - ring_reach > gate.bottom_y && q0.y + ring_reach < gate.top_y &&
+                     WithinWalls(gate, c, q0, ring_reach);
   }
   return out;
 }
@@ -183,7 +184,37 @@ NearResult<R> NearOf(const ContainerState<R>& c, Vec3<R> p, Vec3<R> previous, R 
 // centre and its ring's reach first (the ring's radius, a margin for rounding, and this
 // step's motion); inside a container clear of its walls, only the liquid's level decides.
 template <class R>
-bool WorldPhases<R>::HintFor(W& w, KeyParticle<R>* particle, R radius, CornerHint* hint) {
+void WorldPhases<R>::GatesFor(const W& w, NearGates* gates) {
+  for (int k = 0; k < w.container_count_; ++k) {
+    const ContainerState<R>& c = w.containers_[k];
+    const ContainerShape<R>& g = c.geometry;
+    NearGate& n = gates->at[k];
+    n = NearGate{};
+    n.centre = c.pose.position;
+    n.sphere = c.sphere_radius;
+    n.rim = c.half_height;
+    n.liquid_top = c.pose.position.y + c.level;
+    n.upright = c.upright;
+    if (g.shape == Shape::kBox) {
+      n.form = kGateBox;
+      n.side_x = Container_ToCm(g, g.half.x), n.side_z = Container_ToCm(g, g.half.z);
+      n.top_y = Container_ToCm(g, g.half.y), n.bottom_y = -n.top_y;
+      continue;
+    }
+    const ContainerProfile<R>& pr = g.inner;
+    n.bottom_y = Container_ToCm(g, pr.y[0]), n.top_y = Container_ToCm(g, pr.y[pr.count - 1]);
+    for (int i = 0; i < pr.count; ++i) n.side_x = Max(n.side_x, Container_ToCm(g, pr.r[i]));
+    n.form = pr.count == 2 && n.top_y > n.bottom_y ? kGateTwoPoint : kGateProfile;
+    if (n.form == kGateTwoPoint) {
+      n.y0 = n.bottom_y, n.r0 = Container_ToCm(g, pr.r[0]);
+      n.slope = (Container_ToCm(g, pr.r[1]) - n.r0) / (n.top_y - n.bottom_y);
+    }
+  }
+}
+
+template <class R>
+bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* particle, R radius,
+                             CornerHint* hint) {
   KeyParticle<R>& p = *particle;
   *hint = CornerHint{};
   hint->container = kNoContainer;
@@ -201,14 +232,15 @@ bool WorldPhases<R>::HintFor(W& w, KeyParticle<R>* particle, R radius, CornerHin
     // TargetAt passes over the container it came from until it has left it.
     const bool from_here = p.origin == Origin_OfContainer(k);
     if (from_here && (p.flags & kParticleLeftOrigin) == 0) continue;
-    const NearResult<R> n =
-        NearOf(w.containers_[k], p.position, p.previous, reach, ring_reach, !from_here);
+    const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
+                                   ring_reach, !from_here);
     if (n.kind == Near::kClear) continue;
     if (n.kind == Near::kTest || hint->container >= 0) {
       *hint = CornerHint{};  // kTestCorners
       return true;
     }
     hint->container = k;
+    hint->all_in = n.all_in;
     if (n.kind == Near::kByHeight) {
       hint->rim = n.rim, hint->bottom = n.bottom, hint->was_inside = n.was_inside;
       hint->bottom_y = n.bottom_y;
@@ -285,6 +317,24 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   if (!near) return Place::Nowhere();
   Place first_contact = Place::Nowhere();
   StepImpact impact;
+  if (hint.all_in) {
+    // Every corner is inside the container's inner shape and at or below its liquid's
+    // surface (HintFor): they all land there now, as the rule takes them one by one.
+    const Place target = Place::Container(hint.container);
+    if (p.absorbed == 0) {
+      first_contact = target;
+      if ((p.flags & kParticleDroplet) == 0 && w.droplets_.capacity() > 0) {
+        Splash(w, self.index, target, first_of_segment);
+      }
+      p.entry_volume_ul = p.volume_ul;
+    }
+    const Vec3<R> velocity = motion * FromInt<R>(w.step_hz_);
+    const uint16_t all = static_cast<uint16_t>((1u << corners) - 1u);
+    LandCorners(w, self, &p, static_cast<uint16_t>(all & ~p.absorbed), target,
+                Crossing<R>{p.position, velocity}, velocity, &impact);
+    impact.Flush(w, p.position, velocity);
+    return first_contact;
+  }
   // With a container to decide by: its index, and whether a corner may lie above its rim's
   // plane or below its bottom (then that corner's height in the container's frame is looked
   // at first).
@@ -374,6 +424,8 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
 template <class R>
 void WorldPhases<R>::Convert(W& w) {
   const int corners = w.params_.corners;
+  NearGates gates;
+  GatesFor(w, &gates);
   for (uint16_t ss = 1; ss <= w.segments_.last(); ++ss) {
     if (!w.segments_.AliveAt(ss)) continue;
     Segment<R>* seg = &w.segments_.At(ss);
@@ -385,7 +437,7 @@ void WorldPhases<R>::Convert(W& w) {
       KeyParticle<R>& p = w.particles_.At(ring.slot);
       const bool first = (seg->flags & kSegmentFirstSplashDone) == 0;
       CornerHint hint;
-      const Place contact = HintFor(w, &p, ring.radius, &hint)
+      const Place contact = HintFor(w, gates, &p, ring.radius, &hint)
                                 ? AbsorbCorners(w, Place::Particle(ring.slot), ring, first, hint)
                                 : Place::Nowhere();
       if (!contact.IsNowhere()) {
@@ -403,17 +455,18 @@ void WorldPhases<R>::Convert(W& w) {
   }
 }
 
-#define SHIZUKU_X(R)                                                                            \
-  template void WorldPhases<R>::LandCorners(World<R>&, Place, KeyParticle<R>*, uint16_t, Place, \
-                                            const Crossing<R>&, Vec3<R>,                        \
-                                            typename WorldPhases<R>::StepImpact*);              \
-  template bool WorldPhases<R>::HintFor(World<R>&, KeyParticle<R>*, R,                          \
-                                        typename WorldPhases<R>::CornerHint*);                  \
-  template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t); \
-  template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                             \
-  template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                             \
-  template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool,  \
-                                               const typename WorldPhases<R>::CornerHint&);     \
+#define SHIZUKU_X(R)                                                                               \
+  template void WorldPhases<R>::LandCorners(World<R>&, Place, KeyParticle<R>*, uint16_t, Place,    \
+                                            const Crossing<R>&, Vec3<R>,                           \
+                                            typename WorldPhases<R>::StepImpact*);                 \
+  template void WorldPhases<R>::GatesFor(const World<R>&, typename WorldPhases<R>::NearGates*);    \
+  template bool WorldPhases<R>::HintFor(World<R>&, const typename WorldPhases<R>::NearGates&,      \
+                                        KeyParticle<R>*, R, typename WorldPhases<R>::CornerHint*); \
+  template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t);    \
+  template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                                \
+  template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                                \
+  template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool,     \
+                                               const typename WorldPhases<R>::CornerHint&);        \
   template void WorldPhases<R>::Convert(World<R>&);
 SHIZUKU_FOR_EACH_REAL(SHIZUKU_X)
 #undef SHIZUKU_X

@@ -65,19 +65,23 @@ template <class R>
 void WorldPhases<R>::LandDroplets(W& w) {
   if (w.params_.splash_groups != 0) return LandGroups(w);
   const int corners = w.params_.corners;
+  NearGates gates;
+  GatesFor(w, &gates);
   for (uint16_t s = 1; s <= w.droplets_.last(); ++s) {
     if (!w.droplets_.AliveAt(s)) continue;
     KeyParticle<R>& p = w.droplets_.At(s);
     // Its ring is built only where a corner might land (HintFor, phase_convert.cpp).
     const R radius = w.DropletRadius(s) * w.ring_scale_;
     CornerHint hint;
-    if (!HintFor(w, &p, radius, &hint)) continue;  // no corner can land
+    if (!HintFor(w, gates, &p, radius, &hint)) continue;  // no corner can land
     EnvelopeRing<R> ring{};
     ring.center = p.position;
-    ring.normal = Normalize(p.position - p.previous);
-    if (ring.normal == Vec3_Zero<R>()) ring.normal = Vec3<R>{R(), FromInt<R>(-1), R()};
-    ring.ref = Envelope_Perpendicular(ring.normal);
-    ring.side = Cross(ring.normal, ring.ref);
+    if (!hint.all_in) {  // else every corner lands now, wherever it is on the ring
+      ring.normal = Normalize(p.position - p.previous);
+      if (ring.normal == Vec3_Zero<R>()) ring.normal = Vec3<R>{R(), FromInt<R>(-1), R()};
+      ring.ref = Envelope_Perpendicular(ring.normal);
+      ring.side = Cross(ring.normal, ring.ref);
+    }
     ring.radius = radius;
     ring.slot = s;
     AbsorbCorners(w, Place::Droplet(s), ring, false, hint);

@@ -194,6 +194,9 @@ struct WorldPhases {
     /// With `bottom`: a step ago the ring lay wholly inside the inner shape and the wall rule
     /// applies to it, so a corner now below the bottom has gone through it.
     bool was_inside = false;
+    /// The whole ring lies inside that container's inner shape and at or below its liquid's
+    /// surface: every corner lands there now (the ring's frame is not needed).
+    bool all_in = false;
     R bottom_y{};
   };
   /// A landing's one wave impact a step into each container it lands in (Impact): the
@@ -214,7 +217,26 @@ struct WorldPhases {
                           const Crossing<R>& at, Vec3<R> velocity, StepImpact* impact);
   /// What particle (or droplet) p's ring of `radius` can do this step: false when no corner
   /// of it can land (nothing to test); else *hint for AbsorbCorners (phase_convert.cpp).
-  static bool HintFor(W& w, KeyParticle<R>* p, R radius, CornerHint* hint);
+  /// One container's constants for HintFor, taken once a phase: its pose, level and shape do
+  /// not change while liquid lands (Transfer changes volumes, the Containers phase levels).
+  struct NearGate {
+    Vec3<R> centre;     ///< cm, world
+    R sphere;           ///< cm, its enclosing sphere's radius
+    R rim;              ///< cm, the rim's plane above C in its frame
+    R liquid_top;       ///< cm, world height of its liquid's surface
+    R bottom_y, top_y;  ///< cm, its inner bottom and top in its frame
+    R side_x, side_z;   ///< cm: a box's inner half extents; a revolution shape's widest radius
+    R y0, r0, slope;    ///< two-point profile: r(y) = r0 + slope (y - y0), y in [bottom, top]
+    uint8_t form;       ///< kGateBox, kGateTwoPoint or kGateProfile
+    bool upright;
+  };
+  static constexpr uint8_t kGateBox = 0, kGateTwoPoint = 1, kGateProfile = 2;
+  struct NearGates {
+    NearGate at[kMaxContainers];
+  };
+  /// The gates of every container of w, for HintFor (phase_convert.cpp).
+  static void GatesFor(const W& w, NearGates* gates);
+  static bool HintFor(W& w, const NearGates& gates, KeyParticle<R>* p, R radius, CornerHint* hint);
   static Place AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& ring, bool first_of_segment,
                              const CornerHint& hint = CornerHint{});
   /// A vector from a container's centre in its own frame, R^T d: d itself, exactly, for an
