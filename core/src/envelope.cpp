@@ -332,6 +332,8 @@ EnvelopeEnds<R> Envelope_Ends(const World<R>& w, const Segment<R>& s, bool hold_
   if (ur == Vec3_Zero<R>()) ur = down;
   EnvelopeEnds<R> e;
   const R rf = w.TubeRadius(s.front);
+  e.front_radius = rf;
+  e.rear_radius = R();
   e.front = f.position + uf * rf;  // m_f = P(i,0) + a u(i,0), a = the front's radius
   if (hold_front && (s.flags & kSegmentFrontLanded) != 0 && uf.y < R()) {
     // The front entered a surface: m_f stays on it while the inflow lasts.
@@ -339,8 +341,12 @@ EnvelopeEnds<R> Envelope_Ends(const World<R>& w, const Segment<R>& s, bool hold_
     t = Clamp(t, R(), FromInt<R>(50));
     e.front = f.position + uf * t;
   }
-  e.rear = s.emitter != kSegmentDetached ? w.EmitterPoint(Segment_Emitter(s.emitter))
-                                         : r.position - ur * w.TubeRadius(s.rear);  // m_r = P - b u
+  if (s.emitter != kSegmentDetached) {
+    e.rear = w.EmitterPoint(Segment_Emitter(s.emitter));
+  } else {
+    e.rear_radius = s.rear == s.front ? rf : w.TubeRadius(s.rear);
+    e.rear = r.position - ur * e.rear_radius;  // m_r = P - b u
+  }
   return e;
 }
 template EnvelopeEnds<Fixed> Envelope_Ends(const World<Fixed>&, const Segment<Fixed>&, bool);

@@ -423,6 +423,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
 
 template <class R>
 void WorldPhases<R>::Convert(W& w) {
+  if (w.segments_.last() == 0) return;  // nothing falling
   const int corners = w.params_.corners;
   NearGates gates;
   GatesFor(w, &gates);

@@ -64,6 +64,7 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
 template <class R>
 void WorldPhases<R>::LandDroplets(W& w) {
   if (w.params_.splash_groups != 0) return LandGroups(w);
+  if (w.droplets_.last() == 0) return;  // none in the air: nothing to take (gates) either
   const int corners = w.params_.corners;
   NearGates gates;
   GatesFor(w, &gates);

@@ -12,17 +12,20 @@ template <class R>
 void WorldPhases<R>::Split(W& w) {
   for (uint16_t ss = 1; ss <= w.segments_.last(); ++ss) {
     if (!w.segments_.AliveAt(ss)) continue;
-    for (uint16_t s = w.segments_.At(ss).front; s != kNoSlot;) {
+    uint16_t s = w.segments_.At(ss).front;
+    R radius = s != kNoSlot ? w.TubeRadius(s) : R();  // s's, carried along the walk
+    while (s != kNoSlot) {
       const KeyParticle<R>& p = w.particles_.At(s);
       const uint16_t next = p.newer;
       if (next == kNoSlot) break;
-      const R breakup = BreakupTime(w, s, next);
+      const R next_radius = w.TubeRadius(next);
+      const R breakup = BreakupTimeOf(w, radius, next_radius);
       const R age = w.dt_ * FromInt<R>(w.particles_.At(next).age);  // the younger one's
       if (age > breakup) {
         CutAfter(w, ss, s);
         break;  // the rest is a segment of its own now, visited later or next step
       }
-      s = next;
+      s = next, radius = next_radius;
     }
   }
 }

@@ -296,7 +296,11 @@ struct WorldPhases {
   /// S capillary breakup times of the stream between particle `s` and its newer neighbour
   /// `next`, s: Split cuts there once the younger one's age exceeds it (Shed sheds there).
   static R BreakupTime(const W& w, uint16_t s, uint16_t next) {
-    const R radius = (w.TubeRadius(s) + w.TubeRadius(next)) / 2;
+    return BreakupTimeOf(w, w.TubeRadius(s), w.TubeRadius(next));
+  }
+  /// The same from the two particles' tube radii.
+  static R BreakupTimeOf(const W& w, R radius_s, R radius_next) {
+    const R radius = (radius_s + radius_next) / 2;
     const R breakup = w.params_.capillary_constant * radius * Sqrt(radius);
     return w.params_.split_ratio * breakup;
   }

@@ -25,6 +25,8 @@ template <class R>
 struct EnvelopeEnds {
   Vec3<R> front;
   Vec3<R> rear;
+  R front_radius;  ///< the front particle's tube radius (World::TubeRadius)
+  R rear_radius;   ///< the rear's, when the segment is detached from its spout; else 0
 };
 
 /// m_f = P(front) + r u, or, with `hold_front` once the front has landed, the point on that
@@ -72,7 +74,11 @@ void Envelope_ForEachRing(const World<R>& w, const Segment<R>& s, F&& f) {
     ring.center = p.position;
     ring.normal = normal;
     ring.side = Cross(normal, ring.ref);
-    ring.radius = w.RingRadius(slot);
+    // The ends' radii were taken from the same state: f changes no position, and no
+    // particle's volume but its own ring's.
+    ring.radius = slot == s.front                            ? ends.front_radius * w.ring_scale()
+                  : slot == s.rear && ends.rear_radius > R() ? ends.rear_radius * w.ring_scale()
+                                                             : w.RingRadius(slot);
     ring.slot = slot;
     f(static_cast<const EnvelopeRing<R>&>(ring));
     last = p.position;
