@@ -11,13 +11,18 @@ void WorldPhases<R>::Containers(W& w) {
   // Pose-dependent figures: up direction, outflow point, V_m.
   for (int i = 0; i < w.container_count_; ++i) {
     ContainerState<R>& c = w.containers_[i];
-    c.up_local = {c.rotation.c0.y, c.rotation.c1.y, c.rotation.c2.y};  // R^T (0, 1, 0)
-    c.outflow_local = Container_ToCm(c.geometry, Container_Outflow(c.geometry, c.up_local));
+    // All but F in the world depend on the rotation alone (the Tracks phase keeps the last
+    // step's in previous_rotation): a container that has not turned keeps them.
+    if (!c.figures_current || !(c.rotation == c.previous_rotation)) {
+      c.up_local = {c.rotation.c0.y, c.rotation.c1.y, c.rotation.c2.y};  // R^T (0, 1, 0)
+      c.outflow_local = Container_ToCm(c.geometry, Container_Outflow(c.geometry, c.up_local));
+      c.max_volume = Container_MaxVolume(c.geometry, c.up_local);
+      c.max_volume_ul = Container_ToMicrolitres(c.geometry, c.max_volume);
+      c.upright = c.rotation == Mat3_Identity<R>();
+      c.figures_current = true;
+    }
     c.outflow_world = c.pose.position + c.rotation * c.outflow_local;
-    c.max_volume = Container_MaxVolume(c.geometry, c.up_local);
-    c.max_volume_ul = Container_ToMicrolitres(c.geometry, c.max_volume);
     c.dipped_into = kNotDipped;
-    c.upright = c.rotation == Mat3_Identity<R>();
   }
   // Dipping (eq. 2.8-2.11): a movable container i inside the opening of a larger container
   // j (under its opening, its centre above j's inner bottom), whose sphere reaches below j's

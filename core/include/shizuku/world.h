@@ -95,6 +95,9 @@ struct ContainerState {
   bool input_driven;          ///< its pose comes from input (SetContainerPose), not the track
   bool pose_pending;          ///< a pose from input waits for the next step
   bool movable;
+  /// up_local, outflow_local, V_m and `upright` are those of `rotation` (the Containers
+  /// phase takes them again only when it turns); false until it first has.
+  bool figures_current;
   uint16_t track_count;
   Pose<R> pending;             ///< the pose from input that waits (pose_pending)
   const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
