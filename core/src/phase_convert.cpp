@@ -161,8 +161,12 @@ NearResult<R> NearOf(const typename WorldPhases<R>::NearGate& gate, const Contai
   out.bottom = !(q.y - ring_reach > gate.bottom_y);
   out.rim = !(q.y + ring_reach < rim_y);
   out.bottom_y = gate.bottom_y;
-  if (!out.bottom && !out.rim) {
-    out.kind = p.y - ring_reach > gate.liquid_top ? Near::kClear : Near::kLiquidOnly;
+  // Above its liquid and clear of its bottom, a ring that reaches past the rim's plane takes
+  // nothing either: a corner below the plane is inside, above the liquid; one at or above it
+  // is not in the container nor through it (when the inner top is the rim's plane).
+  const bool above = p.y - ring_reach > gate.liquid_top;
+  if (!out.bottom && (!out.rim || (above && gate.rim_at_top))) {
+    out.kind = above ? Near::kClear : Near::kLiquidOnly;
     out.all_in = !(p.y + ring_reach > gate.liquid_top);
     return out;
   }
@@ -199,16 +203,22 @@ void WorldPhases<R>::GatesFor(const W& w, NearGates* gates) {
       n.form = kGateBox;
       n.side_x = Container_ToCm(g, g.half.x), n.side_z = Container_ToCm(g, g.half.z);
       n.top_y = Container_ToCm(g, g.half.y), n.bottom_y = -n.top_y;
-      continue;
+    } else {
+      const ContainerProfile<R>& pr = g.inner;
+      n.bottom_y = Container_ToCm(g, pr.y[0]), n.top_y = Container_ToCm(g, pr.y[pr.count - 1]);
+      for (int i = 0; i < pr.count; ++i) n.side_x = Max(n.side_x, Container_ToCm(g, pr.r[i]));
+      n.form = pr.count == 2 && n.top_y > n.bottom_y ? kGateTwoPoint : kGateProfile;
+      if (n.form == kGateTwoPoint) {
+        n.y0 = n.bottom_y, n.r0 = Container_ToCm(g, pr.r[0]);
+        n.slope = (Container_ToCm(g, pr.r[1]) - n.r0) / (n.top_y - n.bottom_y);
+      }
     }
-    const ContainerProfile<R>& pr = g.inner;
-    n.bottom_y = Container_ToCm(g, pr.y[0]), n.top_y = Container_ToCm(g, pr.y[pr.count - 1]);
-    for (int i = 0; i < pr.count; ++i) n.side_x = Max(n.side_x, Container_ToCm(g, pr.r[i]));
-    n.form = pr.count == 2 && n.top_y > n.bottom_y ? kGateTwoPoint : kGateProfile;
-    if (n.form == kGateTwoPoint) {
-      n.y0 = n.bottom_y, n.r0 = Container_ToCm(g, pr.r[0]);
-      n.slope = (Container_ToCm(g, pr.r[1]) - n.r0) / (n.top_y - n.bottom_y);
-    }
+    // No gap between the inner shape's top and the rim's plane (in cm as Contains sees it).
+    n.rim_at_top = g.scale == 0 && !(n.top_y < n.rim);
+    // Upright, walls straight up: HintFor's few compares find a ring above the liquid and
+    // within the walls (then NearOf's kClear).
+    n.quiet = n.upright && n.rim_at_top &&
+              (n.form == kGateBox || (n.form == kGateTwoPoint && n.slope == R()));
   }
 }
 
@@ -232,6 +242,17 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
     // TargetAt passes over the container it came from until it has left it.
     const bool from_here = p.origin == Origin_OfContainer(k);
     if (from_here && (p.flags & kParticleLeftOrigin) == 0) continue;
+    const NearGate& g = gates.at[k];
+    if (g.quiet && p.position.y - ring_reach > g.liquid_top) {
+      // NearOf's answer in a few compares: above the liquid and within the walls (at any
+      // height: the inner top is the rim's plane), a ring takes nothing from it.
+      const Vec3<R> d = p.position - g.centre;
+      if (g.form == kGateBox
+              ? Abs(d.x) + ring_reach < g.side_x && Abs(d.z) + ring_reach < g.side_z
+              : g.r0 > ring_reach && Container_WithinRadius(d.x, d.z, g.r0 - ring_reach)) {
+        continue;
+      }
+    }
     const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
                                    ring_reach, !from_here);
     if (n.kind == Near::kClear) continue;

@@ -229,6 +229,8 @@ struct WorldPhases {
     R y0, r0, slope;    ///< two-point profile: r(y) = r0 + slope (y - y0), y in [bottom, top]
     uint8_t form;       ///< kGateBox, kGateTwoPoint or kGateProfile
     bool upright;
+    bool rim_at_top;  ///< the inner top is the rim's plane: no gap between them
+    bool quiet;       ///< upright, rim_at_top, a box or a cylinder: HintFor's shortcut
   };
   static constexpr uint8_t kGateBox = 0, kGateTwoPoint = 1, kGateProfile = 2;
   struct NearGates {
