@@ -215,10 +215,9 @@ void WorldPhases<R>::GatesFor(const W& w, NearGates* gates) {
     }
     // No gap between the inner shape's top and the rim's plane (in cm as Contains sees it).
     n.rim_at_top = g.scale == 0 && !(n.top_y < n.rim);
-    // Upright, walls straight up: HintFor's few compares find a ring above the liquid and
-    // within the walls (then NearOf's kClear).
-    n.quiet = n.upright && n.rim_at_top &&
-              (n.form == kGateBox || (n.form == kGateTwoPoint && n.slope == R()));
+    // Upright, a box or two-point profile: HintFor's few compares find a ring above the
+    // liquid and within the walls (then NearOf's kClear).
+    n.quiet = n.upright && n.rim_at_top && n.form != kGateProfile;
   }
 }
 
@@ -244,14 +243,18 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
     if (from_here && (p.flags & kParticleLeftOrigin) == 0) continue;
     const NearGate& g = gates.at[k];
     if (g.quiet && p.position.y - ring_reach > g.liquid_top) {
-      // NearOf's answer in a few compares: above the liquid and within the walls (at any
-      // height: the inner top is the rim's plane), a ring takes nothing from it.
-      const Vec3<R> d = p.position - g.centre;
-      if (g.form == kGateBox
-              ? Abs(d.x) + ring_reach < g.side_x && Abs(d.z) + ring_reach < g.side_z
-              : g.r0 > ring_reach && Container_WithinRadius(d.x, d.z, g.r0 - ring_reach)) {
-        continue;
+      // NearOf's answer in a few compares: above the liquid and its bottom, within the walls
+      // (at any height: the inner top is the rim's plane), a ring takes nothing from it.
+      const Vec3<R> d = p.position - g.centre;  // in its frame: it is upright
+      bool within;
+      if (g.form == kGateBox) {
+        within = Abs(d.x) + ring_reach < g.side_x && Abs(d.z) + ring_reach < g.side_z;
+      } else {  // as WithinWalls
+        const R a = Max(d.y - ring_reach, g.bottom_y), b = Min(d.y + ring_reach, g.top_y);
+        const R lim = g.r0 + g.slope * ((g.slope < R() ? b : a) - g.y0) - ring_reach;
+        within = lim > R() && Container_WithinRadius(d.x, d.z, lim);
       }
+      if (within && d.y - ring_reach > g.bottom_y) continue;
     }
     const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
                                    ring_reach, !from_here);

@@ -230,7 +230,7 @@ struct WorldPhases {
     uint8_t form;       ///< kGateBox, kGateTwoPoint or kGateProfile
     bool upright;
     bool rim_at_top;  ///< the inner top is the rim's plane: no gap between them
-    bool quiet;       ///< upright, rim_at_top, a box or a cylinder: HintFor's shortcut
+    bool quiet;       ///< upright, rim_at_top, a box or two-point profile: HintFor's shortcut
   };
   static constexpr uint8_t kGateBox = 0, kGateTwoPoint = 1, kGateProfile = 2;
   struct NearGates {
