@@ -182,11 +182,16 @@ void WorldPhases<R>::RefreshLevel(W& w, int i) {
     RefreshParts(w, i);
     return;
   }
+  // The rule is Newton's from the last level: where it returned that level unchanged for the
+  // same volume, displacement and tilt, it would again.
+  if ((c.kept & kContainerLevelSettled) != 0) return;
   const ContainerShape<R>& g = c.geometry;
+  const R before = c.level;
   c.level = Container_ToCm(
       g,
       Container_LevelFrom(g, c.up_local, Container_FromMicrolitres(g, c.volume_ul + c.displaced_ul),
                           c.max_volume, Container_FromCm(g, c.level)));
+  if (c.level == before) c.kept |= kContainerLevelSettled;
 }
 
 #define SHIZUKU_X(R)                                                    \

@@ -13,13 +13,13 @@ void WorldPhases<R>::Containers(W& w) {
     ContainerState<R>& c = w.containers_[i];
     // All but F in the world depend on the rotation alone (the Tracks phase keeps the last
     // step's in previous_rotation): a container that has not turned keeps them.
-    if (!c.figures_current || !(c.rotation == c.previous_rotation)) {
+    if ((c.kept & kContainerFigures) == 0 || !(c.rotation == c.previous_rotation)) {
       c.up_local = {c.rotation.c0.y, c.rotation.c1.y, c.rotation.c2.y};  // R^T (0, 1, 0)
       c.outflow_local = Container_ToCm(c.geometry, Container_Outflow(c.geometry, c.up_local));
       c.max_volume = Container_MaxVolume(c.geometry, c.up_local);
       c.max_volume_ul = Container_ToMicrolitres(c.geometry, c.max_volume);
       c.upright = c.rotation == Mat3_Identity<R>();
-      c.figures_current = true;
+      c.kept = kContainerFigures;  // the level's tilt has changed
     }
     c.outflow_world = c.pose.position + c.rotation * c.outflow_local;
     c.dipped_into = kNotDipped;
@@ -59,6 +59,7 @@ void WorldPhases<R>::Containers(W& w) {
         const int64_t own = ci.volume_ul < inner ? ci.volume_ul : inner;
         displaced += outer > own ? outer - own : 0;
       }
+      if (cj.displaced_ul != displaced) cj.kept &= static_cast<uint8_t>(~kContainerLevelSettled);
       cj.displaced_ul = displaced;
       // Newton from the last level: usually one or two volume evaluations (a concave
       // container: each part's, parts.cpp).

@@ -38,6 +38,7 @@ void WorldPhases<R>::Scoop(W& w) {
     ci.level = Container_ToCm(
         gi, Container_LevelFrom(gi, ci.up_local, Container_FromMicrolitres(gi, ci.volume_ul),
                                 ci.max_volume, Container_FromCm(gi, ci.level)));
+    ci.kept &= static_cast<uint8_t>(~kContainerLevelSettled);  // not the Containers phase's rule
   }
 }
 

@@ -18,6 +18,7 @@ void WorldPhases<R>::Credit(W& w, Place at, int64_t ul) {
     case PlaceKind::kContainer: {
       ContainerState<R>& c = w.containers_[at.index];
       c.volume_ul += ul;
+      if (ul != 0) c.kept &= static_cast<uint8_t>(~kContainerLevelSettled);
       if (c.parts != nullptr) {
         // A concave container (parts.h): what arrives (through the rim) joins the last part; what
         // leaves (at the rim) leaves the last part, and the parts below it should it ever
@@ -35,6 +36,7 @@ void WorldPhases<R>::Credit(W& w, Place at, int64_t ul) {
     case PlaceKind::kPart: {
       ContainerState<R>& c = w.containers_[at.index / kMaxParts];
       c.volume_ul += ul;
+      if (ul != 0) c.kept &= static_cast<uint8_t>(~kContainerLevelSettled);
       c.parts->part[at.index % kMaxParts].volume_ul += ul;
       break;
     }

@@ -70,6 +70,13 @@ struct TrackKeyState {
   int64_t deg_e6[3];  ///< theta, phi, psi in degrees x 10^6 (not wrapped: 0 -> 270 turns 270)
 };
 
+/// ContainerState::kept: up_local, outflow_local, V_m and `upright` are those of `rotation`
+/// (taken again only when it turns).
+constexpr uint8_t kContainerFigures = 1;
+/// ContainerState::kept: `level` is what the level rule gives from it for the present volume,
+/// displacement and tilt (the rule would return it unchanged); any change of those clears it.
+constexpr uint8_t kContainerLevelSettled = 2;
+
 template <class R>
 struct ContainerState {
   char name[kNameCapacity];
@@ -95,9 +102,9 @@ struct ContainerState {
   bool input_driven;          ///< its pose comes from input (SetContainerPose), not the track
   bool pose_pending;          ///< a pose from input waits for the next step
   bool movable;
-  /// up_local, outflow_local, V_m and `upright` are those of `rotation` (the Containers
-  /// phase takes them again only when it turns); false until it first has.
-  bool figures_current;
+  /// What the Containers phase may keep from the last step (kContainerFigures,
+  /// kContainerLevelSettled); 0 until it first has taken them.
+  uint8_t kept;
   uint16_t track_count;
   Pose<R> pending;             ///< the pose from input that waits (pose_pending)
   const TrackKeyState* track;  ///< into the world buffer; nullptr: no track
