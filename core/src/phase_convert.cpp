@@ -112,8 +112,10 @@ template <class R>
 struct NearResult {
   Near kind = Near::kClear;
   bool rim = false, bottom = false, was_inside = false;
-  bool all_in = false;  ///< kLiquidOnly, and the whole ring at or below the liquid's surface
-  R bottom_y{};         ///< cm, c's inner bottom in its frame
+  /// Every corner lands in c now: kLiquidOnly with the whole ring at or below its liquid's
+  /// surface, or kByHeight through the bottom from inside (was_inside) and under it.
+  bool all_in = false;
+  R bottom_y{};  ///< cm, c's inner bottom in its frame
 };
 
 // Whether a ring about q (cm, c's frame) whose corners lie within `ring_reach` of it is
@@ -201,6 +203,9 @@ NearResult<R> NearOf(const typename WorldPhases<R>::NearGate& gate, const Contai
     const Vec3<R> q0 = gate.upright ? e : c.rotation.TransposeMul(e);
     out.was_inside = q0.y - ring_reach > gate.bottom_y && q0.y + ring_reach < gate.top_y &&
                      WithinWalls(gate, c, q0, ring_reach);
+    // Through the bottom from inside, the rest of it under the liquid: every corner lands
+    // (below the bottom by the wall rule, above it inside and under the surface).
+    out.all_in = out.was_inside && !out.rim && !(p.y + ring_reach > gate.liquid_top);
   }
   return out;
 }

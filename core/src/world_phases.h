@@ -201,8 +201,9 @@ struct WorldPhases {
     /// With kTestCorners: the one container whose rule can take a corner (every other is
     /// clear of the ring), or -1 (TargetAt's whole rule).
     int8_t only = -1;
-    /// The whole ring lies inside that container's inner shape and at or below its liquid's
-    /// surface: every corner lands there now (the ring's frame is not needed).
+    /// Every corner lands in that container now (the ring's frame is not needed): the whole
+    /// ring lies inside its inner shape at or below its liquid's surface, or went through
+    /// its bottom from inside with the rest under the surface.
     bool all_in = false;
     R bottom_y{};
   };
