@@ -7,45 +7,6 @@
 
 namespace shizuku {
 
-namespace {
-
-// Whether container k takes the corner (TargetAt's rule for one container).
-template <class R>
-inline bool TakesCorner(const ContainerState<R>& c, bool from_here, Vec3<R> corner,
-                        Vec3<R> previous) {
-  // Broad phase: the corner's box this step against the container's sphere.
-  const Vec3<R> d = corner - c.pose.position;
-  const Vec3<R> e = previous - c.pose.position;
-  const R reach = c.sphere_radius;
-  if (Min(d.x, e.x) > reach || Max(d.x, e.x) < -reach || Min(d.y, e.y) > reach ||
-      Max(d.y, e.y) < -reach || Min(d.z, e.z) > reach || Max(d.z, e.z) < -reach) {
-    return false;
-  }
-  const Vec3<R> q = WorldPhases<R>::ToFrame(c, d);
-  if (Container_Contains(c.geometry, Container_FromCm(c.geometry, q))) {
-    return !(corner.y > c.pose.position.y + c.level);
-  }
-  if (!(q.y < c.half_height)) return false;  // above the rim's plane: not in or through it
-  const Vec3<R> q0 = WorldPhases<R>::ToFrame(c, e);
-  // The wall rule is not for liquid leaving the container it poured from: its ring
-  // straddles that container's rim when it is made.
-  if (!from_here && Container_Contains(c.geometry, Container_FromCm(c.geometry, q0))) {
-    return true;
-  }
-  // The swept rule: a corner that crossed the rim's plane downwards inside the opening
-  // this step and is outside now went through the container (its liquid, or its bottom)
-  // within the step; a fast stream must not pass through a shallow tray.
-  if (q0.y > c.half_height) {
-    const R t = (q0.y - c.half_height) / (q0.y - q.y);
-    Vec3<R> at = q0 + (q - q0) * t;
-    at.y = c.half_height;
-    if (Container_Contains(c.geometry, Container_FromCm(c.geometry, at))) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 // A corner enters a container's liquid when it is inside the inner shape and below the
 // surface, or when it left the inner shape through a wall or the bottom during this step
 // (a fast corner must not pass through an empty container's bottom).
@@ -53,25 +14,41 @@ template <class R>
 Place WorldPhases<R>::TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uint8_t origin,
                                uint8_t flags) {
   for (int k = 0; k < w.container_count_; ++k) {
+    const ContainerState<R>& c = w.containers_[k];
     const bool from_here = origin == Origin_OfContainer(k);
     if (from_here && (flags & kParticleLeftOrigin) == 0) continue;
-    if (TakesCorner(w.containers_[k], from_here, corner, previous)) return Place::Container(k);
+    // Broad phase: the corner's box this step against the container's sphere.
+    const Vec3<R> d = corner - c.pose.position;
+    const Vec3<R> e = previous - c.pose.position;
+    const R reach = c.sphere_radius;
+    if (Min(d.x, e.x) > reach || Max(d.x, e.x) < -reach || Min(d.y, e.y) > reach ||
+        Max(d.y, e.y) < -reach || Min(d.z, e.z) > reach || Max(d.z, e.z) < -reach) {
+      continue;
+    }
+    const Vec3<R> q = ToFrame(c, d);
+    if (Container_Contains(c.geometry, Container_FromCm(c.geometry, q))) {
+      if (!(corner.y > c.pose.position.y + c.level)) return Place::Container(k);
+      continue;
+    }
+    if (!(q.y < c.half_height)) continue;  // above the rim's plane: not in or through it
+    const Vec3<R> q0 = ToFrame(c, e);
+    // The wall rule is not for liquid leaving the container it poured from: its ring
+    // straddles that container's rim when it is made.
+    if (!from_here && Container_Contains(c.geometry, Container_FromCm(c.geometry, q0))) {
+      return Place::Container(k);
+    }
+    // The swept rule: a corner that crossed the rim's plane downwards inside the opening
+    // this step and is outside now went through the container (its liquid, or its bottom)
+    // within the step; a fast stream must not pass through a shallow tray.
+    if (q0.y > c.half_height) {
+      const R t = (q0.y - c.half_height) / (q0.y - q.y);
+      Vec3<R> at = q0 + (q - q0) * t;
+      at.y = c.half_height;
+      if (Container_Contains(c.geometry, Container_FromCm(c.geometry, at))) {
+        return Place::Container(k);
+      }
+    }
   }
-  return GroundOrNowhere(w, corner);
-}
-
-// The same where only container k can take a corner (HintFor found every other clear).
-template <class R>
-Place WorldPhases<R>::TargetIn(const W& w, int k, Vec3<R> corner, Vec3<R> previous,
-                               uint8_t origin) {
-  if (TakesCorner(w.containers_[k], origin == Origin_OfContainer(k), corner, previous)) {
-    return Place::Container(k);
-  }
-  return GroundOrNowhere(w, corner);
-}
-
-template <class R>
-Place WorldPhases<R>::GroundOrNowhere(const W& w, Vec3<R> corner) {
   if (!(corner.y > w.ground_y_) || !InBounds(w, corner)) return Place::Ground();
   return Place::Nowhere();
 }
@@ -255,7 +232,6 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
   KeyParticle<R>& p = *particle;
   *hint = CornerHint{};
   hint->container = kNoContainer;
-  int testing = -1;  // the one container whose rule decides, or less than -1: several
   const Vec3<R> m = p.position - p.previous;
   const R ring_reach = radius + radius * Lit<R>(1.0 / 64) + Lit<R>(0.01);
   const R reach = ring_reach + Abs(m.x) + Abs(m.y) + Abs(m.z);
@@ -288,12 +264,9 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
     const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
                                    ring_reach, !from_here);
     if (n.kind == Near::kClear) continue;
-    if (n.kind == Near::kTest || hint->container != kNoContainer) {
-      // Every corner through the rule; only k's when no other container can take one.
-      const bool alone = hint->container == kNoContainer && testing < 0;
-      testing = alone ? k : kTestCorners - 1;
-      hint->container = kTestCorners;
-      continue;
+    if (n.kind == Near::kTest || hint->container >= 0) {
+      *hint = CornerHint{};  // kTestCorners
+      return true;
     }
     hint->container = k;
     hint->all_in = n.all_in;
@@ -301,12 +274,6 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
       hint->rim = n.rim, hint->bottom = n.bottom, hint->was_inside = n.was_inside;
       hint->bottom_y = n.bottom_y;
     }
-  }
-  if (hint->container == kTestCorners) {
-    const bool only = testing >= 0;
-    *hint = CornerHint{};
-    hint->only = static_cast<int8_t>(only ? testing : -1);
-    return true;
   }
   const Vec3<R> lo = w.bounds_min_, hi = w.bounds_max_;
   return !(hint->container == kNoContainer && p.position.y - reach > w.ground_y_ &&
@@ -455,8 +422,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
       target = Place::Container(by);  // the wall rule (TargetAt)
     } else if (mode == kTestCorners) {
       const Vec3<R> at = whole();
-      target = hint.only >= 0 ? TargetIn(w, hint.only, at, at - motion, p.origin)
-                              : TargetAt(w, at, at - motion, p.origin, p.flags);
+      target = TargetAt(w, at, at - motion, p.origin, p.flags);
     } else if (mode >= 0 && !(corner_y > liquid_top)) {
       target = Place::Container(mode);
     } else {  // as TargetAt ends when no container takes the corner
@@ -527,8 +493,6 @@ void WorldPhases<R>::Convert(W& w) {
   template bool WorldPhases<R>::HintFor(World<R>&, const typename WorldPhases<R>::NearGates&,      \
                                         KeyParticle<R>*, R, typename WorldPhases<R>::CornerHint*); \
   template Place WorldPhases<R>::TargetAt(const World<R>&, Vec3<R>, Vec3<R>, uint8_t, uint8_t);    \
-  template Place WorldPhases<R>::TargetIn(const World<R>&, int, Vec3<R>, Vec3<R>, uint8_t);        \
-  template Place WorldPhases<R>::GroundOrNowhere(const World<R>&, Vec3<R>);                        \
   template R WorldPhases<R>::SurfaceHeight(const World<R>&, Place);                                \
   template bool WorldPhases<R>::InBounds(const World<R>&, Vec3<R>);                                \
   template Place WorldPhases<R>::AbsorbCorners(World<R>&, Place, const EnvelopeRing<R>&, bool,     \

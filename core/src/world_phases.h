@@ -177,10 +177,6 @@ struct WorldPhases {
   /// Where a corner is absorbed: a container, the ground, or nowhere (phase_convert.cpp).
   static Place TargetAt(const W& w, Vec3<R> corner, Vec3<R> previous, uint8_t origin,
                         uint8_t flags);
-  /// TargetAt where no container but k can take the corner (k is not skipped as its origin).
-  static Place TargetIn(const W& w, int k, Vec3<R> corner, Vec3<R> previous, uint8_t origin);
-  /// TargetAt's end, when no container takes the corner: the ground below it or out of bounds.
-  static Place GroundOrNowhere(const W& w, Vec3<R> corner);
   /// Converts the corners of one ring; returns the place of its first contact if that
   /// happened now, else nowhere (phase_convert.cpp).
   static constexpr int kTestCorners = -1, kNoContainer = -2;
@@ -198,9 +194,6 @@ struct WorldPhases {
     /// With `bottom`: a step ago the ring lay wholly inside the inner shape and the wall rule
     /// applies to it, so a corner now below the bottom has gone through it.
     bool was_inside = false;
-    /// With kTestCorners: the one container whose rule can take a corner (every other is
-    /// clear of the ring), or -1 (TargetAt's whole rule).
-    int8_t only = -1;
     /// Every corner lands in that container now (the ring's frame is not needed): the whole
     /// ring lies inside its inner shape at or below its liquid's surface, or went through
     /// its bottom from inside with the rest under the surface.
