@@ -1,6 +1,7 @@
 // The world: set-up from scenes, track motion, source schedules, accounting, state hash.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "real_names.h"
@@ -119,6 +120,48 @@ TYPED_TEST(WorldTest, EveryBuiltinSceneKeepsTheLedgerAtEveryStep) {
       w.Step();
       ASSERT_EQ(w.Ledger().error_ul, 0) << Scene_BuiltinName(i) << " step " << s;
     }
+  }
+}
+
+// The Containers phase keeps what has not changed (ContainerState::kept): the figures of a
+// container that has not turned, a level the rule returned unchanged. Whatever it kept must
+// be what it would have taken: the tilt's figures exactly, and a level that follows the
+// volume after a pause (pause-tap), a pour (lab, heavy-pour) and a fill (tap-cup). The level
+// is taken at the step's start, from the volume the last step left.
+TYPED_TEST(WorldTest, WhatTheContainersPhaseKeepsIsWhatItWouldTake) {
+  using R = TypeParam;
+  static World<R> w;
+  static SceneDesc desc;
+  for (const char* name : {"pause-tap", "tap-cup", "lab", "heavy-pour", "trickle"}) {
+    SceneStatus status{};
+    ASSERT_TRUE(Scene_LoadBuiltin(name, &desc, &status)) << status.message;
+    ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk) << name;
+    int64_t before[kMaxContainers] = {};
+    const int steps = static_cast<int>(desc.duration.e6 / 1000000) * desc.step_hz;
+    double worst = 0;
+    for (int s = 0; s < steps; ++s) {
+      for (int k = 0; k < w.container_count(); ++k) {
+        before[k] = w.container(k).volume_ul + w.container(k).displaced_ul;
+      }
+      w.Step();
+      for (int k = 0; k < w.container_count(); ++k) {
+        const ContainerState<R>& c = w.container(k);
+        const ContainerShape<R>& g = c.geometry;
+        const Vec3<R> up{c.rotation.c0.y, c.rotation.c1.y, c.rotation.c2.y};
+        ASSERT_EQ(c.up_local, up) << name << " step " << s;
+        ASSERT_EQ(c.max_volume, Container_MaxVolume(g, up)) << name << " step " << s;
+        ASSERT_EQ(c.upright, c.rotation == Mat3_Identity<R>()) << name << " step " << s;
+        if (c.parts != nullptr || before[k] <= 0) continue;
+        const R fresh =
+            Container_ToCm(g, Container_Level(g, up, Container_FromMicrolitres(g, before[k])));
+        const double err = std::fabs(ToDouble(c.level) - ToDouble(fresh));
+        worst = err > worst ? err : worst;
+        ASSERT_LT(err, 2e-3) << name << " " << c.name << " step " << s << ": level "
+                             << ToDouble(c.level) << " cm for " << before[k] << " uL, fresh "
+                             << ToDouble(fresh);
+      }
+    }
+    EXPECT_GT(steps, 0) << name << " worst " << worst;
   }
 }
 
