@@ -182,6 +182,55 @@ TYPED_TEST(WavesTest, HardShakingAtEveryStepRateStaysFiniteExactAndComesToRest) 
   for (int hz : {30, 60, 240}) RunHardShake<TypeParam>(hz, 100000);
 }
 
+// A displacement that meets the field's limit (+-2^29 units, 512 cm) is clamped; the clamp
+// must not take volume from the surface. Found by fuzz_world (tests/fuzz/regress/world/
+// big-box-flung-to-the-units-limit): an 1800 L box, 70 L in it, under 9 g, its track tilting
+// it, then flung by an input pose 62 degrees about every axis: its slosh meets the limit 47
+// steps later and the waves' sum drifted by 3.3 million units (3 cm of one cell).
+TYPED_TEST(WavesTest, AClampAtTheUnitsLimitKeepsTheSurfacesZeroSum) {
+  using R = TypeParam;
+  static const char kScene[] =
+      "[scene]\nfeatures = waves\nwave_grid = 32\ngravity = 0 -9000 0\n"
+      "[container tank]\nshape = box\nsize = 150 100 120\nposition = 0 2 0\n"
+      "volume = 70000\nmovable = yes\n"
+      "[track tank]\n0.2 0 5 2 -10 5 0\n0.4 0 5 0 0 0 0\n";
+  static SceneDesc desc;
+  SceneStatus st{};
+  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "flung.scene", &desc, &st)) << st.message;
+  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64, 0);
+  static World<R> w;
+  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  const WaveField<R>& f = *w.surface(0);
+  int32_t most = 0;
+  for (int step = 0; step < 81; ++step) {
+    if (step == 21) {  // as fuzz_world's pose command: 6.2 cm and 62 degrees off each axis
+      const Pose<R> now = w.container(0).pose;
+      const R at[3] = {now.position.x, now.position.y, now.position.z};
+      const Angle ang[3] = {now.theta, now.phi, now.psi};
+      int64_t pos[3], deg[3];
+      for (int k = 0; k < 3; ++k) {
+        pos[k] = std::llround(ToDouble(at[k]) * 1e6) - 6200000;
+        double d = Angle_ToDegrees(ang[k]);
+        if (d > 180) d -= 360;
+        deg[k] = std::llround(d * 1e6) - 62000000;
+      }
+      ASSERT_TRUE(w.SetContainerPose(0, {FromE6<R>(pos[0]), FromE6<R>(pos[1]), FromE6<R>(pos[2])},
+                                     Angle_FromDegreesE6(deg[0]), Angle_FromDegreesE6(deg[1]),
+                                     Angle_FromDegreesE6(deg[2])));
+    }
+    w.Step();
+    ASSERT_EQ(w.Ledger().error_ul, 0) << "step " << step;
+    int64_t sum = 0;
+    for (int k = 0; k < f.n * f.n; ++k) {
+      if (!f.wet[k]) continue;
+      sum += f.u[k];
+      most = std::max(most, std::abs(f.u[k]));
+    }
+    ASSERT_EQ(sum, 0) << "step " << step;
+  }
+  std::printf("largest |u| %d units (%.1f cm)\n", most, most / double(1 << kWaveUnitShift));
+}
+
 }  // namespace
 }  // namespace shizuku
 

@@ -363,6 +363,7 @@ void WorldPhases<R>::Waves(W& w) {
     const int32_t* ref = f.ref;
     bool moving = false;
     int32_t lowest = 0, highest = 0;
+    uint32_t clamped = 0;
     for (int s = 0; s < f.substeps; ++s) {
       // Pressure under bodies (Stir) raises or lowers their cells' equilibrium: the fluxes
       // see the displacement less the bump, the volume stays where it is (SubStep puts the
@@ -372,14 +373,16 @@ void WorldPhases<R>::Waves(W& w) {
       // (Damping every sub-step: applied once a step instead, in the last one, the waves grew
       // at rest, slowly, below 0.1 mm.)
       if (last) {
-        moving = ref != nullptr ? SubStep<true, true>(f, ox, oz, lost, &lowest, &highest)
-                                : SubStep<false, true>(f, ox, oz, lost, &lowest, &highest);
+        moving = ref != nullptr
+                     ? SubStep<true, true>(f, ox, oz, lost, &lowest, &highest, &clamped)
+                     : SubStep<false, true>(f, ox, oz, lost, &lowest, &highest, &clamped);
       } else if (ref != nullptr) {
-        SubStep<true, false>(f, ox, oz, lost, &lowest, &highest);
+        SubStep<true, false>(f, ox, oz, lost, &lowest, &highest, &clamped);
       } else {
-        SubStep<false, false>(f, ox, oz, lost, &lowest, &highest);
+        SubStep<false, false>(f, ox, oz, lost, &lowest, &highest, &clamped);
       }
     }
+    if (clamped != 0) waves_detail::KeepZeroSum(f);  // a cell met the units' limit
     // At rest until excited again once no flux moves more than a unit a sub-step (a
     // rounding's dance of 0.01 µm, which would otherwise keep the field awake forever), or
     // once the waves are below a micrometre from crest to trough: the fluxes stop, and what

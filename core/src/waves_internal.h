@@ -200,5 +200,19 @@ void Rebalance(WaveField<R>& f, int64_t units) {
   TakeEvenly(f, f.u, units);
 }
 
+/// Brings the wet cells' displacements back to a zero sum after a clamp to +-kUnitLimit cut
+/// some: taken evenly, again while a cell at the limit could not give its share (each pass
+/// leaves less: some cell always has room on the side the sum needs).
+template <class R>
+void KeepZeroSum(WaveField<R>& f) {
+  const int cells = f.n * f.n;
+  for (int pass = 0; pass < 64; ++pass) {
+    int64_t sum = 0;
+    for (int c = 0; c < cells; ++c) sum += f.wet[c] ? f.u[c] : 0;
+    if (sum == 0) return;
+    TakeEvenly(f, f.u, sum);
+  }
+}
+
 }  // namespace waves_detail
 }  // namespace shizuku

@@ -43,8 +43,12 @@ inline int32_t Flux(int32_t q, int32_t slope, int32_t k, int32_t lost) {
 // exactly. Integers only and no branch on the data. When kLast, returns whether any |flux|
 // is more than one unit and sets `lo`, `hi` to the lowest and highest wet displacement
 // (less ref).
+// `clamped` gains a set bit when a cell's displacement met +-kUnitLimit (512 cm, a violent
+// tilt's slosh under strong gravity): what the clamp cut is then no longer in the sum, and
+// the caller puts it back (KeepZeroSum).
 template <bool kRef, bool kLast, class R>
-bool SubStep(WaveField<R>& f, int32_t ox, int32_t oz, int32_t lost, int32_t* lo, int32_t* hi) {
+bool SubStep(WaveField<R>& f, int32_t ox, int32_t oz, int32_t lost, int32_t* lo, int32_t* hi,
+             uint32_t* clamped) {
   const int n = f.n;
   int32_t* __restrict u = f.u;
   int32_t* __restrict qx = f.qx;
@@ -69,25 +73,33 @@ bool SubStep(WaveField<R>& f, int32_t ox, int32_t oz, int32_t lost, int32_t* lo,
     if (kLast) moving |= static_cast<uint32_t>(qz[k] + (1 << kFine)) > (2u << kFine);
   }
   // The bodies' bumps are put back before the fluxes move anything.
+  uint32_t cut = 0;
+  const int32_t most = static_cast<int32_t>(kUnitLimit);
   for (int b = 0; b < f.bumps; ++b) {
-    u[f.bump_cell[b]] = ClampUnits(int64_t{u[f.bump_cell[b]]} + f.bump_units[b]);
+    const int64_t v = int64_t{u[f.bump_cell[b]]} + f.bump_units[b];
+    cut |= static_cast<uint32_t>(v < -most) | static_cast<uint32_t>(v > most);
+    u[f.bump_cell[b]] = ClampUnits(v);
   }
   // Each cell: in through its -x face qx[k - 1] and its -z face qz[k - n], out through its
   // own. Cell 0 has neither of the first two, the grid's first row no -z faces.
-  const int32_t most = static_cast<int32_t>(kUnitLimit);
   int k = first;
   if (k == 0) {
-    u[0] = ClampUnits(int64_t{u[0]} - FluxMoves(qx[0]) - FluxMoves(qz[0]));
+    const int64_t v0 = int64_t{u[0]} - FluxMoves(qx[0]) - FluxMoves(qz[0]);
+    cut |= static_cast<uint32_t>(v0 < -most) | static_cast<uint32_t>(v0 > most);
+    u[0] = ClampUnits(v0);
     for (k = 1; k < n && k < end; ++k) {
       const int32_t v = u[k] + FluxMoves(qx[k - 1]) - FluxMoves(qx[k]) - FluxMoves(qz[k]);
+      cut |= static_cast<uint32_t>(v < -most) | static_cast<uint32_t>(v > most);
       u[k] = v < -most ? -most : v > most ? most : v;
     }
   }
   for (; k < end; ++k) {
     const int32_t v =
         u[k] + FluxMoves(qx[k - 1]) - FluxMoves(qx[k]) + FluxMoves(qz[k - n]) - FluxMoves(qz[k]);
+    cut |= static_cast<uint32_t>(v < -most) | static_cast<uint32_t>(v > most);
     u[k] = v < -most ? -most : v > most ? most : v;
   }
+  *clamped |= cut;
   if (kLast) {
     int32_t a = INT32_MAX, b = INT32_MIN;
     for (int c = first; c < end; ++c) {
