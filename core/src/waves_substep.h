@@ -89,15 +89,17 @@ bool SubStep(WaveField<R>& f, int32_t ox, int32_t oz, int32_t lost, int32_t* lo,
     u[0] = ClampUnits(v0);
     for (k = 1; k < n && k < end; ++k) {
       const int32_t v = u[k] + FluxMoves(qx[k - 1]) - FluxMoves(qx[k]) - FluxMoves(qz[k]);
-      cut |= static_cast<uint32_t>(v < -most) | static_cast<uint32_t>(v > most);
-      u[k] = v < -most ? -most : v > most ? most : v;
+      const int32_t c = v < -most ? -most : v > most ? most : v;
+      cut |= static_cast<uint32_t>(v ^ c);  // not 0 where it was clamped
+      u[k] = c;
     }
   }
   for (; k < end; ++k) {
     const int32_t v =
         u[k] + FluxMoves(qx[k - 1]) - FluxMoves(qx[k]) + FluxMoves(qz[k - n]) - FluxMoves(qz[k]);
-    cut |= static_cast<uint32_t>(v < -most) | static_cast<uint32_t>(v > most);
-    u[k] = v < -most ? -most : v > most ? most : v;
+    const int32_t c = v < -most ? -most : v > most ? most : v;
+    cut |= static_cast<uint32_t>(v ^ c);  // not 0 where it was clamped
+    u[k] = c;
   }
   *clamped |= cut;
   if (kLast) {
