@@ -364,6 +364,21 @@ void ModelsOf(const Options& o, Report* report) {
     ratio_target(0, "key particles");
     ratio_target(1, "key particles + splashes");
     ratio_target(6, "key particles + splashes as groups");
+    // The same medians over the steps while liquid falls (either model has some in the air):
+    // the whole step with the containers' phases, where the falling liquid's cost shows.
+    auto falling_target = [&](int v, const char* what) {
+      if (falling[v].empty()) return;
+      const double ratio = Median(falling[3]) / Median(falling[v]);
+      report->targets.push_back(
+          {std::string(scene) + ": conventional N=40 / " + what +
+               ", step + mesh median while liquid falls (" + RealName<R>() + ")",
+           ">= 10x", Fmt("%.1fx", ratio), ratio >= 10.0,
+           Fmt("%.2f us against %.2f us over %zu of %zu steps", Median(falling[v]),
+               Median(falling[3]), falling[v].size(), res[v].profile.size()) +
+               (ratio >= 10.0 ? "" : Fmt("; missed by %.1fx", 10.0 - ratio))});
+    };
+    falling_target(1, "key particles + splashes");
+    falling_target(6, "key particles + splashes as groups");
     if (std::strcmp(scene, "lab") == 0) {
       for (int v : {1, 6}) {
         const double q = res[v].p99 / res[v].median;
