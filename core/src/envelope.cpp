@@ -32,6 +32,12 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   uint16_t* const slot_of = sources != nullptr ? sources->slot : nullptr;
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
   const Pool<Segment<R>>& segments = w.segments();
+  const Pool<KeyParticle<R>>& particles = w.particles();
+  float ring_cos[kMaxRingCorners] = {}, ring_sin[kMaxRingCorners] = {};
+  for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
+    ring_cos[k] = ToFloat(w.ring_cos(static_cast<int>(k)));
+    ring_sin[k] = ToFloat(w.ring_sin(static_cast<int>(k)));
+  }
   for (uint16_t ss = 1; ss <= segments.last(); ++ss) {
     if (!segments.AliveAt(ss)) continue;
     const Segment<R>& s = segments.At(ss);
@@ -47,21 +53,41 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
     MeshVertex* v = mesh->vertices + base;
     uint16_t* idx = mesh->indices + mesh->index_count;
     uint32_t ring = 0;
-    Vec3<R> first_normal{}, last_normal{};
-    Envelope_ForEachRing(w, s, [&](const EnvelopeRing<R>& r) {
-      if (ring == 0) first_normal = r.normal;
-      last_normal = r.normal;
-      for (uint32_t k = 0; k < a; ++k) {
-        const Vec3<R> dir =
-            r.ref * w.ring_cos(static_cast<int>(k)) + r.side * w.ring_sin(static_cast<int>(k));
-        Put(v + ring * a + k, r.center + dir * r.radius, dir);
-        if (slot_of != nullptr) slot_of[base + ring * a + k] = r.slot;
+    // Envelope_ForEachRing's rings, their frames in float: the mesh's own numbers, which
+    // nothing else reads (in Q16.16 each ring's two normalisations cost more than its eight
+    // corners); the radii are the core's (Envelope_Ends hands the ends' to their rings).
+    Vec3<float> first_normal{}, last_normal{}, ref{}, normal{0.0f, -1.0f, 0.0f};
+    Vec3<float> last = ToFloat3(ends.front_free);
+    for (uint16_t slot = s.front; slot != kNoSlot; slot = particles.At(slot).newer) {
+      const KeyParticle<R>& p = particles.At(slot);
+      const Vec3<float> at = ToFloat3(p.position);
+      const Vec3<float> n = Normalize(at - last);
+      if (n != Vec3_Zero<float>()) normal = n;
+      if (ring == 0) {
+        ref = Envelope_Perpendicular(normal);
+        first_normal = normal;
+      } else {
+        // Rotation-minimising frame by projection, as Envelope_ForEachRing.
+        const Vec3<float> r = Normalize(ref - normal * Dot(ref, normal));
+        ref = r != Vec3_Zero<float>() ? r : Envelope_Perpendicular(normal);
       }
+      last_normal = normal;
+      const Vec3<float> side = Cross(normal, ref);
+      const R tube = slot == s.front                            ? ends.front_radius
+                     : slot == s.rear && ends.rear_radius > R() ? ends.rear_radius
+                                                                : w.TubeRadius(slot);
+      const float radius = ToFloat(tube * w.ring_scale());
+      for (uint32_t k = 0; k < a; ++k) {
+        const Vec3<float> dir = ref * ring_cos[k] + side * ring_sin[k];
+        Put(v + ring * a + k, at + dir * radius, dir);
+        if (slot_of != nullptr) slot_of[base + ring * a + k] = slot;
+      }
+      last = at;
       ++ring;
-    });
+    }
     const uint32_t tip_front = base + s.count * a, tip_rear = tip_front + 1;
-    Put(v + s.count * a, ends.front, -first_normal);
-    Put(v + s.count * a + 1, ends.rear, last_normal);
+    Put(v + s.count * a, ToFloat3(ends.front), -first_normal);
+    Put(v + s.count * a + 1, ToFloat3(ends.rear), last_normal);
     if (slot_of != nullptr) {
       slot_of[tip_front] = s.front;
       slot_of[tip_rear] = s.rear;
@@ -96,11 +122,6 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   // Droplets: one ring each, closed by two cones of height r (a segment of one particle).
   if (sources != nullptr) sources->droplet_first = mesh->vertex_count;
   const Pool<KeyParticle<R>>& droplets = w.droplets();
-  float ring_cos[kMaxRingCorners] = {}, ring_sin[kMaxRingCorners] = {};
-  for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
-    ring_cos[k] = ToFloat(w.ring_cos(static_cast<int>(k)));
-    ring_sin[k] = ToFloat(w.ring_sin(static_cast<int>(k)));
-  }
   const float ring_scale = ToFloat(w.ring_scale());
   // A droplet's triangles, its first vertex's index added: the cone to the rear tip (m_f,
   // b, a), then to the front tip (m_r, a, b), as a segment's caps.
@@ -335,6 +356,7 @@ EnvelopeEnds<R> Envelope_Ends(const World<R>& w, const Segment<R>& s, bool hold_
   e.front_radius = rf;
   e.rear_radius = R();
   e.front = f.position + uf * rf;  // m_f = P(i,0) + a u(i,0), a = the front's radius
+  e.front_free = e.front;
   if (hold_front && (s.flags & kSegmentFrontLanded) != 0 && uf.y < R()) {
     // The front entered a surface: m_f stays on it while the inflow lasts.
     R t = (s.land_y - f.position.y) / uf.y;

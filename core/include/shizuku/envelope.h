@@ -25,8 +25,9 @@ template <class R>
 struct EnvelopeEnds {
   Vec3<R> front;
   Vec3<R> rear;
-  R front_radius;  ///< the front particle's tube radius (World::TubeRadius)
-  R rear_radius;   ///< the rear's, when the segment is detached from its spout; else 0
+  Vec3<R> front_free;  ///< m_f as if not held (Envelope_ForEachRing's first direction)
+  R front_radius;      ///< the front particle's tube radius (World::TubeRadius)
+  R rear_radius;       ///< the rear's, when the segment is detached from its spout; else 0
 };
 
 /// m_f = P(front) + r u, or, with `hold_front` once the front has landed, the point on that
