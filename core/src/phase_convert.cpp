@@ -95,40 +95,46 @@ struct NearResult {
   R bottom_y{};  ///< cm, c's inner bottom in its frame
 };
 
+// WithinWalls (below) for a box or a two-point profile: a few compares, inline where it is
+// hot (HintFor's shortcut).
+template <class R>
+inline bool WithinStraightWalls(const typename WorldPhases<R>::NearGate& gate, Vec3<R> q,
+                                R ring_reach) {
+  if (gate.form == WorldPhases<R>::kGateBox) {
+    return Abs(q.x) + ring_reach < gate.side_x && Abs(q.z) + ring_reach < gate.side_z;
+  }
+  // Linear in y: least at an end of the ring's height range within the profile.
+  const R a = Max(q.y - ring_reach, gate.bottom_y), b = Min(q.y + ring_reach, gate.top_y);
+  const R r_min = gate.r0 + gate.slope * ((gate.slope < R() ? b : a) - gate.y0);
+  // rho + ring_reach < r_min, without the square root (exact in Q16.16).
+  const R lim = r_min - ring_reach;
+  return lim > R() && Container_WithinRadius(q.x, q.z, lim);
+}
+
 // Whether a ring about q (cm, c's frame) whose corners lie within `ring_reach` of it is
 // inside c's inner walls side to side, wherever over its height range they are above the
 // bottom and below the top.
 template <class R>
 bool WithinWalls(const typename WorldPhases<R>::NearGate& gate, const ContainerState<R>& c,
                  Vec3<R> q, R ring_reach) {
-  using P = WorldPhases<R>;
-  if (gate.form == P::kGateBox) {
-    return Abs(q.x) + ring_reach < gate.side_x && Abs(q.z) + ring_reach < gate.side_z;
-  }
+  if (gate.form != WorldPhases<R>::kGateProfile) return WithinStraightWalls(gate, q, ring_reach);
   const R lo_y = q.y - ring_reach, hi_y = q.y + ring_reach;
-  R r_min;
-  if (gate.form == P::kGateTwoPoint) {
-    // Linear in y: least at an end of the ring's height range within the profile.
-    const R a = Max(lo_y, gate.bottom_y), b = Min(hi_y, gate.top_y);
-    r_min = gate.r0 + gate.slope * ((gate.slope < R() ? b : a) - gate.y0);
-  } else {
-    const ContainerShape<R>& g = c.geometry;
-    const ContainerProfile<R>& pr = g.inner;
-    r_min = Huge<R>();
-    for (int i = 0; i < pr.count; ++i) {
-      const R y = Container_ToCm(g, pr.y[i]);
-      if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, Container_ToCm(g, pr.r[i]));
-    }
-    // The radius at both ends of the ring's height range (the profile is linear between
-    // points, so its least over the range is at an end or at a point inside it).
-    for (int i = 0; i + 1 < pr.count; ++i) {
-      const R y0 = Container_ToCm(g, pr.y[i]), y1 = Container_ToCm(g, pr.y[i + 1]);
-      const R r0 = Container_ToCm(g, pr.r[i]), r1 = Container_ToCm(g, pr.r[i + 1]);
-      const R ends[2] = {lo_y, hi_y};
-      for (R y : ends) {
-        if (y < y0 || y > y1 || !(y1 > y0)) continue;
-        r_min = Min(r_min, r1 == r0 ? r0 : r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
-      }
+  const ContainerShape<R>& g = c.geometry;
+  const ContainerProfile<R>& pr = g.inner;
+  R r_min = Huge<R>();
+  for (int i = 0; i < pr.count; ++i) {
+    const R y = Container_ToCm(g, pr.y[i]);
+    if (!(y < lo_y) && !(y > hi_y)) r_min = Min(r_min, Container_ToCm(g, pr.r[i]));
+  }
+  // The radius at both ends of the ring's height range (the profile is linear between
+  // points, so its least over the range is at an end or at a point inside it).
+  for (int i = 0; i + 1 < pr.count; ++i) {
+    const R y0 = Container_ToCm(g, pr.y[i]), y1 = Container_ToCm(g, pr.y[i + 1]);
+    const R r0 = Container_ToCm(g, pr.r[i]), r1 = Container_ToCm(g, pr.r[i + 1]);
+    const R ends[2] = {lo_y, hi_y};
+    for (R y : ends) {
+      if (y < y0 || y > y1 || !(y1 > y0)) continue;
+      r_min = Min(r_min, r1 == r0 ? r0 : r0 + (r1 - r0) * ((y - y0) / (y1 - y0)));
     }
   }
   // rho + ring_reach < r_min, without the square root (exact in Q16.16).
@@ -251,15 +257,7 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
       // NearOf's answer in a few compares: above the liquid and its bottom, within the walls
       // (at any height: the inner top is the rim's plane), a ring takes nothing from it.
       const Vec3<R> d = p.position - g.centre;  // in its frame: it is upright
-      bool within;
-      if (g.form == kGateBox) {
-        within = Abs(d.x) + ring_reach < g.side_x && Abs(d.z) + ring_reach < g.side_z;
-      } else {  // as WithinWalls
-        const R a = Max(d.y - ring_reach, g.bottom_y), b = Min(d.y + ring_reach, g.top_y);
-        const R lim = g.r0 + g.slope * ((g.slope < R() ? b : a) - g.y0) - ring_reach;
-        within = lim > R() && Container_WithinRadius(d.x, d.z, lim);
-      }
-      if (within && d.y - ring_reach > g.bottom_y) continue;
+      if (d.y - ring_reach > g.bottom_y && WithinStraightWalls(g, d, ring_reach)) continue;
     }
     const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
                                    ring_reach, !from_here);
