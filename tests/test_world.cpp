@@ -165,6 +165,40 @@ TYPED_TEST(WorldTest, WhatTheContainersPhaseKeepsIsWhatItWouldTake) {
   }
 }
 
+// HintFor's hints (a ring clear of everything, decided by a level or by height, landing all
+// at once) only save work: every built-in scene, and lab and heavy-pour shedding along the
+// stream, end in the same state to the bit with them and with every ring near a surface
+// put through the whole corner rule (ModelParams::corner_hints 0), and pass through the same
+// states on the way.
+TYPED_TEST(WorldTest, TheCornerHintsChangeNoResult) {
+  using R = TypeParam;
+  static World<R> hinted, ruled;
+  static SceneDesc desc;
+  static unsigned char other[1 << 18];
+  for (int i = 0; i < Scene_BuiltinCount() + 2; ++i) {
+    const bool shed = i >= Scene_BuiltinCount();
+    const char* name =
+        shed ? (i == Scene_BuiltinCount() ? "lab" : "heavy-pour") : Scene_BuiltinName(i);
+    SceneStatus status{};
+    ASSERT_TRUE(Scene_LoadBuiltin(name, &desc, &status)) << status.message;
+    if (shed) desc.stream_shed = Dec{250000};  // a quarter of each breaking particle
+    ASSERT_EQ(hinted.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk) << name;
+    ASSERT_EQ(ruled.Init(desc, other, sizeof other), WorldError::kOk) << name;
+    ModelParams<R> p = ruled.params();
+    p.corner_hints = 0;
+    ruled.SetParams(p);
+    const int steps = static_cast<int>(desc.duration.e6 / 1000000) * desc.step_hz;
+    for (int s = 0; s < steps; ++s) {
+      hinted.Step();
+      ruled.Step();
+      if (s % 30 == 29 || s + 1 == steps) {
+        ASSERT_EQ(hinted.StateHash(), ruled.StateHash())
+            << name << (shed ? " shedding" : "") << " step " << s;
+      }
+    }
+  }
+}
+
 TYPED_TEST(WorldTest, SameSceneGivesTheSameHashAndADifferentStateADifferentOne) {
   using R = TypeParam;
   static SceneDesc desc;

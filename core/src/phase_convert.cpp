@@ -237,6 +237,7 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
                              CornerHint* hint) {
   KeyParticle<R>& p = *particle;
   *hint = CornerHint{};
+  if (w.params_.corner_hints == 0) return true;  // every corner through the whole rule
   hint->container = kNoContainer;
   const Vec3<R> m = p.position - p.previous;
   const R ring_reach = radius + radius * Lit<R>(1.0 / 64) + Lit<R>(0.01);

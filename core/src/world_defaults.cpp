@@ -114,6 +114,7 @@ ModelParams<R> World_DefaultParams() {
   p.viscosity = Lit<R>(0.01);
   p.core_time = Lit<R>(0.5);
   p.splash_groups = 0;  // per droplet (the thesis's choice); `groups` in a scene sets 1
+  p.corner_hints = 1;
   return p;
 }
 template ModelParams<Fixed> World_DefaultParams<Fixed>();

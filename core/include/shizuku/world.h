@@ -205,7 +205,12 @@ struct ModelParams {
   /// is one group whose droplets are drawn about its control particle (thesis 3.5.1,
   /// splash_groups.h). Its records come with the scene's `groups` feature, which sets it
   /// to 1; without them it stays 0.
-  int splash_groups;
+  uint8_t splash_groups;
+  /// 1 (the default): a ring is told first from its centre and reach against each container
+  /// (HintFor's hints), and only where that cannot tell are its corners tested one by one.
+  /// 0: every ring near a surface through the whole corner rule, corner by corner; the
+  /// results are the same to the bit (a test holds them so), only slower.
+  uint8_t corner_hints;
 };
 template <class R>
 ModelParams<R> World_DefaultParams();
