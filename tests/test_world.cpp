@@ -170,6 +170,36 @@ TYPED_TEST(WorldTest, WhatTheContainersPhaseKeepsIsWhatItWouldTake) {
 // stream, end in the same state to the bit with them and with every ring near a surface
 // put through the whole corner rule (ModelParams::corner_hints 0), and pass through the same
 // states on the way.
+// Set after Init (as the knobs bench does), another number of Gauss nodes changes V_m and
+// the level of a container that has not turned: the Containers phase keeps nothing across it.
+TYPED_TEST(WorldTest, NewNodesAfterInitRetakeTheKeptFigures) {
+  using R = TypeParam;
+  static const char kScene[] =
+      "[scene]\nstep_hz = 60\n[container glass]\nshape = frustum\nradius_bottom = 3\n"
+      "radius_top = 4.5\nheight = 12\nposition = 0 8 0\ntilt = 35 0\nvolume = 150\n"
+      "[source tap]\nposition = 0 30 0\nrate = 20\nopen = 0.5-1\n";
+  const SceneDesc desc = Parse(kScene);
+  static World<R> w;
+  ASSERT_EQ(w.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
+  const R before = w.container(0).max_volume;  // with the default nodes
+  ModelParams<R> p = w.params();
+  p.container_nodes = 2;
+  w.SetParams(p);
+  for (int s = 0; s < 120; ++s) {
+    const int64_t v0 = w.container(0).volume_ul + w.container(0).displaced_ul;
+    w.Step();  // its level is taken at the step's start, from the volume the last step left
+    const ContainerState<R>& c = w.container(0);
+    ASSERT_EQ(c.geometry.nodes, 2);
+    ASSERT_EQ(c.max_volume, Container_MaxVolume(c.geometry, c.up_local)) << "step " << s;
+    const R fresh = Container_ToCm(
+        c.geometry,
+        Container_LevelFrom(c.geometry, c.up_local, Container_FromMicrolitres(c.geometry, v0),
+                            c.max_volume, Container_FromCm(c.geometry, c.level)));
+    ASSERT_NEAR(ToDouble(c.level), ToDouble(fresh), 2e-3) << "step " << s;
+  }
+  EXPECT_NE(ToDouble(w.container(0).max_volume), ToDouble(before)) << "the nodes tell, tilted";
+}
+
 TYPED_TEST(WorldTest, TheCornerHintsChangeNoResult) {
   using R = TypeParam;
   static World<R> hinted, ruled;

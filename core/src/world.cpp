@@ -362,8 +362,10 @@ void World<R>::SetParams(const ModelParams<R>& p) {
   params_.stream_shed = Clamp(params_.stream_shed, R(), Lit<R>(0.5));  // a share, at most half
   if (params_.container_nodes < kContainerMinNodes) params_.container_nodes = kContainerMinNodes;
   if (params_.container_nodes > kContainerMaxNodes) params_.container_nodes = kContainerMaxNodes;
-  for (int i = 0; i < container_count_; ++i)
+  for (int i = 0; i < container_count_; ++i) {
     containers_[i].geometry.nodes = params_.container_nodes;
+    containers_[i].kept = 0;  // the figures and the level are taken again with these nodes
+  }
   // An A-gon of circumradius rho has area (A/2) rho^2 sin(2 pi / A); make it pi r^2.
   const R area_factor = FromInt<R>(a) / FromInt<R>(2) * ring_sin_[1];
   ring_scale_ = Sqrt(Lit<R>(3.14159265358979323846) / area_factor);
