@@ -165,11 +165,6 @@ TYPED_TEST(WorldTest, WhatTheContainersPhaseKeepsIsWhatItWouldTake) {
   }
 }
 
-// HintFor's hints (a ring clear of everything, decided by a level or by height, landing all
-// at once) only save work: every built-in scene, and lab and heavy-pour shedding along the
-// stream, end in the same state to the bit with them and with every ring near a surface
-// put through the whole corner rule (ModelParams::corner_hints 0), and pass through the same
-// states on the way.
 // Set after Init (as the knobs bench does), another number of Gauss nodes changes V_m and
 // the level of a container that has not turned: the Containers phase keeps nothing across it.
 TYPED_TEST(WorldTest, NewNodesAfterInitRetakeTheKeptFigures) {
@@ -200,6 +195,11 @@ TYPED_TEST(WorldTest, NewNodesAfterInitRetakeTheKeptFigures) {
   EXPECT_NE(ToDouble(w.container(0).max_volume), ToDouble(before)) << "the nodes tell, tilted";
 }
 
+// HintFor's hints (a ring clear of everything, decided by a level or by height, landing all
+// at once) only save work: every built-in scene, and lab and heavy-pour shedding along the
+// stream, end in the same state to the bit with them and with every ring near a surface
+// put through the whole corner rule (ModelParams::corner_hints 0), and pass through the same
+// states on the way.
 TYPED_TEST(WorldTest, TheCornerHintsChangeNoResult) {
   using R = TypeParam;
   static World<R> hinted, ruled;
