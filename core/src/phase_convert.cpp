@@ -142,6 +142,26 @@ bool WithinWalls(const typename WorldPhases<R>::NearGate& gate, const ContainerS
   return lim > R() && Container_WithinRadius(q.x, q.z, lim);
 }
 
+// Whether a ring about q (cm, c's frame) whose corners lie within `ring_reach` of it is
+// wholly outside c's inner shape: Container_Contains is false for every corner. Below its
+// bottom, above its top, or beyond its walls side to side over the ring's height range.
+template <class R>
+bool OutsideInner(const typename WorldPhases<R>::NearGate& gate, Vec3<R> q, R ring_reach) {
+  using P = WorldPhases<R>;
+  if (q.y + ring_reach < gate.bottom_y || q.y - ring_reach > gate.top_y) return true;
+  if (gate.form == P::kGateBox) {
+    return Abs(q.x) - ring_reach > gate.side_x || Abs(q.z) - ring_reach > gate.side_z;
+  }
+  R r_max = gate.side_x;  // a profile's widest radius
+  if (gate.form == P::kGateTwoPoint) {
+    // Linear in y: greatest at an end of the ring's height range within the profile.
+    const R a = Max(q.y - ring_reach, gate.bottom_y), b = Min(q.y + ring_reach, gate.top_y);
+    r_max = gate.r0 + gate.slope * ((gate.slope < R() ? a : b) - gate.y0);
+  }
+  // rho - ring_reach > r_max, without the square root.
+  return !Container_WithinRadius(q.x, q.z, r_max + ring_reach);
+}
+
 // `previous`: the droplet's centre a step ago; `may_wall`: the wall rule applies (c is not
 // the container the droplet poured from).
 template <class R>
@@ -162,6 +182,16 @@ NearResult<R> NearOf(const typename WorldPhases<R>::NearGate& gate, const Contai
     return out;  // beside it
   }
   if (!WithinWalls(gate, c, q, ring_reach)) {
+    // Outside it now, and a step ago outside and below its rim's plane (a droplet falling
+    // past a glass): no corner is inside, none was inside a step ago for the wall rule, and
+    // none came down through the rim's plane for the swept rule.
+    if (OutsideInner(gate, q, ring_reach)) {
+      const Vec3<R> e = previous - gate.centre;
+      const Vec3<R> q0 = gate.upright ? e : c.rotation.TransposeMul(e);
+      if (q0.y + ring_reach < gate.rim && (!may_wall || OutsideInner(gate, q0, ring_reach))) {
+        return out;  // kClear
+      }
+    }
     out.kind = Near::kTest;
     return out;
   }
