@@ -284,10 +284,14 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
     const bool from_here = p.origin == Origin_OfContainer(k);
     if (from_here && (p.flags & kParticleLeftOrigin) == 0) continue;
     const NearGate& g = gates.at[k];
+    // NearOf's first answer, before anything else: beside its sphere, nothing to take.
+    const Vec3<R> d = p.position - g.centre;
+    const R sr = g.sphere + reach;
+    if (Abs(d.x) > sr || Abs(d.y) > sr || Abs(d.z) > sr) continue;
     if (g.quiet && p.position.y - ring_reach > g.liquid_top) {
       // NearOf's answer in a few compares: above the liquid and its bottom, within the walls
-      // (at any height: the inner top is the rim's plane), a ring takes nothing from it.
-      const Vec3<R> d = p.position - g.centre;  // in its frame: it is upright
+      // (at any height: the inner top is the rim's plane), a ring takes nothing from it
+      // (d is in its frame: it is upright).
       if (d.y - ring_reach > g.bottom_y && WithinStraightWalls(g, d, ring_reach)) continue;
     }
     const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
