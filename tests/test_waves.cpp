@@ -187,6 +187,38 @@ TYPED_TEST(WavesTest, HardShakingAtEveryStepRateStaysFiniteExactAndComesToRest) 
 // big-box-flung-to-the-units-limit): an 1800 L box, 70 L in it, under 9 g, its track tilting
 // it, then flung by an input pose 62 degrees about every axis: its slosh meets the limit 47
 // steps later and the waves' sum drifted by 3.3 million units (3 cm of one cell).
+// A stream landing in a 1900 L tank with 25 cm cells: the column under a cell (cell^2 x
+// depth, 42,000 mL) passes Q16.16's range. Impact's products wrapped there, which the
+// sanitizer build's SHIZUKU_FIXED_TRAP stops at (fuzz_world found it:
+// tests/fuzz/regress/world/big-tank-impact-column-past-32-litres); they saturate now.
+TYPED_TEST(WavesTest, AStreamLandingOverADeepColumnStaysInRange) {
+  using R = TypeParam;
+  static const char kScene[] =
+      "[scene]\nfeatures = waves\nwave_grid = 8\nduration = 2\n"
+      "[container tank]\nshape = box\nsize = 200 70 140\nposition = 0 36 0\n"
+      "volume = 1900000\n"
+      "[source tap]\nposition = 0 120 0\nrate = 60\nopen = 0-1\n";
+  static SceneDesc desc;
+  SceneStatus st{};
+  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "deep.scene", &desc, &st)) << st.message;
+  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64, 0);
+  static World<R> w;
+  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  const WaveField<R>& f = *w.surface(0);
+  int32_t most = 0;
+  for (int step = 0; step < 120; ++step) {
+    w.Step();
+    ASSERT_EQ(w.Ledger().error_ul, 0) << "step " << step;
+    for (int k = 0; k < f.n * f.n; ++k) most = std::max(most, std::abs(f.u[k]));
+    if (step == 0) {  // the grid is built in the first step
+      const double cell = ToDouble(f.cell), depth = ToDouble(f.depth);
+      EXPECT_GT(cell * cell * depth, 32768.0) << "the column must pass Q16.16's range";
+    }
+  }
+  EXPECT_EQ(w.Ledger().containers_ul, 1900000000 + 60000);  // the whole stream landed
+  EXPECT_GT(most, 0) << "the landing made waves";
+}
+
 TYPED_TEST(WavesTest, AClampAtTheUnitsLimitKeepsTheSurfacesZeroSum) {
   using R = TypeParam;
   static const char kScene[] =

@@ -253,10 +253,13 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
   if (!(f->depth > f->cell * Lit<R>(0.25))) return;
   const R deep = Max(f->depth, f->cell);
   const R down = Min(Max(R(), -velocity.y), FromInt<R>(kMaxSpeedCmS));
-  const R column = f->cell * f->cell * deep;
+  // Saturating: a deep tank's column (a 10 cm cell 3 m deep) passes Q16.16's 32768 mL, and
+  // V / (V + column) is then all but 0 either way.
+  const R column = SatMul(SatMul(f->cell, f->cell), deep);
   const R volume = FromMicrolitres<R>(ul);
-  const R speed = down * (volume / SatAdd(volume, column)) * w.params_.impact_factor *
-                  Min(FromInt<R>(1), f->depth / f->cell);
+  // depth / cell only below 1 (a tall column over a small cell would pass Q16.16's range).
+  const R thin = f->depth < f->cell ? f->depth / f->cell : FromInt<R>(1);
+  const R speed = down * (volume / SatAdd(volume, column)) * w.params_.impact_factor * thin;
   const R kick = speed * w.dt_ / FromInt<R>(f->substeps) / FromInt<R>(4);
   // Shared among the four cells round the landing point by their bilinear weights, so that
   // the ring starts where the liquid landed, not at a cell's centre.
