@@ -1,6 +1,8 @@
 // The envelope mesh (MODEL.md §7): rings from Envelope_ForEachRing joined into closed tubes.
 #include "shizuku/envelope.h"
 
+#include <cstddef>  // offsetof (freestanding)
+
 namespace shizuku {
 namespace {
 
@@ -19,6 +21,31 @@ Vec3<float> ToFloat3(Vec3<R> p) {
   return Vec3<float>{ToFloat(p.x), ToFloat(p.y), ToFloat(p.z)};
 }
 
+// A ring's `a` vertices about `at`, radius r: normal dir = ref cos_k + side sin_k, position
+// at + dir r. The same float operations, component by component, as Vec3<float>'s (the same
+// bits), four lanes at a time (GCC's and Clang's vector extension: SSE, NEON or WebAssembly
+// SIMD where the target has it, else lowered to scalars). cos4 and sin4 hold each corner's
+// cosine and sine in every lane.
+typedef float Lanes __attribute__((vector_size(16)));
+// Each vertex is written as two 16-byte stores: the position's fourth lane (0) lands on the
+// normal's x, written next, and the normal's (0) on the next vertex's position x. After the
+// ring's last vertex that is the first vertex after the ring, which the caller always
+// writes afterwards (a tip, or the next ring) and which is inside the buffer (the caller
+// has checked room for the whole segment or droplet, tips included).
+void PutRing(MeshVertex* v, uint32_t a, Vec3<float> at, Vec3<float> ref, Vec3<float> side, float r,
+             const Lanes* cos4, const Lanes* sin4) {
+  const Lanes at4 = {at.x, at.y, at.z, 0.0f}, ref4 = {ref.x, ref.y, ref.z, 0.0f};
+  const Lanes side4 = {side.x, side.y, side.z, 0.0f};
+  static_assert(sizeof(MeshVertex) == 24, "a vertex: position then normal, 3 floats each");
+  unsigned char* out = reinterpret_cast<unsigned char*>(v);  // the buffer's bytes
+  for (uint32_t k = 0; k < a; ++k, out += sizeof(MeshVertex)) {
+    const Lanes dir = ref4 * cos4[k] + side4 * sin4[k];
+    const Lanes pos = at4 + dir * r;
+    __builtin_memcpy(out + offsetof(MeshVertex, position), &pos, sizeof pos);
+    __builtin_memcpy(out + offsetof(MeshVertex, normal), &dir, sizeof dir);
+  }
+}
+
 }  // namespace
 
 template <class R>
@@ -33,10 +60,11 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
   const uint32_t a = static_cast<uint32_t>(w.params().corners);
   const Pool<Segment<R>>& segments = w.segments();
   const Pool<KeyParticle<R>>& particles = w.particles();
-  float ring_cos[kMaxRingCorners] = {}, ring_sin[kMaxRingCorners] = {};
+  Lanes cos4[kMaxRingCorners] = {}, sin4[kMaxRingCorners] = {};
   for (uint32_t k = 0; k < a && k < kMaxRingCorners; ++k) {
-    ring_cos[k] = ToFloat(w.ring_cos(static_cast<int>(k)));
-    ring_sin[k] = ToFloat(w.ring_sin(static_cast<int>(k)));
+    const float c = ToFloat(w.ring_cos(static_cast<int>(k)));
+    const float sn = ToFloat(w.ring_sin(static_cast<int>(k)));
+    cos4[k] = Lanes{c, c, c, c}, sin4[k] = Lanes{sn, sn, sn, sn};
   }
   for (uint16_t ss = 1; ss <= segments.last(); ++ss) {
     if (!segments.AliveAt(ss)) continue;
@@ -77,10 +105,9 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
                      : slot == s.rear && ends.rear_radius > R() ? ends.rear_radius
                                                                 : w.TubeRadius(slot);
       const float radius = ToFloat(tube * w.ring_scale());
-      for (uint32_t k = 0; k < a; ++k) {
-        const Vec3<float> dir = ref * ring_cos[k] + side * ring_sin[k];
-        Put(v + ring * a + k, at + dir * radius, dir);
-        if (slot_of != nullptr) slot_of[base + ring * a + k] = slot;
+      PutRing(v + ring * a, a, at, ref, side, radius, cos4, sin4);
+      if (slot_of != nullptr) {
+        for (uint32_t k = 0; k < a; ++k) slot_of[base + ring * a + k] = slot;
       }
       last = at;
       ++ring;
@@ -162,10 +189,7 @@ void Envelope_BuildMesh(const World<R>& w, MeshBuffer* mesh, bool hold_fronts,
     const float tip = ToFloat(w.DropletRadius(ds));
     const float r = tip * ring_scale;
     MeshVertex* v = mesh->vertices + base;
-    for (uint32_t k = 0; k < a; ++k) {
-      const Vec3<float> dir = ref * ring_cos[k] + side * ring_sin[k];
-      Put(v + k, at + dir * r, dir);
-    }
+    PutRing(v, a, at, ref, side, r, cos4, sin4);
     Put(v + a, at - n * tip, -n);
     Put(v + a + 1, at + n * tip, n);
     if (slot_of != nullptr) {
