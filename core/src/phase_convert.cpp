@@ -162,6 +162,46 @@ bool OutsideInner(const typename WorldPhases<R>::NearGate& gate, Vec3<R> q, R ri
   return !Container_WithinRadius(q.x, q.z, r_max + ring_reach);
 }
 
+// What TargetAt does with one corner at `q` (cm, in the frame of c, upright, whose gate is
+// quiet: a box or two-point profile, no scale) that was at q0 a step ago: kIn, inside c's
+// inner shape (it lands if at or below the liquid's surface); kOut, c takes it not (neither
+// now, nor by the wall rule, nor by the swept one); kUnsure, within rounding of a wall: the
+// rule decides. A box's test is Container_Contains's own; a profile's keeps a margin.
+enum class OneWall : uint8_t { kIn, kOut, kUnsure };
+// Whether CornerAgainst may stand for TargetAt with c: quiet, and its sphere's box holds the
+// inner shape with room on every axis, so that TargetAt's broad phase passes every corner
+// inside it (a flat box with no wall may have its sphere round to its half width).
+template <class R>
+bool OneWallGate(const typename WorldPhases<R>::NearGate& g) {
+  const R room = g.sphere - Lit<R>(0.01);
+  return g.quiet && g.side_x < room && g.side_z < room && Abs(g.top_y) < room &&
+         Abs(g.bottom_y) < room;
+}
+template <class R>
+OneWall CornerAgainst(const typename WorldPhases<R>::NearGate& gate, Vec3<R> q, Vec3<R> q0,
+                      bool may_wall) {
+  using P = WorldPhases<R>;
+  const R m = Lit<R>(0.01);
+  auto inside = [&](Vec3<R> v) -> OneWall {
+    if (gate.form == P::kGateBox) {
+      return Abs(v.x) > gate.side_x || Abs(v.y) > gate.top_y || Abs(v.z) > gate.side_z
+                 ? OneWall::kOut
+                 : OneWall::kIn;
+    }
+    if (v.y < gate.bottom_y - m || v.y > gate.top_y + m) return OneWall::kOut;
+    const R r = gate.r0 + gate.slope * (Clamp(v.y, gate.bottom_y, gate.top_y) - gate.y0);
+    if (!Container_WithinRadius(v.x, v.z, r + m)) return OneWall::kOut;
+    const bool in =
+        v.y > gate.bottom_y + m && v.y < gate.top_y - m && Container_WithinRadius(v.x, v.z, r - m);
+    return in ? OneWall::kIn : OneWall::kUnsure;
+  };
+  const OneWall now = inside(q);
+  if (now != OneWall::kOut) return now;
+  if (!(q.y < gate.rim)) return OneWall::kOut;  // above the rim's plane: not in or through it
+  if (may_wall && inside(q0) != OneWall::kOut) return OneWall::kUnsure;  // the wall rule's
+  return q0.y > gate.rim ? OneWall::kUnsure : OneWall::kOut;             // the swept rule's
+}
+
 // `previous`: the droplet's centre a step ago; `may_wall`: the wall rule applies (c is not
 // the container the droplet poured from).
 template <class R>
@@ -297,11 +337,15 @@ bool WorldPhases<R>::HintFor(W& w, const NearGates& gates, KeyParticle<R>* parti
     const NearResult<R> n = NearOf(gates.at[k], w.containers_[k], p.position, p.previous, reach,
                                    ring_reach, !from_here);
     if (n.kind == Near::kClear) continue;
-    if (n.kind == Near::kTest || hint->container >= 0) {
+    if (hint->container >= 0 || (n.kind == Near::kTest && !OneWallGate<R>(g))) {
       *hint = CornerHint{};  // kTestCorners
       return true;
     }
     hint->container = k;
+    if (n.kind == Near::kTest) {  // near its walls, the only one near so far
+      hint->test_one = true, hint->may_wall = !from_here, hint->gate = &g;
+      continue;
+    }
     hint->all_in = n.all_in;
     if (n.kind == Near::kByHeight) {
       hint->rim = n.rim, hint->bottom = n.bottom, hint->was_inside = n.was_inside;
@@ -401,7 +445,7 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
   // plane or below its bottom (then that corner's height in the container's frame is looked
   // at first).
   const int by = hint.container;
-  const bool by_height = by >= 0 && (hint.rim || hint.bottom);
+  const bool by_height = by >= 0 && (hint.rim || hint.bottom || hint.test_one);
   const R liquid_top = by >= 0 ? SurfaceHeight(w, Place::Container(by)) : R();
   // A ring wholly inside the world's bounds: the ground's rule needs a corner's height alone.
   const R bound = ring.radius + ring.radius * Lit<R>(1.0 / 64) + Lit<R>(0.01);
@@ -435,7 +479,14 @@ Place WorldPhases<R>::AbsorbCorners(W& w, Place self, const EnvelopeRing<R>& rin
       }
       return corner;
     };
-    if (by_height) {
+    if (by_height && hint.test_one) {
+      // The one container near, by its gate; the rule where that cannot tell.
+      const ContainerState<R>& c = w.containers_[by];
+      const Vec3<R> at = whole();
+      const OneWall o = CornerAgainst(*hint.gate, at - c.pose.position,
+                                      (at - motion) - c.pose.position, hint.may_wall);
+      mode = o == OneWall::kIn ? by : o == OneWall::kOut ? kNoContainer : kTestCorners;
+    } else if (by_height) {
       // Well below the rim's plane and above the bottom it is inside; well above the plane,
       // outside and not through it (the rule looks no further); well below the bottom, it
       // went through it if the ring was inside a step ago; within the margin of rounding of

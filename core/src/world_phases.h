@@ -182,6 +182,7 @@ struct WorldPhases {
   static constexpr int kTestCorners = -1, kNoContainer = -2;
   /// What the caller knows of a ring's corners (phase_convert.cpp's NearOf, by HintFor), so that
   /// AbsorbCorners tests as few of them as it can; its results are the rule's exactly.
+  struct NearGate;
   struct CornerHint {
     /// kTestCorners: nothing, every corner goes through TargetAt; kNoContainer: no container
     /// can take one (the ground's rule is left); else the one container that can: a corner
@@ -198,6 +199,11 @@ struct WorldPhases {
     /// ring lies inside its inner shape at or below its liquid's surface, or went through
     /// its bottom from inside with the rest under the surface.
     bool all_in = false;
+    /// That container is the only one near, and its walls are too: each corner is tested
+    /// against its gate first (`gate`: upright, a box or two-point profile), and only where
+    /// it cannot tell goes through TargetAt; `may_wall`: the wall rule applies to it.
+    bool test_one = false, may_wall = false;
+    const NearGate* gate = nullptr;
     R bottom_y{};
   };
   /// A landing's one wave impact a step into each container it lands in (Impact): the
