@@ -75,7 +75,8 @@ void Int32(Bytes* b, int32_t v) {
 
 // World seeds: type byte, scene, NUL, then commands (fuzz_world.cpp says the format).
 void WorldSeeds(const std::string& name, const std::string& text, const SceneDesc& d) {
-  for (int type : {0, 2, 3, 4}) {
+  // 8 and 10: Fixed and float, run again through the whole corner rule and compared.
+  for (int type : {0, 2, 3, 4, 8, 10}) {
     Bytes b{static_cast<uint8_t>(type)};
     Append(&b, text);
     b.push_back(0);
@@ -92,8 +93,13 @@ void WorldSeeds(const std::string& name, const std::string& text, const SceneDes
     b.push_back(4 * 40);
     for (int s = 0; s < d.source_count; ++s) b.insert(b.end(), {2, static_cast<uint8_t>(s), 0});
     b.push_back(4 * 63);
-    static const char* kType[] = {"fixed", "", "float", "double", "fixed-small-pools"};
-    Write("world", name + "-" + kType[type] + ".bin", b);
+    const char* kind = type == 0   ? "fixed"
+                       : type == 2 ? "float"
+                       : type == 3 ? "double"
+                       : type == 4 ? "fixed-small-pools"
+                       : type == 8 ? "fixed-whole-rule"
+                                   : "float-whole-rule";
+    Write("world", name + "-" + kind + ".bin", b);
   }
 }
 

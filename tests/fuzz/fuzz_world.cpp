@@ -4,8 +4,9 @@
 // summing to exactly zero over its wet cells and shows no liquid above its rim. Built with
 // SHIZUKU_FIXED_TRAP, so any wrapping Q16.16 operation traps too.
 //
-// Input: byte 0 chooses the scalar type (bits 0-1: Fixed, Fixed, float, double) and the pools
-// (bit 2: tiny pools, see Run); then the scene's text
+// Input: byte 0 chooses the scalar type (bits 0-1: Fixed, Fixed, float, double), the pools
+// (bit 2: tiny pools, see Run) and a second run through the whole corner rule that must end
+// in the same state (bit 3: RunAndCompare); then the scene's text
 // up to the first NUL byte; then commands, one byte each with its arguments:
 //   op % 4 == 0  step 1 + op / 4 times (1..64)
 //   op % 4 == 1  pose I: container I (a byte; with bit 7 set, rod I & 127) takes 3
@@ -170,8 +171,10 @@ uint16_t AtMost(uint16_t v, uint16_t cap) {
   return v < cap ? v : cap;
 }
 
+// Returns the world's state hash at the end. With `whole_rule`, every ring near a surface
+// goes through the whole corner rule (ModelParams::corner_hints 0).
 template <class R>
-void Run(const SceneDesc& desc, bool small_pools, Reader commands) {
+uint64_t Run(const SceneDesc& desc, bool small_pools, Reader commands, bool whole_rule = false) {
   // A capacity profile, as World::Init allows: the conventional model's grains (tens of
   // thousands by default) kept within kMaxBufferBytes, and with `small_pools` every pool
   // tiny, so that the degrade paths (a full pool keeps all liquid) run too.
@@ -184,10 +187,15 @@ void Run(const SceneDesc& desc, bool small_pools, Reader commands) {
     cap.grains = AtMost(cap.grains, 16);
   }
   const size_t bytes = World<R>::BufferBytes(desc, &cap);
-  if (bytes > kMaxBufferBytes) return;
+  if (bytes > kMaxBufferBytes) return 0;
   std::unique_ptr<unsigned char[]> buffer(new unsigned char[bytes]);
   static World<R> w;  // not on the stack: the object holds its pools' bookkeeping
   FUZZ_CHECK(w.Init(desc, buffer.get(), bytes, &cap) == WorldError::kOk);
+  if (whole_rule) {
+    ModelParams<R> p = w.params();
+    p.corner_hints = 0;
+    w.SetParams(p);
+  }
   CheckWorld(w);
   int steps = 0;
   auto step = [&](int n) {
@@ -252,6 +260,15 @@ void Run(const SceneDesc& desc, bool small_pools, Reader commands) {
     Input_Apply(&w, r);
   }
   step(60);  // let what was set in motion land
+  return w.StateHash();
+}
+
+// Bit 3 of byte 0: the run again with the whole corner rule, and the same state at the end
+// (the hints that spare corner tests must change no result).
+template <class R>
+void RunAndCompare(const SceneDesc& desc, bool small_pools, Reader commands, bool compare) {
+  const uint64_t hinted = Run<R>(desc, small_pools, commands);
+  if (compare) FUZZ_CHECK(Run<R>(desc, small_pools, commands, true) == hinted);
 }
 
 }  // namespace
@@ -268,16 +285,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!Scene_Parse(text, text_size, "fuzz.scene", &desc, &status)) return -1;  // not a world
   Reader commands{data + 1 + text_size, size - 1 - text_size};
   if (nul != nullptr) ++commands.p, --commands.n;  // the NUL itself
-  const bool small_pools = (type & 4) != 0;
+  const bool small_pools = (type & 4) != 0, compare = (type & 8) != 0;
   switch (type & 3) {
     case 2:
-      Run<float>(desc, small_pools, commands);
+      RunAndCompare<float>(desc, small_pools, commands, compare);
       break;
     case 3:
-      Run<double>(desc, small_pools, commands);
+      RunAndCompare<double>(desc, small_pools, commands, compare);
       break;
     default:
-      Run<Fixed>(desc, small_pools, commands);
+      RunAndCompare<Fixed>(desc, small_pools, commands, compare);
       break;
   }
   return 0;
