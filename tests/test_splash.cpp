@@ -2,6 +2,7 @@
 // taken, no second splash, and nothing at all for a scene without `splash`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -162,6 +163,36 @@ TYPED_TEST(Splash, DropletsLieInTheTurnedEllipticCylinder) {
   }
   EXPECT_EQ(inside, total);
   EXPECT_GT(widest, 0.5);  // they fill the cylinder, along its long axis too
+}
+
+// A stream skimming the table at 80 m/s, its splash constant 60 times the default: the
+// crown's radii would be about 130 m (j |u|), and their launch speeds (offset / tau, tau
+// short for a flat impact) past Q16.16's range (fuzz_world found the wrap:
+// tests/fuzz/regress/world/big-tank-splash-crown-past-the-range). A crown reaches 5 m at most
+// now, and its droplets' speeds saturate: they lie within 5 m of each other's impact, and the
+// liquid is all there.
+TYPED_TEST(Splash, AHugeCrownStaysWithinFiveMetres) {
+  using R = TypeParam;
+  World<R>& w = Make<R>(
+      "[scene]\nfeatures = splash\n[source tap]\nposition = 0 1 0\nrate = 600\n"
+      "open = 0-0.05\nvelocity = 8000 0 0\n");
+  ModelParams<R> m = w.params();
+  m.splash_j = Lit<R>(0.5);
+  w.SetParams(m);
+  while (w.droplets_created() == 0 && w.steps() < 60) StepChecked(w);
+  ASSERT_GT(w.droplets_created(), 0);
+  double lo = 1e9, hi = -1e9, lo_z = 1e9, hi_z = -1e9;
+  for (uint16_t s = 1; s <= w.droplets().capacity(); ++s) {
+    if (!w.droplets().AliveAt(s)) continue;
+    const KeyParticle<R>& d = w.droplets().At(s);
+    lo = std::min(lo, ToDouble(d.position.x)), hi = std::max(hi, ToDouble(d.position.x));
+    lo_z = std::min(lo_z, ToDouble(d.position.z)), hi_z = std::max(hi_z, ToDouble(d.position.z));
+    EXPECT_GE(ToDouble(d.position.y), -1e-3);  // launched upwards from the table
+  }
+  EXPECT_LE(hi - lo, 2 * 500.0 + 1.0);
+  EXPECT_LE(hi_z - lo_z, 2 * 500.0 + 1.0);
+  EXPECT_GT(hi - lo, 100.0) << "the crown is wide: the cap is what holds it";
+  for (int k = 0; k < 120; ++k) StepChecked(w);
 }
 
 TYPED_TEST(Splash, SceneWithoutSplashHasNoDropletPoolAndSpendsNothingOnIt) {

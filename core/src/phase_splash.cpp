@@ -9,6 +9,9 @@
 
 namespace shizuku {
 
+// The farthest a splash's crown reaches from its impact point, cm (radii and height).
+constexpr int kMaxCrownCm = 500;
+
 template <class R>
 bool WorldPhases<R>::SplashShapeOf(const W& w, uint16_t slot, Place target, bool first_of_segment,
                                    SplashShape* out) {
@@ -25,11 +28,14 @@ bool WorldPhases<R>::SplashShapeOf(const W& w, uint16_t slot, Place target, bool
   if (first_of_segment) j = j * m.splash_first_factor;
   if (target.IsContainer()) j = j * m.splash_liquid_factor;
   const R ux = Abs(u.x), uz = Abs(u.z), uy = Abs(u.y);
-  // A nearly vertical impact still throws a crown: radii at least a fifth of j |u|.
-  const R floor_r = j * Length(u) / FromInt<R>(5);
-  out->long_r = Max(j * Max(ux, uz), floor_r);
-  out->short_r = Max(j * Min(ux, uz), floor_r);
-  out->height = Max(j * uy, Lit<R>(0.2));
+  // A nearly vertical impact still throws a crown: radii at least a fifth of j |u|. A crown
+  // reaches kMaxCrownCm at most (a litres-large particle landing at metres a second would
+  // throw one tens of metres wide, past Q16.16's range with its droplets' speeds).
+  const R most = FromInt<R>(kMaxCrownCm);
+  const R floor_r = Min(SatMul(j, Length(u)) / FromInt<R>(5), most);
+  out->long_r = Min(Max(SatMul(j, Max(ux, uz)), floor_r), most);
+  out->short_r = Min(Max(SatMul(j, Min(ux, uz)), floor_r), most);
+  out->height = Min(Max(SatMul(j, uy), Lit<R>(0.2)), most);
   out->e1 = Normalize(Vec3<R>{u.x, R(), u.z});
   if (out->e1 == Vec3_Zero<R>()) out->e1 = Vec3<R>{FromInt<R>(1), R(), R()};
   out->impact = Vec3<R>{p.position.x, SurfaceHeight(w, target), p.position.z};
@@ -57,7 +63,7 @@ void WorldPhases<R>::Splash(W& w, uint16_t slot, Place target, bool first_of_seg
     const R up = sh.height * (Lit<R>(0.1) + Lit<R>(0.9) * RandomUnit(w));
     const Vec3<R> offset = e1 * (sh.long_r * radial * Cos<R>(a)) +
                            e2 * (sh.short_r * radial * Sin<R>(a)) + Vec3<R>{R(), up, R()};
-    MakeDroplet(w, slot, sh.impact + offset, offset * sh.rate, share, kParticleDroplet);
+    MakeDroplet(w, slot, sh.impact + offset, SatScale(offset, sh.rate), share, kParticleDroplet);
   }
 }
 
