@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "real_names.h"
 #include "shizuku/scene.h"
 #include "shizuku/world.h"
+#include "tests/test_files.h"
 
 namespace shizuku {
 namespace {
@@ -231,23 +233,18 @@ TYPED_TEST(WorldTest, TheCornerHintsChangeNoResult) {
 }
 
 // The same at the walls the corner test by a container's constants (CornerAgainst) is for:
-// streams landing along the inside of a glass narrowing upwards (its radius falls with the
-// height: the other slope from lab's) and of a box, and one falling past the glass outside,
-// all splashing, so that droplets fly near, through and past the walls in every step.
+// tests/data/walls-splash.scene pours streams along the inside of a glass narrowing upwards
+// (its radius falls with the height: the other slope from lab's) and of a box, and one past
+// the glass outside, all splashing, so that droplets fly near, through and past the walls.
 TYPED_TEST(WorldTest, TheCornerHintsChangeNoResultAtTheWalls) {
   using R = TypeParam;
-  static const char kScene[] =
-      "[scene]\nfeatures = splash\nduration = 4\nseed = 3\n"
-      "[container glass]\nshape = frustum\nradius_bottom = 5\nradius_top = 3\n"
-      "height = 10\nwall = 0.2\nposition = 0 5.2 0\nvolume = 100\n"
-      "[container box]\nshape = box\nsize = 6 6 6\nwall = 0.3\nposition = 20 3.3 0\n"
-      "volume = 50\n"
-      "[source inside]\nposition = -2.6 30 0\nrate = 120\nvelocity = 1 0 0.5\nopen = 0-3\n"
-      "[source corner]\nposition = 22.7 25 2.7\nrate = 120\nvelocity = 0 0 0\nopen = 0.5-3\n"
-      "[source outside]\nposition = 3.4 25 0\nrate = 120\nvelocity = 0 0 0\nopen = 1-3.5\n";
+  const std::string text =
+      Test_ReadFile(std::string(SHIZUKU_SOURCE_DIR) + "/tests/data/walls-splash.scene");
+  ASSERT_FALSE(text.empty());
   static SceneDesc desc;
   SceneStatus st{};
-  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "walls.scene", &desc, &st)) << st.message;
+  ASSERT_TRUE(Scene_Parse(text.data(), text.size(), "walls-splash.scene", &desc, &st))
+      << st.message;
   static World<R> hinted, ruled;
   static unsigned char other[1 << 18];
   ASSERT_EQ(hinted.Init(desc, g_buffer, sizeof g_buffer), WorldError::kOk);
