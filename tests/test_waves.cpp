@@ -187,6 +187,48 @@ TYPED_TEST(WavesTest, HardShakingAtEveryStepRateStaysFiniteExactAndComesToRest) 
 // big-box-flung-to-the-units-limit): an 1800 L box, 70 L in it, under 9 g, its track tilting
 // it, then flung by an input pose 62 degrees about every axis: its slosh meets the limit 47
 // steps later and the waves' sum drifted by 3.3 million units (3 cm of one cell).
+// A beaker tipped slowly to its lip and past it, spilling: no wet cell may show liquid above
+// the rim's plane. Between two rebuilds of the grid (half a degree apart) the rim came down
+// past the edge cells' resting surface, 0.4 mm above it by the third step (fuzz_world found
+// it: tests/fuzz/regress/world/tipping-beaker-rim-below-a-wet-cell); the grid is rebuilt
+// when that happens now.
+TYPED_TEST(WavesTest, ATippingBeakersSurfaceStaysBelowItsRim) {
+  using R = TypeParam;
+  static const char kScene[] =
+      "[scene]\nfeatures = waves\n[container beaker]\nshape = cylinder\nradius = 7\n"
+      "height = 10\nposition = 0 2 0\nvolume = 400\nmovable = yes\n"
+      "[track beaker]\n0 0 2 0 0 0 0\n7 0 1 0 120 0 0\n";
+  static SceneDesc desc;
+  SceneStatus st{};
+  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "tip.scene", &desc, &st)) << st.message;
+  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64, 0);
+  static World<R> w;
+  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  const WaveField<R>& f = *w.surface(0);
+  const ContainerState<R>& c = w.container(0);
+  int spilling = 0;
+  for (int step = 0; step < 300; ++step) {
+    const int64_t before = c.volume_ul;
+    w.Step();
+    ASSERT_EQ(w.Ledger().error_ul, 0) << "step " << step;
+    if (c.volume_ul < before) ++spilling;
+    const Vec3<R> axis = c.rotation.c1;
+    if (!(ToDouble(axis.y) > 0.1)) continue;
+    const Vec3<R> rim = c.pose.position + axis * c.half_height;
+    for (int k = 0; k < f.n * f.n; ++k) {
+      if (!f.wet[k]) continue;
+      const double x = ToDouble(f.centre.x) + (k % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
+      const double z = ToDouble(f.centre.z) + (k / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
+      const double y = ToDouble(f.centre.y) + f.u[k] / static_cast<double>(1 << kWaveUnitShift);
+      const double above = ToDouble(axis.x) * (x - ToDouble(rim.x)) +
+                           ToDouble(axis.y) * (y - ToDouble(rim.y)) +
+                           ToDouble(axis.z) * (z - ToDouble(rim.z));
+      ASSERT_LE(above, 0.01) << "step " << step << ", cell " << k;
+    }
+  }
+  EXPECT_GT(spilling, 30) << "it must spill over the lip";
+}
+
 // A stream landing in a 1900 L tank with 25 cm cells: the column under a cell (cell^2 x
 // depth, 42,000 mL) passes Q16.16's range. Impact's products wrapped there, which the
 // sanitizer build's SHIZUKU_FIXED_TRAP stops at (fuzz_world found it:

@@ -287,6 +287,37 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
   f->asleep = false;
 }
 
+namespace {
+
+// Whether the rim's plane of tilted container c now lies below the resting surface (at its
+// present level) over a cell that was wet when f's grid was built: a container tipping at
+// its lip lowers its rim past the edge cells between two rebuilds (half a degree apart), and
+// those cells would show liquid above the rim.
+template <class R>
+bool RimBelowAWetCell(const ContainerState<R>& c, const WaveField<R>& f) {
+  const Vec3<R> axis = c.rotation.c1;
+  if (!(axis.y > Lit<R>(0.05))) return false;  // the spill's own rule (Waves) does not apply
+  const Vec3<R> centre{c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
+  const Vec3<R> rim = c.pose.position + axis * c.half_height;
+  const R gx = -axis.x / axis.y, gz = -axis.z / axis.y;  // dy_rim / dx, dy_rim / dz
+  const R gap0 = rim.y - centre.y + gx * (centre.x - rim.x) + gz * (centre.z - rim.z);
+  const R reach = (Abs(gx) + Abs(gz)) * f.cell * FromRatio<R>(f.n, 2);
+  if (!(gap0 < reach)) return false;  // the rim is above the resting plane over the whole grid
+  // In units, linear over the grid (as the spill's own test): three numbers for every cell.
+  const int64_t g00 = ToUnits(gap0 + gx * CellOffset(f, 0) + gz * CellOffset(f, 0));
+  const int64_t gdi = ToUnits(gx * f.cell), gdj = ToUnits(gz * f.cell);
+  for (int j = 0; j < f.n; ++j) {
+    int64_t g = g00 + gdj * j;
+    const uint8_t* wet = f.wet + j * f.n;
+    for (int i = 0; i < f.n; ++i, g += gdi) {
+      if (g < 0 && wet[i]) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 template <class R>
 void WorldPhases<R>::Waves(W& w) {
   const R zero{};
@@ -323,6 +354,8 @@ void WorldPhases<R>::Waves(W& w) {
       } else {
         RefreshSurface(w, index);
       }
+    } else if (c.rotation.c1.y < Lit<R>(0.9999) && RimBelowAWetCell(c, f)) {
+      RefreshSurface(w, index);  // tipping at its lip: the rim has come down past a wet cell
     }
     f.centre = {c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
     if (f.wet_count == 0) continue;
