@@ -182,11 +182,19 @@ TYPED_TEST(WavesTest, HardShakingAtEveryStepRateStaysFiniteExactAndComesToRest) 
   for (int hz : {30, 60, 240}) RunHardShake<TypeParam>(hz, 100000);
 }
 
-// A displacement that meets the field's limit (+-2^29 units, 512 cm) is clamped; the clamp
-// must not take volume from the surface. Found by fuzz_world (tests/fuzz/regress/world/
-// big-box-flung-to-the-units-limit): an 1800 L box, 70 L in it, under 9 g, its track tilting
-// it, then flung by an input pose 62 degrees about every axis: its slosh meets the limit 47
-// steps later and the waves' sum drifted by 3.3 million units (3 cm of one cell).
+// A world of scene text `text` in a buffer of its size (one a type, reused by each test).
+template <class R>
+World<R>& SceneWorld(const char* text, size_t size, const char* name) {
+  static SceneDesc desc;
+  static std::vector<unsigned char> buffer;
+  static World<R> w;
+  SceneStatus st{};
+  EXPECT_TRUE(Scene_Parse(text, size, name, &desc, &st)) << st.message;
+  buffer.assign(World<R>::BufferBytes(desc) + 64, 0);
+  EXPECT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  return w;
+}
+
 // A beaker tipped slowly to its lip and past it, spilling: no wet cell may show liquid above
 // the rim's plane. Between two rebuilds of the grid (half a degree apart) the rim came down
 // past the edge cells' resting surface, 0.4 mm above it by the third step (fuzz_world found
@@ -198,12 +206,8 @@ TYPED_TEST(WavesTest, ATippingBeakersSurfaceStaysBelowItsRim) {
       "[scene]\nfeatures = waves\n[container beaker]\nshape = cylinder\nradius = 7\n"
       "height = 10\nposition = 0 2 0\nvolume = 400\nmovable = yes\n"
       "[track beaker]\n0 0 2 0 0 0 0\n7 0 1 0 120 0 0\n";
-  static SceneDesc desc;
-  SceneStatus st{};
-  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "tip.scene", &desc, &st)) << st.message;
-  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64, 0);
-  static World<R> w;
-  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  World<R>& w = SceneWorld<R>(kScene, sizeof kScene - 1, "tip.scene");
+  ASSERT_GT(w.container_count(), 0);
   const WaveField<R>& f = *w.surface(0);
   const ContainerState<R>& c = w.container(0);
   int spilling = 0;
@@ -240,12 +244,8 @@ TYPED_TEST(WavesTest, AStreamLandingOverADeepColumnStaysInRange) {
       "[container tank]\nshape = box\nsize = 200 70 140\nposition = 0 36 0\n"
       "volume = 1900000\n"
       "[source tap]\nposition = 0 120 0\nrate = 60\nopen = 0-1\n";
-  static SceneDesc desc;
-  SceneStatus st{};
-  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "deep.scene", &desc, &st)) << st.message;
-  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64, 0);
-  static World<R> w;
-  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  World<R>& w = SceneWorld<R>(kScene, sizeof kScene - 1, "deep.scene");
+  ASSERT_GT(w.container_count(), 0);
   const WaveField<R>& f = *w.surface(0);
   int32_t most = 0;
   for (int step = 0; step < 120; ++step) {
@@ -261,6 +261,11 @@ TYPED_TEST(WavesTest, AStreamLandingOverADeepColumnStaysInRange) {
   EXPECT_GT(most, 0) << "the landing made waves";
 }
 
+// A displacement that meets the field's limit (+-2^29 units, 512 cm) is clamped; the clamp
+// must not take volume from the surface. Found by fuzz_world (tests/fuzz/regress/world/
+// big-box-flung-to-the-units-limit): an 1800 L box, 70 L in it, under 9 g, its track tilting
+// it, then flung by an input pose 62 degrees about every axis: its slosh meets the limit 47
+// steps later and the waves' sum drifted by 3.3 million units (3 cm of one cell).
 TYPED_TEST(WavesTest, AClampAtTheUnitsLimitKeepsTheSurfacesZeroSum) {
   using R = TypeParam;
   static const char kScene[] =
@@ -268,12 +273,8 @@ TYPED_TEST(WavesTest, AClampAtTheUnitsLimitKeepsTheSurfacesZeroSum) {
       "[container tank]\nshape = box\nsize = 150 100 120\nposition = 0 2 0\n"
       "volume = 70000\nmovable = yes\n"
       "[track tank]\n0.2 0 5 2 -10 5 0\n0.4 0 5 0 0 0 0\n";
-  static SceneDesc desc;
-  SceneStatus st{};
-  ASSERT_TRUE(Scene_Parse(kScene, sizeof kScene - 1, "flung.scene", &desc, &st)) << st.message;
-  std::vector<unsigned char> buffer(World<R>::BufferBytes(desc) + 64, 0);
-  static World<R> w;
-  ASSERT_EQ(w.Init(desc, buffer.data(), buffer.size()), WorldError::kOk);
+  World<R>& w = SceneWorld<R>(kScene, sizeof kScene - 1, "flung.scene");
+  ASSERT_GT(w.container_count(), 0);
   const WaveField<R>& f = *w.surface(0);
   int32_t most = 0;
   for (int step = 0; step < 81; ++step) {
