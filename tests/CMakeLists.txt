@@ -22,6 +22,15 @@ add_executable(shizuku_tests ${SHIZUKU_TEST_SOURCES}
   ${PROJECT_SOURCE_DIR}/platform/bench/wave_experiments.cpp
   ${PROJECT_SOURCE_DIR}/platform/demo/demo_hud.cpp)  # the heads-up text (no GL)
 target_include_directories(shizuku_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# SHIZUKU_UNITY (CI's sanitizer and cross builds): the test files compiled eight to a unit,
+# about a third less compile time. Each file keeps its helpers in a namespace of its own name,
+# so that they cannot meet; the render tests (X11's macros) stay on their own.
+option(SHIZUKU_UNITY "Compile the test files several to a unit (faster, for CI)" OFF)
+if(SHIZUKU_UNITY)
+  set_target_properties(shizuku_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  file(GLOB _render_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_render*.cpp)
+  set_source_files_properties(${_render_tests} PROPERTIES SKIP_UNITY_BUILD_INCLUDE ON)
+endif()
 target_link_libraries(shizuku_tests PRIVATE shizuku_core gtest_main)
 # The long runs (lab on loop, ledger checked every step): an hour of simulated time natively;
 # 10 minutes where every test runs 5-20x slower (under qemu, under the sanitizers), where an
@@ -35,7 +44,24 @@ math(EXPR SHIZUKU_LONG_RUN_LOOPS "${SHIZUKU_LONG_RUN_SECONDS} / 12")  # lab's du
 target_compile_definitions(shizuku_tests PRIVATE
   SHIZUKU_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHIZUKU_BINARY_DIR="${CMAKE_BINARY_DIR}"
   SHIZUKU_LONG_RUN_SECONDS=${SHIZUKU_LONG_RUN_SECONDS})
-gtest_discover_tests(shizuku_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+# One CTest test per GoogleTest case, or (SHIZUKU_TEST_SHARDS = N > 0) the cases in N
+# processes, GoogleTest's own sharding: where a process takes long to start (0.6 s under
+# ASan, 0.4 s under qemu-user, against 0.03 s natively) 680 starts are most of the suite's
+# time. The GL cases (Render*) are one test of their own, named so that CI can run it
+# without leak detection (.ci/run, SHIZUKU_GL_TESTS).
+set(SHIZUKU_TEST_SHARDS 0 CACHE STRING "0: a CTest test per GoogleTest case; N: N shard processes")
+if(SHIZUKU_TEST_SHARDS GREATER 0)
+  math(EXPR _last "${SHIZUKU_TEST_SHARDS} - 1")
+  foreach(i RANGE ${_last})
+    add_test(NAME gtest_shard_${i} COMMAND shizuku_tests --gtest_filter=-Render*)
+    set_tests_properties(gtest_shard_${i} PROPERTIES TIMEOUT 1500 COST 1000
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${SHIZUKU_TEST_SHARDS};GTEST_SHARD_INDEX=${i}")
+  endforeach()
+  add_test(NAME Render_gtest_cases COMMAND shizuku_tests --gtest_filter=Render*)
+  set_tests_properties(Render_gtest_cases PROPERTIES TIMEOUT 1500)
+else()
+  gtest_discover_tests(shizuku_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endif()
 
 # The no-heap test: its own program, because it replaces the global allocation functions and
 # wraps malloc & co. at link time for everything linked into it (the core included).
@@ -43,7 +69,12 @@ add_executable(shizuku_noalloc_tests noalloc_main.cpp)
 target_link_libraries(shizuku_noalloc_tests PRIVATE shizuku_core gtest_main)
 target_link_options(shizuku_noalloc_tests PRIVATE
   -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
-gtest_discover_tests(shizuku_noalloc_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+if(SHIZUKU_TEST_SHARDS GREATER 0)
+  add_test(NAME noalloc_gtest_cases COMMAND shizuku_noalloc_tests)
+  set_tests_properties(noalloc_gtest_cases PROPERTIES TIMEOUT 1500)
+else()
+  gtest_discover_tests(shizuku_noalloc_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endif()
 
 # The programs' options, exit statuses and reports.
 include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake)

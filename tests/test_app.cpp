@@ -10,6 +10,7 @@
 #include "platform/app/display_open.h"
 
 namespace shizuku {
+namespace test_app {
 namespace {
 
 TEST(DisplayOpen, KnowsTheBackendsByName) {
@@ -121,6 +122,7 @@ TEST(AppRunNames, AnUnknownBackendCallsNothing) {
 }
 
 }  // namespace
+}  // namespace test_app
 }  // namespace shizuku
 
 #endif  // SHIZUKU_TEST_RENDER

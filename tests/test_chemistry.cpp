@@ -12,6 +12,7 @@
 #include "shizuku/chemistry.h"
 
 namespace shizuku {
+namespace test_chemistry {
 namespace {
 
 template <class R>
@@ -147,4 +148,5 @@ TYPED_TEST(Chemistry, RandomMixturesAgainstTheReference) {
 }
 
 }  // namespace
+}  // namespace test_chemistry
 }  // namespace shizuku

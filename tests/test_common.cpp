@@ -23,6 +23,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_common {
 namespace {
 
 TEST(Cli, ParsesWholeNumbersDecimalsAndSizesAndNothingElse) {
@@ -564,4 +565,5 @@ TEST(Trace, TheSurfaceColumnsComeAfterTheOldOnesWithTheContractsDottedNames) {
 }
 
 }  // namespace
+}  // namespace test_common
 }  // namespace shizuku

@@ -26,6 +26,7 @@
 #include "shizuku/container.h"
 
 namespace shizuku {
+namespace test_container {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -1149,4 +1150,5 @@ TEST(ContainerAccuracy, PrintTable) {
 }
 
 }  // namespace
+}  // namespace test_container
 }  // namespace shizuku

@@ -12,6 +12,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_conventional {
 namespace {
 
 alignas(16) unsigned char g_buffer[8 << 20];
@@ -134,4 +135,5 @@ TEST(ConventionalAgreement, EveryBuiltinSceneWithinOnePercent) {
 }
 
 }  // namespace
+}  // namespace test_conventional
 }  // namespace shizuku

@@ -6,6 +6,7 @@
 #include "shizuku/decimal.h"
 
 namespace shizuku {
+namespace test_decimal {
 namespace {
 
 DecimalResult Parse(const char* s, int64_t* e6) {
@@ -68,4 +69,5 @@ TEST(Decimal, OnlyTheGivenBytesAreRead) {
 }
 
 }  // namespace
+}  // namespace test_decimal
 }  // namespace shizuku

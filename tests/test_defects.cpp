@@ -16,6 +16,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_defects {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 20];
@@ -521,10 +522,10 @@ TEST(DefectScoop, StrongGravityScoopsTheSameInFixedAndDouble) {
     const SceneDesc d = ParseOk(text);
     // One world at a time: they share the test's buffer.
     World<Fixed>& f = Make<Fixed>(d);
-    shizuku::Run(f, 1);
+    test_defects::Run(f, 1);
     const double fv = static_cast<double>(f.container(1).volume_ul);
     World<double>& e = Make<double>(d);
-    shizuku::Run(e, 1);
+    test_defects::Run(e, 1);
     const double dv = static_cast<double>(e.container(1).volume_ul);
     ASSERT_GT(dv, 1000) << g;
     EXPECT_NEAR(fv / dv, 1.0, 0.01) << "gravity " << g << ": fixed " << fv << " double " << dv;
@@ -588,4 +589,5 @@ TEST(DefectTubeRadius, VeryLongPiecesDoNotWrap) {
 }
 
 }  // namespace
+}  // namespace test_defects
 }  // namespace shizuku

@@ -17,6 +17,7 @@
 #endif
 
 namespace shizuku {
+namespace test_docs {
 namespace {
 
 std::string ReadDoc(const char* name) {
@@ -149,4 +150,5 @@ TEST(Docs, RenderingMdGivesTheRenderersBufferSizes) {
 #endif
 
 }  // namespace
+}  // namespace test_docs
 }  // namespace shizuku

@@ -15,6 +15,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_dye_field {
 namespace {
 
 alignas(16) unsigned char g_buffer[4 << 20];
@@ -318,4 +319,5 @@ TYPED_TEST(DyeGrid, TheSwirlTurnsThePlumeRoundTheAxis) {
 }
 
 }  // namespace
+}  // namespace test_dye_field
 }  // namespace shizuku

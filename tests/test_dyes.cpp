@@ -14,6 +14,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_dyes {
 namespace {
 
 alignas(16) unsigned char g_buffer[4 << 20];
@@ -236,4 +237,5 @@ TEST(DyesScene, WithoutColorThereAreNoDyesAndTooManyColoursAreRefused) {
 }
 
 }  // namespace
+}  // namespace test_dyes
 }  // namespace shizuku

@@ -14,6 +14,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_envelope_slots {
 namespace {
 
 alignas(16) unsigned char g_buffer[8 << 20];
@@ -194,4 +195,5 @@ TYPED_TEST(EnvelopeSlots, EveryQuadNamesItsGrain) {
 }
 
 }  // namespace
+}  // namespace test_envelope_slots
 }  // namespace shizuku

@@ -12,6 +12,7 @@
 #include "platform/input/input_evemu.h"
 
 namespace shizuku {
+namespace test_evemu {
 namespace {
 
 std::string DataPath(const char* name) {
@@ -188,4 +189,5 @@ TEST(Evemu, ARecordingWithoutTouchAxesIsRefusedInOneLine) {
 }
 
 }  // namespace
+}  // namespace test_evemu
 }  // namespace shizuku

@@ -16,6 +16,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_extremes {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 20];
@@ -197,4 +198,5 @@ TYPED_TEST(Extremes, EveryPoolFullAtOnceDegradesWithoutLoss) {
 }
 
 }  // namespace
+}  // namespace test_extremes
 }  // namespace shizuku

@@ -17,6 +17,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_indicators {
 namespace {
 
 constexpr int64_t kVolumeUl = 1000;         // 1 mL
@@ -226,4 +227,5 @@ TEST(IndicatorHud, TheHeadsUpTextGivesEachContainersPh) {
 }
 
 }  // namespace
+}  // namespace test_indicators
 }  // namespace shizuku

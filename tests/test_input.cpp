@@ -22,6 +22,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_input {
 namespace {
 
 std::string TempPath(const char* name) {
@@ -1285,4 +1286,5 @@ TEST(InputLog, AReplayOfARodStirredByHandGivesTheLiveRunsStateHash) {
 }
 
 }  // namespace
+}  // namespace test_input
 }  // namespace shizuku

@@ -23,10 +23,13 @@
 #include "shizuku/real.h"
 #include "shizuku/vec.h"
 
+namespace test_math {
 namespace {
 #include "../core/src/trig_tables.inc"
 }  // namespace
+}  // namespace test_math
 
+namespace test_math {
 namespace {
 
 using shizuku::Acos;
@@ -1464,3 +1467,4 @@ TEST(MathBitExact, PinnedValues) {
 }
 
 }  // namespace
+}  // namespace test_math

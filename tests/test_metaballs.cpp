@@ -15,6 +15,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_metaballs {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -253,4 +254,5 @@ TYPED_TEST(Metaballs, AWorldsFallingLiquidIsClosed) {
 }
 
 }  // namespace
+}  // namespace test_metaballs
 }  // namespace shizuku

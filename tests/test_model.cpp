@@ -12,6 +12,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_model {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 18];
@@ -377,4 +378,5 @@ TEST(ModelLong, LabOnLoopForTheLongRunKeepsEveryMicrolitre) {
 }
 
 }  // namespace
+}  // namespace test_model
 }  // namespace shizuku

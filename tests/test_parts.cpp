@@ -14,6 +14,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_parts {
 namespace {
 
 alignas(16) unsigned char g_buffer[8 << 20];
@@ -358,4 +359,5 @@ TYPED_TEST(Parts, RandomVesselsThrownAboutKeepEveryMicrolitre) {
 }
 
 }  // namespace
+}  // namespace test_parts
 }  // namespace shizuku

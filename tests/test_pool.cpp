@@ -4,6 +4,7 @@
 #include "shizuku/pool.h"
 
 namespace shizuku {
+namespace test_pool {
 namespace {
 
 struct Item {
@@ -147,4 +148,5 @@ TEST(Pool, LastIsAlwaysTheHighestLiveSlot) {
 }
 
 }  // namespace
+}  // namespace test_pool
 }  // namespace shizuku

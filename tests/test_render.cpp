@@ -42,6 +42,7 @@
 #endif
 
 namespace shizuku {
+namespace test_render {
 namespace {
 
 constexpr int kMaxW = 320, kMaxH = 240;
@@ -1812,6 +1813,7 @@ TEST(RenderWindow, TheKeysAndTheRightButtonDoWhatTheControlsSay) {
 }
 
 }  // namespace
+}  // namespace test_render
 }  // namespace shizuku
 
 #endif  // SHIZUKU_TEST_RENDER

@@ -23,6 +23,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_render_glass {
 namespace {
 
 constexpr int kW = 320, kH = 240;
@@ -239,6 +240,7 @@ TEST_F(RenderGlass, TheLiquidFirstHidesOnlyTheBackFacesBehindIt) {
 }
 
 }  // namespace
+}  // namespace test_render_glass
 }  // namespace shizuku
 
 #endif  // SHIZUKU_TEST_RENDER

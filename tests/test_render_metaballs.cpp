@@ -22,6 +22,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_render_metaballs {
 namespace {
 
 constexpr int kW = 160, kH = 120;
@@ -196,6 +197,7 @@ TEST_F(RenderMetaballsGl, GoldenImages) {
 }
 
 }  // namespace
+}  // namespace test_render_metaballs
 }  // namespace shizuku
 
 #endif  // SHIZUKU_TEST_RENDER

@@ -24,6 +24,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_render_parts {
 namespace {
 
 SceneDesc Load(const char* name) {
@@ -499,6 +500,7 @@ TEST_F(RenderPartsGl, FlaskLaidOnItsSideKeepsTheConesLiquid) {
 }
 
 }  // namespace
+}  // namespace test_render_parts
 }  // namespace shizuku
 
 #endif  // SHIZUKU_TEST_RENDER

@@ -15,6 +15,7 @@
 #include "shizuku/fixed_roots.h"
 #include "shizuku/vec.h"
 
+namespace test_roots {
 namespace {
 
 using shizuku::Fixed;
@@ -300,3 +301,4 @@ TEST(CbrtFloor, IsBelowCbrtAndWithinAFactorOfItInEveryType) {
 }
 
 }  // namespace
+}  // namespace test_roots

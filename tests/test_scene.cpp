@@ -9,6 +9,7 @@
 
 #include "shizuku/scene.h"
 
+namespace test_scene {
 namespace {
 
 using shizuku::SceneDesc;
@@ -1308,3 +1309,4 @@ TEST_F(SceneTest, EveryTruncationOfTheLabParses) {
 }
 
 }  // namespace
+}  // namespace test_scene

@@ -14,6 +14,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_shed {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 18];
@@ -251,4 +252,5 @@ TYPED_TEST(Shed, SetParamsKeepsTheShareWithinHalfAndTheLedgerExact) {
 }
 
 }  // namespace
+}  // namespace test_shed
 }  // namespace shizuku

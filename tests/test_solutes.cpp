@@ -13,6 +13,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_solutes {
 namespace {
 
 alignas(16) unsigned char g_buffer[8 << 20];
@@ -393,4 +394,5 @@ TEST(SolutesScene, NoChemistryNoCost) {
 }
 
 }  // namespace
+}  // namespace test_solutes
 }  // namespace shizuku

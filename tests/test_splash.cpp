@@ -13,6 +13,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_splash {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 18];
@@ -224,9 +225,11 @@ TEST(SplashPool, FullDropletPoolKeepsTheVolumeInTheLandingParticle) {
 }
 
 }  // namespace
+}  // namespace test_splash
 }  // namespace shizuku
 
 namespace shizuku {
+namespace test_splash {
 namespace {
 
 TEST(CornersAbsorbed, CountsTheBitsOfEveryMask) {
@@ -236,4 +239,5 @@ TEST(CornersAbsorbed, CountsTheBitsOfEveryMask) {
 }
 
 }  // namespace
+}  // namespace test_splash
 }  // namespace shizuku

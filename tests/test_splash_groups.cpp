@@ -18,6 +18,7 @@
 #include "shizuku/world.h"
 
 namespace shizuku {
+namespace test_splash_groups {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 18];
@@ -271,4 +272,5 @@ TYPED_TEST(SplashGroups, WithTheKnobOffNothingChanges) {
 }
 
 }  // namespace
+}  // namespace test_splash_groups
 }  // namespace shizuku

@@ -13,6 +13,7 @@
 #include "real_names.h"
 
 namespace shizuku {
+namespace test_waves {
 namespace {
 
 using waves_lab::WaveKnobs;
@@ -84,9 +85,11 @@ TYPED_TEST(WavesTest, AStirredGlassHasTheRankineDip) {
 }
 
 }  // namespace
+}  // namespace test_waves
 }  // namespace shizuku
 
 namespace shizuku {
+namespace test_waves {
 namespace {
 
 // A nearly full glass shaken as hard as a track can (2 cm jumps every 50 ms, 30 degree
@@ -307,9 +310,11 @@ TYPED_TEST(WavesTest, AClampAtTheUnitsLimitKeepsTheSurfacesZeroSum) {
 }
 
 }  // namespace
+}  // namespace test_waves
 }  // namespace shizuku
 
 namespace shizuku {
+namespace test_waves {
 namespace {
 
 TYPED_TEST(WavesTest, ASceneWithoutWavesPaysNothingAndWithThemPaysTheGrid) {
@@ -337,9 +342,11 @@ TYPED_TEST(WavesTest, ASceneWithoutWavesPaysNothingAndWithThemPaysTheGrid) {
 }
 
 }  // namespace
+}  // namespace test_waves
 }  // namespace shizuku
 
 namespace shizuku {
+namespace test_waves {
 namespace {
 
 // Runs `text` for `seconds` and returns the largest wave RMS of container 0 (cm), checking
@@ -483,4 +490,5 @@ TEST(WavesKernel, TheTanhTableIsWithinItsStatedError) {
 }
 
 }  // namespace
+}  // namespace test_waves
 }  // namespace shizuku

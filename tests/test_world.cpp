@@ -12,6 +12,7 @@
 #include "tests/test_files.h"
 
 namespace shizuku {
+namespace test_world {
 namespace {
 
 alignas(16) unsigned char g_buffer[1 << 18];
@@ -390,9 +391,11 @@ TEST(World, FixedWorldHashIsPinnedAcrossArchitectures) {
 }
 
 }  // namespace
+}  // namespace test_world
 }  // namespace shizuku
 
 namespace shizuku {
+namespace test_world {
 namespace {
 
 TYPED_TEST(WorldTest, InputPoseMovesAMovableContainerAndGivesItsVelocity) {
@@ -425,4 +428,5 @@ TYPED_TEST(WorldTest, InputPoseIsRefusedForAFixedContainer) {
 }
 
 }  // namespace
+}  // namespace test_world
 }  // namespace shizuku
