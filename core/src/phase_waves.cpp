@@ -293,23 +293,46 @@ namespace {
 // present level) over a cell that was wet when f's grid was built: a container tipping at
 // its lip lowers its rim past the edge cells between two rebuilds (half a degree apart), and
 // those cells would show liquid above the rim.
+// The plane of container c's rim (its axis more than 0.05 up) over a grid about `centre`.
+template <class R>
+struct RimPlane {
+  Vec3<R> rim;  ///< the rim's centre
+  R gx, gz;     ///< dy_rim / dx, dy_rim / dz
+  R gap0;       ///< cm, the rim's plane above the resting surface at the grid's centre
+};
+template <class R>
+RimPlane<R> RimPlaneOf(const ContainerState<R>& c, Vec3<R> centre) {
+  const Vec3<R> axis = c.rotation.c1;
+  RimPlane<R> p;
+  p.rim = c.pose.position + axis * c.half_height;
+  p.gx = -axis.x / axis.y, p.gz = -axis.z / axis.y;
+  p.gap0 = p.rim.y - centre.y + p.gx * (centre.x - p.rim.x) + p.gz * (centre.z - p.rim.z);
+  return p;
+}
+
+// The rim's height over each cell's resting height, units: linear over the grid, so three
+// numbers give every cell's (in integers, the same in every pass): g00 + gdi i + gdj j.
+struct GridGaps {
+  int64_t g00, gdi, gdj;
+};
+template <class R>
+GridGaps GapsOver(const WaveField<R>& f, const RimPlane<R>& p) {
+  return {ToUnits(p.gap0 + p.gx * CellOffset(f, 0) + p.gz * CellOffset(f, 0)),
+          ToUnits(p.gx * f.cell), ToUnits(p.gz * f.cell)};
+}
+
 template <class R>
 bool RimBelowAWetCell(const ContainerState<R>& c, const WaveField<R>& f) {
-  const Vec3<R> axis = c.rotation.c1;
-  if (!(axis.y > Lit<R>(0.05))) return false;  // the spill's own rule (Waves) does not apply
-  const Vec3<R> centre{c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z};
-  const Vec3<R> rim = c.pose.position + axis * c.half_height;
-  const R gx = -axis.x / axis.y, gz = -axis.z / axis.y;  // dy_rim / dx, dy_rim / dz
-  const R gap0 = rim.y - centre.y + gx * (centre.x - rim.x) + gz * (centre.z - rim.z);
-  const R reach = (Abs(gx) + Abs(gz)) * f.cell * FromRatio<R>(f.n, 2);
-  if (!(gap0 < reach)) return false;  // the rim is above the resting plane over the whole grid
-  // In units, linear over the grid (as the spill's own test): three numbers for every cell.
-  const int64_t g00 = ToUnits(gap0 + gx * CellOffset(f, 0) + gz * CellOffset(f, 0));
-  const int64_t gdi = ToUnits(gx * f.cell), gdj = ToUnits(gz * f.cell);
+  if (!(c.rotation.c1.y > Lit<R>(0.05))) return false;  // the spill's own rule does not apply
+  const RimPlane<R> p =
+      RimPlaneOf(c, Vec3<R>{c.pose.position.x, c.pose.position.y + c.level, c.pose.position.z});
+  const R reach = (Abs(p.gx) + Abs(p.gz)) * f.cell * FromRatio<R>(f.n, 2);
+  if (!(p.gap0 < reach)) return false;   // the rim is above the resting plane over the whole grid
+  const GridGaps gaps = GapsOver(f, p);  // as the spill's own test
   for (int j = 0; j < f.n; ++j) {
-    int64_t g = g00 + gdj * j;
+    int64_t g = gaps.g00 + gaps.gdj * j;
     const uint8_t* wet = f.wet + j * f.n;
-    for (int i = 0; i < f.n; ++i, g += gdi) {
+    for (int i = 0; i < f.n; ++i, g += gaps.gdi) {
       if (g < 0 && wet[i]) return true;
     }
   }
@@ -435,11 +458,9 @@ void WorldPhases<R>::Waves(W& w) {
 
     // Crests above the rim spill (the overflow phase emits them), and no cell shows liquid
     // above the rim. The rim's plane over the grid: y_rim(x, z) from its centre and axis.
-    const Vec3<R> axis = c.rotation.c1;
-    if (axis.y > Lit<R>(0.05)) {
-      const Vec3<R> rim = c.pose.position + axis * c.half_height;
-      const R gx = -axis.x / axis.y, gz = -axis.z / axis.y;  // dy_rim / dx, dy_rim / dz
-      const R gap0 = rim.y - f.centre.y + gx * (f.centre.x - rim.x) + gz * (f.centre.z - rim.z);
+    if (c.rotation.c1.y > Lit<R>(0.05)) {
+      const RimPlane<R> plane = RimPlaneOf(c, f.centre);
+      const R gx = plane.gx, gz = plane.gz, gap0 = plane.gap0;
       // Nothing to do while the highest cell is below the rim's lowest point over the grid
       // (and no trough can reach the bottom): the usual case, at the cost of four numbers.
       const R reach_x = Abs(gx) * f.cell * FromRatio<R>(f.n, 2);
@@ -462,11 +483,8 @@ void WorldPhases<R>::Waves(W& w) {
           if (f.wet[k] && f.u[k] < floor) lifted += floor - f.u[k], f.u[k] = floor;
         }
         Rebalance(f, lifted);
-        // The rim's height over each cell's resting height, units: linear over the grid, so
-        // three numbers give every cell's (in integers, the same in every pass).
-        const int64_t g00 = ToUnits(gap0 + gx * CellOffset(f, 0) + gz * CellOffset(f, 0));
-        const int64_t gdi = ToUnits(gx * f.cell), gdj = ToUnits(gz * f.cell);
-        auto gap_at = [&](int k) { return g00 + gdi * (k % n) + gdj * (k / n); };
+        const GridGaps gaps = GapsOver(f, plane);  // the rim over each cell, units
+        auto gap_at = [&](int k) { return gaps.g00 + gaps.gdi * (k % n) + gaps.gdj * (k / n); };
         auto over_at = [&](int64_t rise) {
           int64_t total = 0;
           for (int k = 0; k < cells; ++k) {
@@ -529,7 +547,7 @@ void WorldPhases<R>::Waves(W& w) {
           const R x = f.centre.x + CellOffset(f, wi), z = f.centre.z + CellOffset(f, wj);
           f.spill_point = {x, f.centre.y + gap0 + gx * CellOffset(f, wi) + gz * CellOffset(f, wj),
                            z};
-          Vec3<R> out = f.spill_point - rim;
+          Vec3<R> out = f.spill_point - plane.rim;
           out.y = zero;
           f.spill_velocity = LimitSpeed(SatAdd(v_surface, Normalize(out) * w.params_.spill_speed));
           f.asleep = false;
