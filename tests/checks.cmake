@@ -45,3 +45,8 @@ set_tests_properties(core_transfers_only PROPERTIES LABELS static TIMEOUT 60)
 add_test(NAME room_sizes
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/room_sizes.cmake)
 set_tests_properties(room_sizes PROPERTIES LABELS static TIMEOUT 60)
+
+# test_namespaces: each test file's helpers in a namespace of its own name (the unity build).
+add_test(NAME test_namespaces
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_namespaces.cmake)
+set_tests_properties(test_namespaces PROPERTIES LABELS static TIMEOUT 60)
