@@ -117,6 +117,27 @@ struct Shaken {
   World<R> world;
 };
 
+// How far the highest wet cell of c's surface f lies above the plane of c's rim, cm (at most
+// 0 when none does), and which cell that is; only while the rim faces up (axis.y > 0.1).
+template <class R>
+double HighestAboveTheRim(const ContainerState<R>& c, const WaveField<R>& f, int* cell) {
+  const Vec3<R> axis = c.rotation.c1;
+  const Vec3<R> rim = c.pose.position + axis * c.half_height;
+  double highest = -1e30;
+  *cell = -1;
+  for (int k = 0; k < f.n * f.n && ToDouble(axis.y) > 0.1; ++k) {
+    if (!f.wet[k]) continue;
+    const double x = ToDouble(f.centre.x) + (k % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
+    const double z = ToDouble(f.centre.z) + (k / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
+    const double y = ToDouble(f.centre.y) + f.u[k] / static_cast<double>(1 << kWaveUnitShift);
+    const double above = ToDouble(axis.x) * (x - ToDouble(rim.x)) +
+                         ToDouble(axis.y) * (y - ToDouble(rim.y)) +
+                         ToDouble(axis.z) * (z - ToDouble(rim.z));
+    if (above > highest) highest = above, *cell = k;
+  }
+  return highest;
+}
+
 template <class R>
 void RunHardShake(int hz, int64_t steps) {
   static Shaken<R> s;
@@ -150,18 +171,8 @@ void RunHardShake(int hz, int64_t steps) {
       ASSERT_TRUE(std::isfinite(ToDouble(fig.rms)) && std::isfinite(ToDouble(c.level)))
           << "step " << step;
       // No cell shows liquid above the rim's plane.
-      const Vec3<R> axis = c.rotation.c1;
-      const Vec3<R> rim = c.pose.position + axis * c.half_height;
-      for (int k = 0; k < f.n * f.n && ToDouble(axis.y) > 0.1; ++k) {
-        if (!f.wet[k]) continue;
-        const double x = ToDouble(f.centre.x) + (k % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
-        const double z = ToDouble(f.centre.z) + (k / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
-        const double y = ToDouble(f.centre.y) + f.u[k] / static_cast<double>(1 << kWaveUnitShift);
-        const double above = ToDouble(axis.x) * (x - ToDouble(rim.x)) +
-                             ToDouble(axis.y) * (y - ToDouble(rim.y)) +
-                             ToDouble(axis.z) * (z - ToDouble(rim.z));
-        ASSERT_LE(above, 0.01) << "step " << step << " cell " << k;
-      }
+      int cell = -1;
+      ASSERT_LE(HighestAboveTheRim(c, f, &cell), 0.01) << "step " << step << " cell " << cell;
     }
     // At rest the waves' envelope only falls: the largest RMS from 40 s after the shaking on
     // is no more than the largest between 20 and 40 s (the RMS itself swings as energy moves
@@ -219,19 +230,8 @@ TYPED_TEST(WavesTest, ATippingBeakersSurfaceStaysBelowItsRim) {
     w.Step();
     ASSERT_EQ(w.Ledger().error_ul, 0) << "step " << step;
     if (c.volume_ul < before) ++spilling;
-    const Vec3<R> axis = c.rotation.c1;
-    if (!(ToDouble(axis.y) > 0.1)) continue;
-    const Vec3<R> rim = c.pose.position + axis * c.half_height;
-    for (int k = 0; k < f.n * f.n; ++k) {
-      if (!f.wet[k]) continue;
-      const double x = ToDouble(f.centre.x) + (k % f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
-      const double z = ToDouble(f.centre.z) + (k / f.n + 0.5 - f.n / 2.0) * ToDouble(f.cell);
-      const double y = ToDouble(f.centre.y) + f.u[k] / static_cast<double>(1 << kWaveUnitShift);
-      const double above = ToDouble(axis.x) * (x - ToDouble(rim.x)) +
-                           ToDouble(axis.y) * (y - ToDouble(rim.y)) +
-                           ToDouble(axis.z) * (z - ToDouble(rim.z));
-      ASSERT_LE(above, 0.01) << "step " << step << ", cell " << k;
-    }
+    int cell = -1;
+    ASSERT_LE(HighestAboveTheRim(c, f, &cell), 0.01) << "step " << step << ", cell " << cell;
   }
   EXPECT_GT(spilling, 30) << "it must spill over the lip";
 }

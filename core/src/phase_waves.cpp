@@ -289,10 +289,6 @@ void WorldPhases<R>::Impact(W& w, int index, Vec3<R> point, Vec3<R> velocity, in
 
 namespace {
 
-// Whether the rim's plane of tilted container c now lies below the resting surface (at its
-// present level) over a cell that was wet when f's grid was built: a container tipping at
-// its lip lowers its rim past the edge cells between two rebuilds (half a degree apart), and
-// those cells would show liquid above the rim.
 // The plane of container c's rim (its axis more than 0.05 up) over a grid about `centre`.
 template <class R>
 struct RimPlane {
@@ -321,6 +317,10 @@ GridGaps GapsOver(const WaveField<R>& f, const RimPlane<R>& p) {
           ToUnits(p.gx * f.cell), ToUnits(p.gz * f.cell)};
 }
 
+// Whether the rim's plane of tilted container c now lies below the resting surface (at its
+// present level) over a cell that was wet when f's grid was built: a container tipping at
+// its lip lowers its rim past the edge cells between two rebuilds (half a degree apart), and
+// those cells would show liquid above the rim.
 template <class R>
 bool RimBelowAWetCell(const ContainerState<R>& c, const WaveField<R>& f) {
   if (!(c.rotation.c1.y > Lit<R>(0.05))) return false;  // the spill's own rule does not apply
