@@ -122,6 +122,76 @@ std::vector<double> Pick(const std::vector<double>& v, const std::vector<bool>& 
   return out;
 }
 
+// What lab's p99 / median is with each way of making splashes cheaper, in one interleaved
+// run: per droplet at A = 8 (the default), 6 and 4 corners; per droplet with no mesh at all
+// (the step alone: as if the droplets were drawn for nothing); as groups; and without
+// splashes. Per-step medians over the rounds, as above.
+struct P99Option {
+  const char* name;
+  int splash;   ///< 0: none; 1: per droplet; 2: as groups
+  int corners;  ///< A
+  bool mesh;    ///< the mesh built after each step
+};
+constexpr P99Option kP99Options[] = {
+    {"per droplet, A = 8 (default)", 1, 8, true},
+    {"per droplet, A = 6", 1, 6, true},
+    {"per droplet, A = 4", 1, 4, true},
+    {"per droplet, A = 8, step alone (no mesh)", 1, 8, false},
+    {"per droplet, A = 4, step alone (no mesh)", 1, 4, false},
+    {"as groups, A = 8", 2, 8, true},
+    {"no splashes, A = 8", 0, 8, true},
+};
+
+template <class R>
+void LabP99Options(const Options& o) {
+  const int rounds = RoundsOf(o);
+  constexpr int n = static_cast<int>(sizeof kP99Options / sizeof kP99Options[0]);
+  std::unique_ptr<SceneDesc> base = LoadBuiltin("lab");
+  std::unique_ptr<SceneDesc> descs[n];
+  for (int v = 0; v < n; ++v) {
+    descs[v].reset(new SceneDesc(*base));
+    SceneDesc& d = *descs[v];
+    d.features &= ~static_cast<uint32_t>(kFeatureSplash | kFeatureSplashGroups);
+    if (kP99Options[v].splash > 0) d.features |= kFeatureSplash;
+    if (kP99Options[v].splash == 2) d.features |= kFeatureSplashGroups;
+  }
+  auto run = [&](int v) {
+    static WorldBox<R> box;
+    box.Init(*descs[v]);
+    ModelParams<R> p = box.world.params();
+    p.corners = kP99Options[v].corners;
+    box.world.SetParams(p);
+    MeshBuffer& mesh = SharedMesh();
+    std::vector<double> us;
+    const int64_t steps = SceneSteps(*descs[v]);
+    for (int64_t s = 0; s < steps; ++s) {
+      const int64_t t0 = MonotonicNs();
+      box.world.Step();
+      if (kP99Options[v].mesh) BuildDrawMesh(box.world, &mesh);
+      us.push_back(static_cast<double>(MonotonicNs() - t0) / 1000.0);
+    }
+    return us;
+  };
+  std::vector<std::vector<double>> times[n];
+  for (int v = 0; v < n; ++v) run(v);  // warm-up
+  for (int round = 0; round < rounds; ++round) {
+    for (int k = 0; k < n; ++k) {
+      const int v = round % 2 == 0 ? k : n - 1 - k;
+      times[v].push_back(run(v));
+    }
+  }
+  Table t({"lab (" + std::string(RealName<R>()) + ")", "median us", "p99 us", "p99 / median"});
+  for (int v = 0; v < n; ++v) {
+    const std::vector<double> steps = StepwiseMedian(times[v]);
+    const double median = Median(steps), p99 = Quantile(steps, 0.99);
+    t.Add({kP99Options[v].name, Fmt("%.2f", median), Fmt("%.1f", p99), Fmt("%.1fx", p99 / median)});
+  }
+  std::printf(
+      "\n### lab's p99 / median, by how splashes are made and drawn (%d interleaved "
+      "rounds)\n\n%s\n",
+      rounds, t.Markdown().c_str());
+}
+
 template <class R>
 void PhasesOf(const Options& o, Report* report) {
   const char* scenes[] = {"lab", "heavy-pour"};
@@ -326,6 +396,7 @@ void Phases(const Options& o, Report* report) {
       break;
     case Real::kFixed:
       PhasesOf<Fixed>(o, report);
+      LabP99Options<Fixed>(o);
       break;
   }
 }
