@@ -287,10 +287,15 @@ R Envelope_TubeRadius(int32_t volume_ul, R length, int round_caps, R cone_length
   const R pi = Lit<R>(3.14159265358979323846);
   // Above 4 L in decimetres and litres: in Q16.16, 3 V / pi in cm^3 wraps from 10.9 L.
   const bool big = volume_ul > 4000000;
-  const R unit = FromInt<R>(big ? 10 : 1);                    // cm per length unit
-  const R v = FromRatio<R>(volume_ul, big ? 1000000 : 1000);  // cubic units
-  length = length / unit;
-  cone_length = cone_length / unit;
+  const R unit = FromInt<R>(big ? 10 : 1);  // cm per length unit
+  // Cubic units. Each ratio's constant denominator, and x / 1 taken as x (exact in every R,
+  // the same bits as the division): a Q16.16 division costs tens of cycles, most of all
+  // where there is no hardware divider.
+  const R v = big ? FromRatio<R>(volume_ul, 1000000) : FromRatio<R>(volume_ul, 1000);
+  if (big) {
+    length = length / unit;
+    cone_length = cone_length / unit;
+  }
   // The particle stands for a tube of `length` plus, at a segment's end, a cone to the
   // end point: of height r for a round cap (m_f = P + r u), or `cone_length` to the spout.
   // A cone holds a third of its cylinder, so V = pi r^2 (length + caps r / 3 + cone / 3).
