@@ -124,22 +124,27 @@ std::vector<double> Pick(const std::vector<double>& v, const std::vector<bool>& 
 
 // What lab's p99 / median is with each way of making splashes cheaper, in one interleaved
 // run: per droplet at A = 8 (the default), 6 and 4 corners; per droplet with no mesh at all
-// (the step alone: as if the droplets were drawn for nothing); as groups; and without
-// splashes. Per-step medians over the rounds, as above.
+// (the step alone: as if the droplets were drawn for nothing); fewer, larger droplets (w, the
+// droplet's volume, 2, 4 and 8 times the default: n = ceil(V / 10 w) per splash); as groups;
+// and without splashes. Per-step medians over the rounds, as above.
 struct P99Option {
   const char* name;
   int splash;   ///< 0: none; 1: per droplet; 2: as groups
   int corners;  ///< A
   bool mesh;    ///< the mesh built after each step
+  int w_times;  ///< w, times the default
 };
 constexpr P99Option kP99Options[] = {
-    {"per droplet, A = 8 (default)", 1, 8, true},
-    {"per droplet, A = 6", 1, 6, true},
-    {"per droplet, A = 4", 1, 4, true},
-    {"per droplet, A = 8, step alone (no mesh)", 1, 8, false},
-    {"per droplet, A = 4, step alone (no mesh)", 1, 4, false},
-    {"as groups, A = 8", 2, 8, true},
-    {"no splashes, A = 8", 0, 8, true},
+    {"per droplet, A = 8 (default)", 1, 8, true, 1},
+    {"per droplet, A = 6", 1, 6, true, 1},
+    {"per droplet, A = 4", 1, 4, true, 1},
+    {"per droplet, A = 8, step alone (no mesh)", 1, 8, false, 1},
+    {"per droplet, A = 4, step alone (no mesh)", 1, 4, false, 1},
+    {"per droplet, 2 w", 1, 8, true, 2},
+    {"per droplet, 4 w", 1, 8, true, 4},
+    {"per droplet, 8 w", 1, 8, true, 8},
+    {"as groups, A = 8", 2, 8, true, 1},
+    {"no splashes, A = 8", 0, 8, true, 1},
 };
 
 template <class R>
@@ -155,11 +160,13 @@ void LabP99Options(const Options& o) {
     if (kP99Options[v].splash > 0) d.features |= kFeatureSplash;
     if (kP99Options[v].splash == 2) d.features |= kFeatureSplashGroups;
   }
+  int peaks[n] = {};
   auto run = [&](int v) {
     static WorldBox<R> box;
     box.Init(*descs[v]);
     ModelParams<R> p = box.world.params();
     p.corners = kP99Options[v].corners;
+    p.droplet_ul *= kP99Options[v].w_times;
     box.world.SetParams(p);
     MeshBuffer& mesh = SharedMesh();
     std::vector<double> us;
@@ -169,6 +176,7 @@ void LabP99Options(const Options& o) {
       box.world.Step();
       if (kP99Options[v].mesh) BuildDrawMesh(box.world, &mesh);
       us.push_back(static_cast<double>(MonotonicNs() - t0) / 1000.0);
+      peaks[v] = std::max(peaks[v], SplashGroups_DropletsInFlight(box.world));
     }
     return us;
   };
@@ -180,11 +188,13 @@ void LabP99Options(const Options& o) {
       times[v].push_back(run(v));
     }
   }
-  Table t({"lab (" + std::string(RealName<R>()) + ")", "median us", "p99 us", "p99 / median"});
+  Table t({"lab (" + std::string(RealName<R>()) + ")", "median us", "p99 us", "p99 / median",
+           "droplets in the air, peak"});
   for (int v = 0; v < n; ++v) {
     const std::vector<double> steps = StepwiseMedian(times[v]);
     const double median = Median(steps), p99 = Quantile(steps, 0.99);
-    t.Add({kP99Options[v].name, Fmt("%.2f", median), Fmt("%.1f", p99), Fmt("%.1fx", p99 / median)});
+    t.Add({kP99Options[v].name, Fmt("%.2f", median), Fmt("%.1f", p99), Fmt("%.1fx", p99 / median),
+           Fmt("%d", peaks[v])});
   }
   std::printf(
       "\n### lab's p99 / median, by how splashes are made and drawn (%d interleaved "
