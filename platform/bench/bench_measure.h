@@ -23,6 +23,7 @@ struct Tweak {
   int nodes = 0;            ///< ContainerShape::nodes of every container
   double key_distance = 0;  ///< D, cm
   double split_ratio = 0;   ///< S
+  int droplet_times = 0;    ///< w, the droplet's volume, this many times the default
 };
 
 /// The scene with the tweak's step rate.
@@ -43,6 +44,7 @@ void InitTweaked(WorldBox<R>* box, const SceneDesc& desc, const Tweak& t,
   if (t.key_distance > 0) p.key_distance = FromDouble<R>(t.key_distance);
   if (t.split_ratio > 0) p.split_ratio = FromDouble<R>(t.split_ratio);
   if (t.nodes > 0) p.container_nodes = t.nodes;
+  if (t.droplet_times > 0) p.droplet_ul *= t.droplet_times;
   w.SetParams(p);
 }
 

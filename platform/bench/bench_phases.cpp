@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/bench/bench_measure.h"
 #include "platform/bench/bench_models.h"
 #include "shizuku/splash_groups.h"
 
@@ -123,33 +124,65 @@ std::vector<double> Pick(const std::vector<double>& v, const std::vector<bool>& 
 }
 
 // What lab's p99 / median is with each way of making splashes cheaper, in one interleaved
-// run: per droplet at A = 8 (the default), 6 and 4 corners; per droplet with no mesh at all
-// (the step alone: as if the droplets were drawn for nothing); fewer, larger droplets (w, the
-// droplet's volume, 2, 4 and 8 times the default: n = ceil(V / 10 w) per splash); as groups;
-// and without splashes. Per-step medians over the rounds, as above.
+// run (TimeScene, per-step medians over the rounds): per droplet at A = 8 (the default), 6
+// and 4 corners; fewer, larger droplets (w, the droplet's volume, 2, 4 and 8 times the
+// default: n = ceil(V / 10 w) per splash); as groups; and without splashes. Each with the
+// mesh and for the step alone (as if the droplets were drawn for nothing).
 struct P99Option {
   const char* name;
-  int splash;   ///< 0: none; 1: per droplet; 2: as groups
-  int corners;  ///< A
-  bool mesh;    ///< the mesh built after each step
-  int w_times;  ///< w, times the default
+  int splash;  ///< 0: none; 1: per droplet; 2: as groups
+  Tweak tweak;
 };
-constexpr P99Option kP99Options[] = {
-    {"per droplet, A = 8 (default)", 1, 8, true, 1},
-    {"per droplet, A = 6", 1, 6, true, 1},
-    {"per droplet, A = 4", 1, 4, true, 1},
-    {"per droplet, A = 8, step alone (no mesh)", 1, 8, false, 1},
-    {"per droplet, A = 4, step alone (no mesh)", 1, 4, false, 1},
-    {"per droplet, 2 w", 1, 8, true, 2},
-    {"per droplet, 4 w", 1, 8, true, 4},
-    {"per droplet, 8 w", 1, 8, true, 8},
-    {"as groups, A = 8", 2, 8, true, 1},
-    {"no splashes, A = 8", 0, 8, true, 1},
+const P99Option kP99Options[] = {
+    {"per droplet, A = 8 (default)", 1, Tweak{}},
+    {"per droplet, A = 6", 1,
+     [] {
+       Tweak t;
+       t.corners = 6;
+       return t;
+     }()},
+    {"per droplet, A = 4", 1,
+     [] {
+       Tweak t;
+       t.corners = 4;
+       return t;
+     }()},
+    {"per droplet, 2 w", 1,
+     [] {
+       Tweak t;
+       t.droplet_times = 2;
+       return t;
+     }()},
+    {"per droplet, 4 w", 1,
+     [] {
+       Tweak t;
+       t.droplet_times = 4;
+       return t;
+     }()},
+    {"per droplet, 8 w", 1,
+     [] {
+       Tweak t;
+       t.droplet_times = 8;
+       return t;
+     }()},
+    {"as groups", 2, Tweak{}},
+    {"no splashes", 0, Tweak{}},
 };
 
 template <class R>
+int PeakDropletsInAir(const SceneDesc& desc, const Tweak& t) {
+  static WorldBox<R> box;
+  InitTweaked(&box, desc, t);
+  int peak = 0;
+  for (int64_t s = 0; s < SceneSteps(desc); ++s) {
+    box.world.Step();
+    peak = std::max(peak, SplashGroups_DropletsInFlight(box.world));
+  }
+  return peak;
+}
+
+template <class R>
 void LabP99Options(const Options& o) {
-  const int rounds = RoundsOf(o);
   constexpr int n = static_cast<int>(sizeof kP99Options / sizeof kP99Options[0]);
   std::unique_ptr<SceneDesc> base = LoadBuiltin("lab");
   std::unique_ptr<SceneDesc> descs[n];
@@ -160,46 +193,22 @@ void LabP99Options(const Options& o) {
     if (kP99Options[v].splash > 0) d.features |= kFeatureSplash;
     if (kP99Options[v].splash == 2) d.features |= kFeatureSplashGroups;
   }
-  int peaks[n] = {};
-  auto run = [&](int v) {
-    static WorldBox<R> box;
-    box.Init(*descs[v]);
-    ModelParams<R> p = box.world.params();
-    p.corners = kP99Options[v].corners;
-    p.droplet_ul *= kP99Options[v].w_times;
-    box.world.SetParams(p);
-    MeshBuffer& mesh = SharedMesh();
-    std::vector<double> us;
-    const int64_t steps = SceneSteps(*descs[v]);
-    for (int64_t s = 0; s < steps; ++s) {
-      const int64_t t0 = MonotonicNs();
-      box.world.Step();
-      if (kP99Options[v].mesh) BuildDrawMesh(box.world, &mesh);
-      us.push_back(static_cast<double>(MonotonicNs() - t0) / 1000.0);
-      peaks[v] = std::max(peaks[v], SplashGroups_DropletsInFlight(box.world));
-    }
-    return us;
-  };
-  std::vector<std::vector<double>> times[n];
-  for (int v = 0; v < n; ++v) run(v);  // warm-up
-  for (int round = 0; round < rounds; ++round) {
-    for (int k = 0; k < n; ++k) {
-      const int v = round % 2 == 0 ? k : n - 1 - k;
-      times[v].push_back(run(v));
-    }
-  }
-  Table t({"lab (" + std::string(RealName<R>()) + ")", "median us", "p99 us", "p99 / median",
+  const std::vector<Timing> m = InterleavedTimings(
+      n, RoundsOf(o), [&](int v) { return TimeScene<R>(*descs[v], kP99Options[v].tweak); });
+  Table t({"lab (" + std::string(RealName<R>()) + ")", "step + mesh: median us", "p99 us",
+           "p99 / median", "step alone: median us", "p99 us", "p99 / median",
            "droplets in the air, peak"});
   for (int v = 0; v < n; ++v) {
-    const std::vector<double> steps = StepwiseMedian(times[v]);
-    const double median = Median(steps), p99 = Quantile(steps, 0.99);
-    t.Add({kP99Options[v].name, Fmt("%.2f", median), Fmt("%.1f", p99), Fmt("%.1fx", p99 / median),
-           Fmt("%d", peaks[v])});
+    const double tm = Median(m[v].total_us), tp = Quantile(m[v].total_us, 0.99);
+    const double cm = Median(m[v].core_us), cp = Quantile(m[v].core_us, 0.99);
+    t.Add({kP99Options[v].name, Fmt("%.2f", tm), Fmt("%.1f", tp), Fmt("%.1fx", tp / tm),
+           Fmt("%.2f", cm), Fmt("%.1f", cp), Fmt("%.1fx", cp / cm),
+           Fmt("%d", PeakDropletsInAir<R>(*descs[v], kP99Options[v].tweak))});
   }
   std::printf(
       "\n### lab's p99 / median, by how splashes are made and drawn (%d interleaved "
       "rounds)\n\n%s\n",
-      rounds, t.Markdown().c_str());
+      RoundsOf(o), t.Markdown().c_str());
 }
 
 template <class R>
